@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(gc2cl VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless the user says otherwise: the tool and the benchmarks are meant to be measured.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Warnings)
+include(Sanitizers)
+include(Dependencies)
+
+option(GC2CL_BUILD_TESTS "Build the test suites" ON)
+option(GC2CL_BUILD_FRENET "Build the Frenet case study (needs OpenCL)" ON)
+option(GC2CL_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
+
+if(GC2CL_BUILD_TESTS)
+  enable_testing()
+  include(Catch)
+endif()
+
+# Exit code a test uses to say "skipped" (no OpenCL platform, no nvcc, no browser): CTest reports
+# it as skipped, never as passed.
+set(GC2CL_SKIP_RETURN_CODE 77)
+
+# Components can be built alone while they are developed, e.g. -DGC2CL_COMPONENTS=helper_runtime.
+set(GC2CL_COMPONENTS "engine;helper_runtime;rulesets;tests;frenet_case" CACHE STRING
+    "Top-level folders to build")
+foreach(component IN LISTS GC2CL_COMPONENTS)
+  if(component STREQUAL "tests" AND NOT GC2CL_BUILD_TESTS)
+    continue()
+  endif()
+  if(component STREQUAL "frenet_case" AND NOT GC2CL_BUILD_FRENET)
+    continue()
+  endif()
+  add_subdirectory(${component})
+endforeach()

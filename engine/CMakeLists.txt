@@ -1,0 +1,47 @@
+# The gc2cl engine library (one concept per file; sources discovered by folder so that adding a
+# file needs no edit here) and the thin `gc2cl` command line.
+set(engine_areas . rules pipeline translate)
+
+set(engine_sources "")
+foreach(area IN LISTS engine_areas)
+  file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cc)
+  list(FILTER area_sources EXCLUDE REGEX "(_test|/main|/test_main)\\.cc$")
+  list(APPEND engine_sources ${area_sources})
+endforeach()
+
+add_library(gc2cl_engine STATIC ${engine_sources})
+add_library(gc2cl::engine ALIAS gc2cl_engine)
+target_include_directories(gc2cl_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc2cl_engine PUBLIC PkgConfig::RE2 gc2cl_yaml nlohmann_json::nlohmann_json
+                                          Threads::Threads)
+# Where the built-in rulesets and helper runtime live in a source checkout; an installed gc2cl
+# finds them relative to its executable instead.
+target_compile_definitions(gc2cl_engine PRIVATE
+  GC2CL_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+  GC2CL_VERSION="${PROJECT_VERSION}")
+gc2cl_warnings(gc2cl_engine)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
+  add_executable(gc2cl main.cc)
+  target_link_libraries(gc2cl PRIVATE gc2cl_engine)
+  gc2cl_warnings(gc2cl)
+endif()
+
+# One test executable per area, so a half-finished area does not stop the others' tests building.
+if(GC2CL_BUILD_TESTS)
+  foreach(area IN LISTS engine_areas)
+    file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cc)
+    if(area_tests)
+      if(area STREQUAL ".")
+        set(test_target engine_core_tests)
+      else()
+        set(test_target engine_${area}_tests)
+      endif()
+      add_executable(${test_target} ${area_tests} ${PROJECT_SOURCE_DIR}/tests/catch_main.cc)
+      target_link_libraries(${test_target} PRIVATE gc2cl_engine Catch2::Catch2)
+      target_compile_definitions(${test_target} PRIVATE GC2CL_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+      gc2cl_warnings(${test_target})
+      catch_discover_tests(${test_target} TEST_PREFIX "${test_target}:")
+    endif()
+  endforeach()
+endif()

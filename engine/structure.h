@@ -1,0 +1,96 @@
+// Structure: what a token-level scan (no AST) finds in one CUDA/C++ translation unit: functions
+// with their qualifiers and parameters, device globals, type blocks, includes and every kernel
+// launch `NAME<<<cfg>>>(args);`, wherever its line breaks fall. Only code bytes are scanned.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "diagnostic.h"
+#include "source_text.h"
+#include "span.h"
+
+namespace gc2cl {
+
+struct Param {
+  Span span;                  // the parameter's text, trimmed
+  std::string type;           // base type, whitespace-normalised, without const, '*', name, extent
+                              // (e.g. "real_T", "unsigned int", "emxArray_real32_T")
+  std::string name;           // "" for an unnamed prototype parameter
+  bool is_const = false;      // `const` anywhere before the name (const T *p, const T x[N], const T n)
+  int pointer_depth = 0;      // number of '*'
+  bool is_array = false;      // declared as name[extent] or name[]
+  std::string array_extent;   // "1000000" for x[1000000]; "" for x[] or a non-array
+  bool is_reference = false;  // T &x (C++ only; reported in kernels)
+};
+
+enum class FunctionKind { Host, Global, Device, HostDevice };
+
+struct Function {
+  FunctionKind kind = FunctionKind::Host;
+  bool is_static = false;
+  bool is_inline = false;      // inline or __inline__ or __forceinline__
+  bool is_definition = false;  // has a body (otherwise a prototype ending in ';')
+  bool is_extern_c = false;    // inside extern "C" { } or declared extern "C"
+  std::string name;
+  std::string return_type;     // whitespace-normalised, qualifiers removed ("void", "real_T")
+  std::string launch_bounds;   // text inside __launch_bounds__(...), "" if absent
+  std::vector<Param> params;   // empty for (void) or ()
+  Span decl;                   // first qualifier .. ';' of a prototype or '}' of a definition
+  Span name_span;
+  Span params_span;            // between '(' and ')' of the parameter list, exclusive
+  Span signature;              // decl.begin .. ')' of the parameter list, inclusive
+  Span body;                   // '{' .. '}' inclusive; empty for prototypes
+};
+
+struct GlobalVar {
+  Span decl;                   // first qualifier .. ';' inclusive
+  std::string qualifier;       // "__constant__", "__device__" or "__shared__" (file-scope)
+  std::string type;
+  std::string name;
+  bool is_array = false;
+  std::string array_extent;
+  bool is_static = false;
+};
+
+struct TypeBlock {
+  Span decl;                   // `typedef struct ... } NAME;` or `struct NAME { ... };`
+  std::string name;            // typedef name, or the struct tag
+};
+
+struct Include {
+  Span span;                   // the whole #include line (continuations included), without '\n'
+  std::string target;          // text between <> or ""
+  bool is_system = false;      // <...>
+};
+
+struct Launch {
+  Span statement;              // kernel name .. ';' inclusive
+  Span name_span;
+  std::string kernel;
+  std::vector<std::string> config;  // <<<...>>> split at top-level commas, each trimmed and
+                                    // whitespace-normalised (line breaks -> one space)
+  std::vector<Span> config_spans;
+  std::vector<std::string> args;    // (...) split at top-level commas, trimmed, normalised
+  std::vector<Span> arg_spans;
+  int enclosing_function = -1;      // index into Structure::functions, -1 at file scope
+};
+
+struct Structure {
+  std::vector<Function> functions;  // in source order
+  std::vector<GlobalVar> globals;
+  std::vector<TypeBlock> types;
+  std::vector<Include> includes;
+  std::vector<Launch> launches;
+  // Unbalanced brackets, an unterminated launch, ... each located; the scan still returns what it
+  // found before and after the problem.
+  std::vector<Diagnostic> problems;
+};
+
+Structure scan_structure(const SourceText& source);
+
+// Split `text` (a parameter or argument list, no enclosing brackets) at commas outside () [] {} <>
+// (template angle brackets only after an identifier like static_cast) and return trimmed spans.
+// `offset` is added to every span so the result indexes the enclosing text.
+std::vector<Span> split_top_level(const std::string& code_view, Span inside);
+
+}  // namespace gc2cl

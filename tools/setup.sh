@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gc2cl needs to build, test and run on PoCL. Idempotent: installs only
+# what is missing, so it is cheap to call at the start of every top-level command.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libre2-dev libyaml-cpp-dev nlohmann-json3-dev catch2
+  ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
+  clang libclang-rt-14-dev
+  python3 patch patchutils gnuplot-nox chromium
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
