@@ -1,0 +1,213 @@
+// opencl_helper.h: the CUDA runtime subset that translated GPU Coder host code calls, implemented
+// over OpenCL by gc2cl_runtime, plus gc2cl::launch, which replaces each `kernel<<<grid, block>>>(...)`.
+// No OpenCL header is included here: translated code and the MathWorks emulation headers stay pure C++.
+#ifndef GC2CL_OPENCL_HELPER_H
+#define GC2CL_OPENCL_HELPER_H
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+// ---------------------------------------------------------------------------------------------
+// CUDA types
+// ---------------------------------------------------------------------------------------------
+
+// Launch dimensions. Converts from one unsigned integer, so `<<<8160U, 256U>>>` maps unchanged.
+struct dim3 {
+  unsigned int x, y, z;
+  constexpr dim3(unsigned int vx = 1U, unsigned int vy = 1U, unsigned int vz = 1U)
+      : x(vx), y(vy), z(vz) {}
+};
+
+// The real CUDA runtime values, so codes printed by translated code read the same as on CUDA.
+enum cudaError {
+  cudaSuccess = 0,
+  cudaErrorInvalidValue = 1,
+  cudaErrorMemoryAllocation = 2,
+  cudaErrorInitializationError = 3,
+  cudaErrorInvalidConfiguration = 9,
+  cudaErrorInvalidSymbol = 13,
+  cudaErrorInvalidDevicePointer = 17,
+  cudaErrorInvalidMemcpyDirection = 21,
+  cudaErrorInvalidDeviceFunction = 98,
+  cudaErrorNoDevice = 100,
+  cudaErrorInvalidDevice = 101,
+  cudaErrorInvalidKernelImage = 200,
+  cudaErrorNoKernelImageForDevice = 209,
+  cudaErrorInvalidSource = 300,
+  cudaErrorFileNotFound = 301,
+  cudaErrorInvalidResourceHandle = 400,
+  cudaErrorNotReady = 600,
+  cudaErrorIllegalAddress = 700,
+  cudaErrorLaunchOutOfResources = 701,
+  cudaErrorMisalignedAddress = 716,
+  cudaErrorLaunchFailure = 719,
+  cudaErrorNotSupported = 801,
+  cudaErrorUnknown = 999
+};
+typedef enum cudaError cudaError_t;
+
+enum cudaMemcpyKind {
+  cudaMemcpyHostToHost = 0,
+  cudaMemcpyHostToDevice = 1,
+  cudaMemcpyDeviceToHost = 2,
+  cudaMemcpyDeviceToDevice = 3,
+  cudaMemcpyDefault = 4  // direction inferred from the pointer table
+};
+
+// ---------------------------------------------------------------------------------------------
+// CUDA runtime API (each returns a code and records failures for cudaGetLastError, as CUDA does)
+// ---------------------------------------------------------------------------------------------
+
+// Allocates `size` bytes; `*devPtr` receives an opaque device address (never dereferenceable on the
+// host). size 0 gives a valid unique address that cannot be copied to. Fails with
+// cudaErrorMemoryAllocation, cudaErrorInvalidValue (null devPtr) or an initialisation error.
+cudaError_t cudaMalloc(void** devPtr, size_t size);
+// `cudaMalloc(&gpu_x, 8000000ULL)` with `real_T (*gpu_x)[1000000]`, as GPU Coder writes it.
+template <typename T>
+inline cudaError_t cudaMalloc(T** devPtr, size_t size) {
+  return ::cudaMalloc(reinterpret_cast<void**>(static_cast<void*>(devPtr)), size);
+}
+// Frees an allocation (the start address only). nullptr is a no-op; an unknown or already-freed
+// address returns cudaErrorInvalidDevicePointer. Waits for queued work that may still use it.
+cudaError_t cudaFree(void* devPtr);
+// All kinds; device addresses may lie anywhere inside an allocation (offsets). Copies that reach
+// past the end of an allocation return cudaErrorInvalidValue and copy nothing. Host-to-device
+// returns once `src` may be reused; device-to-host returns once `dst` holds the data.
+cudaError_t cudaMemcpy(void* dst, const void* src, size_t count, enum cudaMemcpyKind kind);
+// Sets `count` bytes at a device address to the low byte of `value`.
+cudaError_t cudaMemset(void* devPtr, int value, size_t count);
+// Symbols: a CUDA `__constant__`/`__device__` global becomes, after translation, a named device
+// buffer the kernels take as a parameter (see helper_runtime/README.md, "Symbols"). The symbol is
+// named by a string; it is created on first use with offset + count bytes (or with the size given
+// to gc2cl::symbol_address). Offsets and sizes past the symbol's size return cudaErrorInvalidValue.
+cudaError_t cudaMemcpyToSymbol(const char* symbol, const void* src, size_t count,
+                               size_t offset = 0, enum cudaMemcpyKind kind = cudaMemcpyHostToDevice);
+cudaError_t cudaMemcpyFromSymbol(void* dst, const char* symbol, size_t count, size_t offset = 0,
+                                 enum cudaMemcpyKind kind = cudaMemcpyDeviceToHost);
+// Returns the last error and resets it to cudaSuccess / returns it without resetting.
+cudaError_t cudaGetLastError(void);
+cudaError_t cudaPeekAtLastError(void);
+// Waits for every queued launch and copy (through the GC2CL_WAIT strategy).
+cudaError_t cudaDeviceSynchronize(void);
+// Frees everything, releases OpenCL objects; the next call re-reads the environment.
+cudaError_t cudaDeviceReset(void);
+cudaError_t cudaGetDeviceCount(int* count);  // OpenCL devices of the selected platform
+cudaError_t cudaSetDevice(int device);       // before first use only; else cudaErrorNotSupported
+cudaError_t cudaGetDevice(int* device);
+const char* cudaGetErrorString(cudaError_t error);  // human text ("invalid argument", ...)
+const char* cudaGetErrorName(cudaError_t error);    // the enum name ("cudaErrorInvalidValue")
+
+// ---------------------------------------------------------------------------------------------
+// gc2cl: the launch call the translator emits, and runtime queries
+// ---------------------------------------------------------------------------------------------
+namespace gc2cl {
+
+// Where a translated TU's kernels come from. Both strings must have static storage duration
+// (translated code uses literals): the runtime caches programs by these pointers.
+// embedded_source == nullptr: load `cl_file` (search order in docs/contracts.md).
+struct ProgramRef {
+  const char* cl_file;
+  const char* embedded_source;
+};
+
+// One kernel argument, built by global_arg / scalar_arg / packed_arg.
+struct KernelArg {
+  enum class Kind : unsigned char { global, scalar, packed };
+  static constexpr size_t k_inline_bytes = 16;  // scalars up to this size are stored by value
+  Kind kind;
+  size_t size;
+  const void* pointer;  // global: the device address; packed, or scalar > 16 bytes: the bytes
+  alignas(8) unsigned char bytes[k_inline_bytes];  // scalar <= 16 bytes
+  const void* data() const { return (kind == Kind::scalar && size <= k_inline_bytes) ? bytes : pointer; }
+};
+
+// A device address from cudaMalloc (or inside an allocation: resolved to cl_mem + offset).
+// nullptr passes a null buffer.
+inline KernelArg global_arg(const void* device_address) {
+  KernelArg a{KernelArg::Kind::global, sizeof(void*), device_address, {}};
+  return a;
+}
+// sizeof(T) bytes by value (T must match the OpenCL C parameter type's size).
+template <typename T>
+inline KernelArg scalar_arg(const T& value) {
+  KernelArg a{KernelArg::Kind::scalar, sizeof(T), &value, {}};
+  if (sizeof(T) <= KernelArg::k_inline_bytes) std::memcpy(a.bytes, &value, sizeof(T));
+  return a;
+}
+// A struct of packed scalars: copied into a device buffer (one cached buffer per kernel and argument
+// position, rewritten before each launch) passed as `__global const NAME_args *gc2cl_args`.
+inline KernelArg packed_arg(const void* host_struct, size_t bytes) {
+  KernelArg a{KernelArg::Kind::packed, bytes, host_struct, {}};
+  return a;
+}
+
+// Enqueues `kernel` from `program` over NDRange global = grid*block per dimension, local = block.
+// Returns nothing; failures are recorded for cudaGetLastError (detail: last_error_detail()).
+// Does not wait for the kernel: completion is observed at blocking copies / cudaDeviceSynchronize.
+void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block,
+            std::initializer_list<KernelArg> args);
+
+// Text of the most recent failure: the OpenCL error name, what failed, and for a program build
+// failure the build log. Empty when nothing failed since start / cudaDeviceReset.
+const char* last_error_detail();
+
+// Forces the lazy initialisation now (platform, device, sub-devices, context, queues).
+cudaError_t initialize();
+// Releases everything (same as cudaDeviceReset); the environment is read again on next use.
+void shutdown();
+
+enum class WaitStrategy { block, poll };
+// What the runtime chose (initialises it if needed).
+struct RuntimeInfo {
+  std::string platform_name;
+  std::string device_name;
+  unsigned clusters = 1;  // sub-devices a launch is spread over (GC2CL_CLUSTERS)
+  WaitStrategy wait = WaitStrategy::block;
+  bool profiling = false;
+  std::string build_options;
+};
+cudaError_t runtime_info(RuntimeInfo* info);
+
+// Builds (if needed) and writes the program's device binary to `path` (the NAME.pocl/NAME.clbin
+// that GC2CL_PROGRAM_BINARY=1 loads). GC2CL_SAVE_BINARY=1 does this automatically after each
+// source build, beside the .cl file (or in GC2CL_KERNEL_DIR).
+cudaError_t save_program_binary(const ProgramRef& program, const char* path);
+
+// Device address of a named symbol buffer (see cudaMemcpyToSymbol), created zero-filled with
+// `bytes` on first use; pass it to kernels with global_arg. nullptr on failure.
+void* symbol_address(const char* symbol, size_t bytes);
+
+// True if `p` lies inside a live allocation.
+bool is_device_pointer(const void* p);
+
+// Profiling (GC2CL_PROFILE=1): every kernel and transfer is timed through OpenCL events.
+enum class ProfileKind { kernel, transfer };
+struct ProfileEntry {
+  std::string name;  // kernel name, or "HtoD", "DtoH", "DtoD", "memset"
+  ProfileKind kind = ProfileKind::kernel;
+  uint64_t count = 0;
+  double total_ms = 0.0;
+  double median_ms = 0.0;
+  uint64_t bytes = 0;  // transfers: bytes moved in total
+};
+struct ProfileSnapshot {
+  bool enabled = false;
+  uint64_t kernel_count = 0;
+  uint64_t transfer_count = 0;
+  double kernel_ms = 0.0;    // sum of device execution time of all kernels
+  double transfer_ms = 0.0;  // sum of device time of all transfers
+  std::vector<ProfileEntry> entries;  // kernels first, then transfers, each sorted by name
+};
+// Waits for queued work, then returns the totals since start or the last profile_reset().
+ProfileSnapshot profile_snapshot();
+void profile_reset();
+// Prints the summary table to stderr (also done at exit when GC2CL_PROFILE=1).
+void print_profile_summary();
+
+}  // namespace gc2cl
+
+#endif  // GC2CL_OPENCL_HELPER_H
