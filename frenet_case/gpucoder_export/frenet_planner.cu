@@ -1,0 +1,475 @@
+//
+// File: frenet_planner.cu
+//
+// GPU Coder version                    : 24.1
+// CUDA/C/C++ source code generated on  : 13-Dec-2026 09:12:40
+//
+
+// Include Files
+#include "frenet_planner.h"
+#include "frenet_planner_data.h"
+#include "frenet_planner_initialize.h"
+#include "MWCudaDimUtility.hpp"
+#include "MWLaunchParametersUtilities.hpp"
+#include <cmath>
+
+// Function Declarations
+static __global__ void frenet_planner_kernel1(const real_T R_ROBOT, const real_T
+  obstacles[24], real_T obsR2[8]);
+
+static __global__ void frenet_planner_kernel2(const real_T s0, const real_T v0,
+  const real_T a0, const real_T d0, const real_T dd0, const real_T ddd0, const
+  real_T dMin, const real_T V_REF, const real_T V_MAX, const real_T A_MAX, const
+  real_T K_MAX, const real_T K_J, const real_T K_T, const real_T K_D, const
+  real_T K_LAT, const real_T K_LON, const real_T knots[13], const real_T coef[96],
+  const real_T obstacles[24], const real_T obsR2[8], const int32_T nCand, real_T
+  cost_data[400000], boolean_T feasible_data[400000]);
+
+// Function Definitions
+//
+// Arguments    : dim3 blockArg
+//                dim3 gridArg
+//                const real_T R_ROBOT
+//                const real_T obstacles[24]
+//                real_T obsR2[8]
+// Return Type  : void
+//
+static __global__ __launch_bounds__(32, 1) void frenet_planner_kernel1(const
+  real_T R_ROBOT, const real_T obstacles[24], real_T obsR2[8])
+{
+  int32_T o;
+  o = static_cast<int32_T>(mwGetGlobalThreadIndex());
+  if (o < 8) {
+    real_T rSum;
+
+    //  Collision threshold per obstacle, compared against squared distances.
+    rSum = obstacles[o + 16] + R_ROBOT;
+    obsR2[o] = rSum * rSum;
+  }
+}
+
+//
+// Arguments    : dim3 blockArg
+//                dim3 gridArg
+//                const real_T s0
+//                const real_T v0
+//                const real_T a0
+//                const real_T d0
+//                const real_T dd0
+//                const real_T ddd0
+//                const real_T dMin
+//                const real_T V_REF
+//                const real_T V_MAX
+//                const real_T A_MAX
+//                const real_T K_MAX
+//                const real_T K_J
+//                const real_T K_T
+//                const real_T K_D
+//                const real_T K_LAT
+//                const real_T K_LON
+//                const real_T knots[13]
+//                const real_T coef[96]
+//                const real_T obstacles[24]
+//                const real_T obsR2[8]
+//                const int32_T nCand
+//                real_T cost_data[400000]
+//                boolean_T feasible_data[400000]
+// Return Type  : void
+//
+static __global__ __launch_bounds__(1024, 1) void frenet_planner_kernel2(const
+  real_T s0, const real_T v0, const real_T a0, const real_T d0, const real_T dd0,
+  const real_T ddd0, const real_T dMin, const real_T V_REF, const real_T V_MAX,
+  const real_T A_MAX, const real_T K_MAX, const real_T K_J, const real_T K_T,
+  const real_T K_D, const real_T K_LAT, const real_T K_LON, const real_T knots
+  [13], const real_T coef[96], const real_T obstacles[24], const real_T obsR2[8],
+  const int32_T nCand, real_T cost_data[400000], boolean_T feasible_data[400000])
+{
+  uint64_T gStride;
+  uint64_T gThreadId;
+  gThreadId = mwGetGlobalThreadIndex();
+  gStride = mwGetTotalThreadsLaunched();
+  for (uint64_T loopIdx{gThreadId}; loopIdx <= static_cast<uint64_T>(nCand - 1);
+       loopIdx += gStride) {
+    real_T X[26];
+    real_T Y[26];
+    real_T ds[26];
+    real_T theta[26];
+    real_T D;
+    real_T Jp;
+    real_T Js;
+    real_T T;
+    real_T T2;
+    real_T T3;
+    real_T V;
+    real_T a2;
+    real_T a3;
+    real_T a4;
+    real_T a5;
+    real_T b2;
+    real_T b3;
+    real_T b4;
+    real_T dEnd;
+    real_T g1;
+    real_T g2;
+    real_T h;
+    real_T h1;
+    real_T h2;
+    real_T sdEnd;
+    int32_T N;
+    int32_T c;
+    int32_T iD;
+    int32_T iT;
+    int32_T iV;
+    boolean_T ok;
+    c = static_cast<int32_T>(loopIdx);
+
+    //  Candidate c = (iD*N_T + iT)*N_V + iV: lateral offset outermost, speed innermost.
+    iD = c / 100;
+    iT = c / 10 - iD * 10;
+    iV = c - c / 10 * 10;
+    D = dMin + 0.25 * static_cast<real_T>(iD);
+    T = static_cast<real_T>(iT + 16) * 0.25;
+    V = V_REF + static_cast<real_T>(iV - 5);
+    N = iT + 17;
+
+    //  Lateral quintic, closed form of the end-condition system.
+    a2 = ddd0 / 2.0;
+    T2 = T * T;
+    T3 = T2 * T;
+    h = D - ((d0 + dd0 * T) + a2 * T2);
+    h1 = -(dd0 + 2.0 * a2 * T);
+    h2 = -2.0 * a2;
+    a3 = ((10.0 * h - 4.0 * h1 * T) + 0.5 * h2 * T2) / T3;
+    a4 = ((-15.0 * h + 7.0 * h1 * T) - h2 * T2) / (T3 * T);
+    a5 = ((6.0 * h - 3.0 * h1 * T) + 0.5 * h2 * T2) / (T3 * T * T);
+
+    //  Longitudinal quartic (velocity keeping).
+    b2 = a0 / 2.0;
+    g1 = (V - v0) - 2.0 * b2 * T;
+    g2 = -2.0 * b2;
+    b3 = g1 / T2 - g2 / (3.0 * T);
+    b4 = -g1 / (2.0 * T3) + g2 / (4.0 * T2);
+    ok = true;
+    Jp = 0.0;
+    Js = 0.0;
+    dEnd = 0.0;
+    sdEnd = 0.0;
+    for (int32_T n{0}; n < N; n++) {
+      real_T d;
+      real_T d3;
+      real_T dx;
+      real_T dy;
+      real_T psi;
+      real_T s;
+      real_T s3;
+      real_T sd;
+      real_T sdd;
+      real_T t;
+      real_T u;
+      real_T xr;
+      real_T yr;
+      int32_T hi;
+      int32_T lo;
+      int32_T m;
+      t = static_cast<real_T>(n) * 0.25;
+      d = d0 + t * (dd0 + t * (a2 + t * (a3 + t * (a4 + t * a5))));
+      d3 = 6.0 * a3 + t * (24.0 * a4 + t * (60.0 * a5));
+      s = s0 + t * (v0 + t * (b2 + t * (b3 + t * b4)));
+      sd = v0 + t * (2.0 * b2 + t * (3.0 * b3 + t * (4.0 * b4)));
+      sdd = 2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4));
+      s3 = 6.0 * b3 + t * (24.0 * b4);
+      Jp += d3 * d3;
+      Js += s3 * s3;
+      dEnd = d;
+      sdEnd = sd;
+      if (sd > V_MAX) {
+        ok = false;
+      }
+
+      if (fabs(sdd) > A_MAX) {
+        ok = false;
+      }
+
+      //  Segment lookup: the largest m with knots(m) <= s (bisect right), clamped.
+      if (s > knots[12]) {
+        ok = false;
+      }
+
+      lo = 0;
+      hi = 13;
+      while (lo < hi) {
+        int32_T mid;
+        mid = (lo + hi) / 2;
+        if (s < knots[mid]) {
+          hi = mid;
+        } else {
+          lo = mid + 1;
+        }
+      }
+
+      m = lo - 1;
+      if (m < 0) {
+        m = 0;
+      }
+
+      if (m > 11) {
+        m = 11;
+      }
+
+      u = s - knots[m];
+      xr = coef[m] + u * (coef[m + 12] + u * (coef[m + 24] + u * coef[m + 36]));
+      yr = coef[m + 48] + u * (coef[m + 60] + u * (coef[m + 72] + u * coef[m +
+        84]));
+      dx = coef[m + 12] + u * (2.0 * coef[m + 24] + u * (3.0 * coef[m + 36]));
+      dy = coef[m + 60] + u * (2.0 * coef[m + 72] + u * (3.0 * coef[m + 84]));
+      psi = atan2(dy, dx);
+      X[n] = xr - d * sin(psi);
+      Y[n] = yr + d * cos(psi);
+      for (int32_T o{0}; o < 8; o++) {
+        real_T ex;
+        real_T ey;
+        ex = X[n] - obstacles[o];
+        ey = Y[n] - obstacles[o + 8];
+        if (ex * ex + ey * ey <= obsR2[o]) {
+          ok = false;
+        }
+      }
+    }
+
+    //  Headings and arc lengths between consecutive samples.
+    for (int32_T n{0}; n <= N - 2; n++) {
+      real_T ex;
+      real_T ey;
+      ex = X[n + 1] - X[n];
+      ey = Y[n + 1] - Y[n];
+      theta[n] = atan2(ey, ex);
+      ds[n] = hypot(ex, ey);
+    }
+
+    theta[N - 1] = theta[N - 2];
+    ds[N - 1] = ds[N - 2];
+
+    //  Curvature, heading difference wrapped into (-pi, pi].
+    for (int32_T n{0}; n <= N - 2; n++) {
+      real_T dth;
+      dth = theta[n + 1] - theta[n];
+      while (dth > 3.1415926535897931) {
+        dth -= 6.2831853071795862;
+      }
+
+      while (dth <= -3.1415926535897931) {
+        dth += 6.2831853071795862;
+      }
+
+      if (fabs(dth / ds[n]) > K_MAX) {
+        ok = false;
+      }
+    }
+
+    feasible_data[c] = ok;
+    cost_data[c] = K_LAT * ((K_J * Jp + K_T * T) + K_D * (dEnd * dEnd)) + K_LON *
+      ((K_J * Js + K_T * T) + K_D * ((V_REF - sdEnd) * (V_REF - sdEnd)));
+  }
+}
+
+//
+// Arguments    : real_T s0
+//                real_T v0
+//                real_T a0
+//                real_T d0
+//                real_T dd0
+//                real_T ddd0
+//                real_T nD
+//                const real_T knots[13]
+//                const real_T coef[96]
+//                const real_T obstacles[24]
+//                real_T R_ROBOT
+//                real_T V_MAX
+//                real_T A_MAX
+//                real_T K_MAX
+//                real_T K_J
+//                real_T K_T
+//                real_T K_D
+//                real_T K_LAT
+//                real_T K_LON
+//                real_T V_REF
+//                real_T cost_data[]
+//                int32_T cost_size[1]
+//                boolean_T feasible_data[]
+//                int32_T feasible_size[1]
+//                real_T *winner
+//                real_T *nFeasible
+//                real_T nextState[6]
+// Return Type  : void
+//
+void frenet_planner(real_T s0, real_T v0, real_T a0, real_T d0, real_T dd0,
+                    real_T ddd0, real_T nD, const real_T knots[13], const real_T
+                    coef[96], const real_T obstacles[24], real_T R_ROBOT, real_T
+                    V_MAX, real_T A_MAX, real_T K_MAX, real_T K_J, real_T K_T,
+                    real_T K_D, real_T K_LAT, real_T K_LON, real_T V_REF, real_T
+                    cost_data[], int32_T cost_size[1], boolean_T feasible_data[],
+                    int32_T feasible_size[1], real_T *winner, real_T *nFeasible,
+                    real_T nextState[6])
+{
+  dim3 block;
+  dim3 grid;
+  real_T (*gpu_cost_data)[400000];
+  real_T (*gpu_coef)[96];
+  real_T (*gpu_obstacles)[24];
+  real_T (*gpu_knots)[13];
+  real_T (*gpu_obsR2)[8];
+  real_T best;
+  real_T dMin;
+  int32_T nCand;
+  boolean_T (*gpu_feasible_data)[400000];
+  boolean_T cost_data_dirtyOnGpu;
+  boolean_T feasible_data_dirtyOnGpu;
+  boolean_T validLaunchParams;
+  if (!isInitialized_frenet_planner) {
+    frenet_planner_initialize();
+  }
+
+  cudaMalloc(&gpu_feasible_data, 400000ULL);
+  cudaMalloc(&gpu_cost_data, 3200000ULL);
+  cudaMalloc(&gpu_obsR2, 64ULL);
+  cudaMalloc(&gpu_coef, 768ULL);
+  cudaMalloc(&gpu_knots, 104ULL);
+  cudaMalloc(&gpu_obstacles, 192ULL);
+  feasible_data_dirtyOnGpu = false;
+  cost_data_dirtyOnGpu = false;
+
+  //  Frenet-frame trajectory planner (FOT-4000), one planning cycle.
+  //  Candidate grid: nD lateral offsets x 10 horizons x 10 target speeds.
+  cudaMemcpy(*gpu_obstacles, (void *)&obstacles[0], 192ULL,
+             cudaMemcpyHostToDevice);
+  frenet_planner_kernel1<<<dim3(1U, 1U, 1U), dim3(32U, 1U, 1U)>>>(R_ROBOT,
+    *gpu_obstacles, *gpu_obsR2);
+  nCand = static_cast<int32_T>(nD * 100.0);
+  dMin = -5.0 - 1.25 * ((nD - 40.0) / 10.0);
+  cost_size[0] = nCand;
+  feasible_size[0] = nCand;
+  validLaunchParams = mwGetLaunchParameters1D(static_cast<real_T>(nCand), &grid,
+    &block, 1024U, 65535U);
+  if (validLaunchParams) {
+    cudaMemcpy(*gpu_knots, (void *)&knots[0], 104ULL, cudaMemcpyHostToDevice);
+    cudaMemcpy(*gpu_coef, (void *)&coef[0], 768ULL, cudaMemcpyHostToDevice);
+    frenet_planner_kernel2<<<grid, block>>>(s0, v0, a0, d0, dd0, ddd0, dMin,
+      V_REF, V_MAX, A_MAX, K_MAX, K_J, K_T, K_D, K_LAT, K_LON, *gpu_knots,
+      *gpu_coef, *gpu_obstacles, *gpu_obsR2, nCand, *gpu_cost_data,
+      *gpu_feasible_data);
+    feasible_data_dirtyOnGpu = true;
+    cost_data_dirtyOnGpu = true;
+  }
+
+  //  Selection: argmin of the cost over feasible candidates, ties to the
+  //  smallest index (strict "<" in increasing c).
+  *winner = 0.0;
+  *nFeasible = 0.0;
+  best = 0.0;
+  for (int32_T c{0}; c < nCand; c++) {
+    if (feasible_data_dirtyOnGpu) {
+      cudaMemcpy(&feasible_data[0], *gpu_feasible_data, static_cast<uint32_T>
+                 (feasible_size[0]) * sizeof(boolean_T), cudaMemcpyDeviceToHost);
+      feasible_data_dirtyOnGpu = false;
+    }
+
+    if (feasible_data[c]) {
+      (*nFeasible)++;
+      if (cost_data_dirtyOnGpu) {
+        cudaMemcpy(&cost_data[0], *gpu_cost_data, static_cast<uint32_T>
+                   (cost_size[0]) * sizeof(real_T), cudaMemcpyDeviceToHost);
+        cost_data_dirtyOnGpu = false;
+      }
+
+      if ((*winner == 0.0) || (cost_data[c] < best)) {
+        best = cost_data[c];
+        *winner = static_cast<real_T>(c) + 1.0;
+      }
+    }
+  }
+
+  //  Next state: the winner's polynomials at t = dt.
+  if (*winner > 0.0) {
+    real_T D;
+    real_T T;
+    real_T T2;
+    real_T T3;
+    real_T V;
+    real_T a2;
+    real_T a3;
+    real_T a4;
+    real_T a5;
+    real_T b2;
+    real_T b3;
+    real_T b4;
+    real_T g1;
+    real_T g2;
+    real_T h;
+    real_T h1;
+    real_T h2;
+    int32_T c;
+    int32_T iD;
+    int32_T iT;
+    int32_T iV;
+    c = static_cast<int32_T>(*winner) - 1;
+    iD = c / 100;
+    iT = c / 10 - iD * 10;
+    iV = c - c / 10 * 10;
+    D = dMin + 0.25 * static_cast<real_T>(iD);
+    T = static_cast<real_T>(iT + 16) * 0.25;
+    V = V_REF + static_cast<real_T>(iV - 5);
+    a2 = ddd0 / 2.0;
+    T2 = T * T;
+    T3 = T2 * T;
+    h = D - ((d0 + dd0 * T) + a2 * T2);
+    h1 = -(dd0 + 2.0 * a2 * T);
+    h2 = -2.0 * a2;
+    a3 = ((10.0 * h - 4.0 * h1 * T) + 0.5 * h2 * T2) / T3;
+    a4 = ((-15.0 * h + 7.0 * h1 * T) - h2 * T2) / (T3 * T);
+    a5 = ((6.0 * h - 3.0 * h1 * T) + 0.5 * h2 * T2) / (T3 * T * T);
+    b2 = a0 / 2.0;
+    g1 = (V - v0) - 2.0 * b2 * T;
+    g2 = -2.0 * b2;
+    b3 = g1 / T2 - g2 / (3.0 * T);
+    b4 = -g1 / (2.0 * T3) + g2 / (4.0 * T2);
+    nextState[0] = s0 + 0.25 * (v0 + 0.25 * (b2 + 0.25 * (b3 + 0.25 * b4)));
+    nextState[1] = v0 + 0.25 * (2.0 * b2 + 0.25 * (3.0 * b3 + 0.25 * (4.0 * b4)));
+    nextState[2] = 2.0 * b2 + 0.25 * (6.0 * b3 + 0.25 * (12.0 * b4));
+    nextState[3] = d0 + 0.25 * (dd0 + 0.25 * (a2 + 0.25 * (a3 + 0.25 * (a4 +
+      0.25 * a5))));
+    nextState[4] = dd0 + 0.25 * (2.0 * a2 + 0.25 * (3.0 * a3 + 0.25 * (4.0 * a4
+      + 0.25 * (5.0 * a5))));
+    nextState[5] = 2.0 * a2 + 0.25 * (6.0 * a3 + 0.25 * (12.0 * a4 + 0.25 *
+      (20.0 * a5)));
+  } else {
+    nextState[0] = s0;
+    nextState[1] = v0;
+    nextState[2] = a0;
+    nextState[3] = d0;
+    nextState[4] = dd0;
+    nextState[5] = ddd0;
+  }
+
+  if (cost_data_dirtyOnGpu) {
+    cudaMemcpy(&cost_data[0], *gpu_cost_data, static_cast<uint32_T>(cost_size[0])
+               * sizeof(real_T), cudaMemcpyDeviceToHost);
+  }
+
+  if (feasible_data_dirtyOnGpu) {
+    cudaMemcpy(&feasible_data[0], *gpu_feasible_data, static_cast<uint32_T>
+               (feasible_size[0]) * sizeof(boolean_T), cudaMemcpyDeviceToHost);
+  }
+
+  cudaFree(*gpu_obstacles);
+  cudaFree(*gpu_knots);
+  cudaFree(*gpu_coef);
+  cudaFree(*gpu_obsR2);
+  cudaFree(*gpu_cost_data);
+  cudaFree(*gpu_feasible_data);
+}
+
+//
+// File trailer for frenet_planner.cu
+//
+// [EOF]
+//
