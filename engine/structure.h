@@ -82,15 +82,22 @@ struct Structure {
   std::vector<Include> includes;
   std::vector<Launch> launches;
   // Unbalanced brackets, an unterminated launch, ... each located; the scan still returns what it
-  // found before and after the problem.
+  // found before and after the problem. Codes (rule "engine/scan", severity error):
+  //   GC2CL-E101 a bracket opened and never closed (says where it opened),
+  //   GC2CL-E102 a closing bracket with nothing open to close,
+  //   GC2CL-E103 a launch without an argument list or without its ';',
+  //   GC2CL-E104 an unterminated block comment / string / char literal,
+  //   GC2CL-E105 a malformed launch ('<<<' without a name or without '>>>'),
+  //   GC2CL-E106 a file too large to scan, GC2CL-E100 too many problems (the rest are dropped).
   std::vector<Diagnostic> problems;
 };
 
 Structure scan_structure(const SourceText& source);
 
 // Split `text` (a parameter or argument list, no enclosing brackets) at commas outside () [] {} <>
-// (template angle brackets only after an identifier like static_cast) and return trimmed spans.
-// `offset` is added to every span so the result indexes the enclosing text.
+// (template angle brackets only after a cast keyword: static_cast<A, B> is one bracket, a < b, c > d
+// are two items) and return trimmed spans indexing `code_view`. Whitespace-only `inside` gives no
+// spans; an empty item between two commas gives an empty span.
 std::vector<Span> split_top_level(const std::string& code_view, Span inside);
 
 }  // namespace gc2cl

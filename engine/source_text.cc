@@ -1,0 +1,311 @@
+// SourceText: one linear pass over the bytes builds the mask, the two views and the line index.
+#include "source_text.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace gc2cl {
+
+namespace {
+
+bool is_ident_char(unsigned char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+bool is_digit(unsigned char c) { return c >= '0' && c <= '9'; }
+
+// A backslash that splices lines: `\` followed by "\n" or "\r\n". Returns the number of bytes
+// after the backslash that belong to the splice (1 or 2), 0 when it is not a splice.
+std::size_t splice_length(const std::string& b, std::size_t backslash) {
+  std::size_t n = b.size();
+  if (backslash + 1 < n && b[backslash + 1] == '\n') return 1;
+  if (backslash + 2 < n && b[backslash + 1] == '\r' && b[backslash + 2] == '\n') return 2;
+  return 0;
+}
+
+// Length of the encoding prefix (u8, u, U, L, and the raw R forms) that ends right before the
+// quote at `quote`, given that the identifier-ish run in code started at `run_start`.
+// Returns 0 when the run is not exactly a literal prefix (e.g. `FOO"x"` or `x"`).
+struct Prefix {
+  std::size_t length = 0;
+  bool raw = false;
+};
+
+Prefix literal_prefix(const std::string& b, std::size_t run_start, std::size_t quote) {
+  Prefix p;
+  if (run_start >= quote) return p;
+  std::size_t len = quote - run_start;
+  if (len > 3) return p;
+  std::string s = b.substr(run_start, len);
+  if (s == "R" || s == "u8R" || s == "uR" || s == "UR" || s == "LR") {
+    p.length = len;
+    p.raw = true;
+  } else if (s == "u8" || s == "u" || s == "U" || s == "L") {
+    p.length = len;
+  }
+  return p;
+}
+
+}  // namespace
+
+SourceText::SourceText(std::string path, std::string bytes)
+    : m_path(std::move(path)), m_bytes(std::move(bytes)) {
+  const std::string& b = m_bytes;
+  const std::size_t n = b.size();
+  m_mask.assign(n, ByteKind::Code);
+  m_line_starts.reserve(n / 32 + 1);
+  m_line_starts.push_back(0);
+
+  enum class State { Code, LineComment, BlockComment, String, RawString, Char };
+  State state = State::Code;
+  bool in_pp = false;          // inside a preprocessor directive (a logical line)
+  bool at_line_start = true;   // only whitespace seen since the last newline (in code)
+  std::size_t literal_start = 0;
+  std::size_t run_start = 0;   // start of the current identifier/number run in code, or npos
+  bool in_run = false;
+  std::string raw_delim;       // `)delim"` that closes the current raw string
+  std::vector<std::size_t> keep;  // literal bytes the views keep: prefixes and quotes
+
+  auto record_unterminated = [&](std::size_t offset) {
+    if (!m_unterminated.has_value) {
+      m_unterminated.has_value = true;
+      m_unterminated.offset = offset;
+    }
+  };
+  // Kind a code byte gets: Code, or Preprocessor inside a directive.
+  auto code_kind = [&]() { return in_pp ? ByteKind::Preprocessor : ByteKind::Code; };
+  // Literals inside a directive (#include "x.h", #define S "..") are part of the directive.
+  auto string_kind = [&]() { return in_pp ? ByteKind::Preprocessor : ByteKind::String; };
+  auto char_kind = [&]() { return in_pp ? ByteKind::Preprocessor : ByteKind::Char; };
+
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = static_cast<unsigned char>(b[i]);
+    switch (state) {
+      case State::Code: {
+        if (c == '\n') {
+          // An unspliced newline ends a directive; the newline itself is plain code.
+          in_pp = false;
+          at_line_start = true;
+          in_run = false;
+          m_mask[i] = ByteKind::Code;
+          ++i;
+          continue;
+        }
+        if (c == '\\') {
+          std::size_t splice = splice_length(b, i);
+          if (splice > 0) {
+            // A spliced line continues whatever was there (a directive, a token run).
+            ByteKind k = code_kind();
+            for (std::size_t j = 0; j <= splice; ++j) m_mask[i + j] = k;
+            i += splice + 1;
+            continue;
+          }
+        }
+        if (c == '/' && i + 1 < n && b[i + 1] == '/') {
+          state = State::LineComment;
+          m_mask[i] = m_mask[i + 1] = ByteKind::LineComment;
+          in_run = false;
+          at_line_start = false;
+          i += 2;
+          continue;
+        }
+        if (c == '/' && i + 1 < n && b[i + 1] == '*') {
+          state = State::BlockComment;
+          literal_start = i;
+          m_mask[i] = m_mask[i + 1] = ByteKind::BlockComment;
+          in_run = false;
+          i += 2;
+          continue;
+        }
+        if (c == '"') {
+          Prefix p = in_run ? literal_prefix(b, run_start, i) : Prefix{};
+          literal_start = i - p.length;
+          ByteKind k = string_kind();
+          for (std::size_t j = literal_start; j <= i; ++j) {
+            m_mask[j] = k;
+            keep.push_back(j);
+          }
+          in_run = false;
+          at_line_start = false;
+          if (p.raw) {
+            // R"delim( ... )delim": the delimiter is at most 16 chars and has no space, '(' ,')'
+            // or backslash. An invalid one falls back to an ordinary string.
+            std::size_t j = i + 1;
+            while (j < n && j - (i + 1) <= 16 && b[j] != '(' && b[j] != ')' && b[j] != '\\' &&
+                   b[j] != ' ' && b[j] != '"' && b[j] != '\n' && b[j] != '\t')
+              ++j;
+            if (j < n && b[j] == '(' && j - (i + 1) <= 16) {
+              raw_delim = ")" + b.substr(i + 1, j - (i + 1)) + "\"";
+              for (std::size_t q = i + 1; q <= j; ++q) m_mask[q] = k;
+              state = State::RawString;
+              i = j + 1;
+              continue;
+            }
+          }
+          state = State::String;
+          ++i;
+          continue;
+        }
+        if (c == '\'') {
+          // A digit separator (1'000'000) is part of a number, not a char literal.
+          if (in_run && is_digit(static_cast<unsigned char>(b[run_start])) && i + 1 < n &&
+              is_ident_char(static_cast<unsigned char>(b[i + 1]))) {
+            m_mask[i] = code_kind();
+            ++i;
+            continue;
+          }
+          Prefix p = in_run ? literal_prefix(b, run_start, i) : Prefix{};
+          if (p.raw) p.length = 0;  // R'x' is not a thing: R is an identifier
+          literal_start = i - p.length;
+          ByteKind k = char_kind();
+          for (std::size_t j = literal_start; j <= i; ++j) {
+            m_mask[j] = k;
+            keep.push_back(j);
+          }
+          in_run = false;
+          at_line_start = false;
+          state = State::Char;
+          ++i;
+          continue;
+        }
+        if (c == '#' && at_line_start && !in_pp) in_pp = true;
+        if (c != ' ' && c != '\t' && c != '\r' && c != '\f' && c != '\v') at_line_start = false;
+        if (is_ident_char(c)) {
+          if (!in_run) {
+            in_run = true;
+            run_start = i;
+          }
+        } else {
+          in_run = false;
+        }
+        m_mask[i] = code_kind();
+        ++i;
+        continue;
+      }
+      case State::LineComment: {
+        if (c == '\n') {
+          // The newline ends the comment (and a directive the comment sat in).
+          state = State::Code;
+          continue;  // reprocess as code
+        }
+        if (c == '\\') {
+          std::size_t splice = splice_length(b, i);
+          if (splice > 0) {
+            for (std::size_t j = 0; j <= splice; ++j) m_mask[i + j] = ByteKind::LineComment;
+            i += splice + 1;
+            continue;
+          }
+        }
+        m_mask[i] = ByteKind::LineComment;
+        ++i;
+        continue;
+      }
+      case State::BlockComment: {
+        m_mask[i] = ByteKind::BlockComment;
+        if (c == '*' && i + 1 < n && b[i + 1] == '/') {
+          m_mask[i + 1] = ByteKind::BlockComment;
+          state = State::Code;
+          i += 2;
+          continue;
+        }
+        ++i;
+        continue;
+      }
+      case State::String:
+      case State::Char: {
+        const char quote = state == State::String ? '"' : '\'';
+        ByteKind k = state == State::String ? string_kind() : char_kind();
+        if (c == '\n') {
+          // An unescaped newline ends the literal: resynchronise on the next line rather than
+          // swallowing the rest of the file. Directives (#error don't) are allowed this.
+          if (!in_pp) record_unterminated(literal_start);
+          state = State::Code;
+          continue;  // reprocess the newline as code
+        }
+        m_mask[i] = k;
+        if (c == '\\' && i + 1 < n) {
+          std::size_t splice = splice_length(b, i);
+          if (splice > 0) {
+            for (std::size_t j = 1; j <= splice; ++j) m_mask[i + j] = k;
+            i += splice + 1;
+            continue;
+          }
+          m_mask[i + 1] = k;
+          i += 2;
+          continue;
+        }
+        if (c == static_cast<unsigned char>(quote)) {
+          keep.push_back(i);
+          state = State::Code;
+        }
+        ++i;
+        continue;
+      }
+      case State::RawString: {
+        ByteKind k = string_kind();
+        m_mask[i] = k;
+        if (c == ')' && b.compare(i, raw_delim.size(), raw_delim) == 0) {
+          for (std::size_t j = 0; j < raw_delim.size(); ++j) m_mask[i + j] = k;
+          keep.push_back(i + raw_delim.size() - 1);
+          i += raw_delim.size();
+          state = State::Code;
+          continue;
+        }
+        ++i;
+        continue;
+      }
+    }
+  }
+  if (state == State::BlockComment || state == State::RawString ||
+      ((state == State::String || state == State::Char) && !in_pp))
+    record_unterminated(literal_start);
+
+  // Views: literals keep their quote characters and prefix letters (recorded in `keep` during
+  // the pass) so a rule can still see that a literal is there; everything else that is not code
+  // becomes a space, newlines excepted.
+  m_code_view.assign(n, ' ');
+  m_code_pp_view.assign(n, ' ');
+  for (std::size_t j = 0; j < n; ++j) {
+    const char ch = b[j];
+    const ByteKind k = m_mask[j];
+    if (k == ByteKind::Code) {
+      m_code_view[j] = ch;
+      m_code_pp_view[j] = ch;
+    } else if (ch == '\n') {
+      m_code_view[j] = '\n';
+      m_code_pp_view[j] = '\n';
+    } else if (k == ByteKind::Preprocessor) {
+      m_code_pp_view[j] = ch;
+    }
+  }
+  for (std::size_t j : keep) {
+    if (m_mask[j] == ByteKind::String || m_mask[j] == ByteKind::Char) {
+      m_code_view[j] = b[j];
+      m_code_pp_view[j] = b[j];
+    }
+  }
+
+  // Line index: a separate memchr-speed pass keeps the state machine free of bookkeeping.
+  const char* data = b.data();
+  const char* p = data;
+  const char* end = data + n;
+  while (p < end) {
+    const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    if (nl == nullptr) break;
+    p = static_cast<const char*>(nl) + 1;
+    m_line_starts.push_back(static_cast<std::size_t>(p - data));
+  }
+}
+
+LineCol SourceText::line_col(std::size_t offset) const {
+  if (offset > m_bytes.size()) offset = m_bytes.size();
+  auto it = std::upper_bound(m_line_starts.begin(), m_line_starts.end(), offset);
+  std::size_t line_index = static_cast<std::size_t>(it - m_line_starts.begin()) - 1;
+  LineCol lc;
+  lc.line = static_cast<int>(line_index + 1);
+  lc.col = static_cast<int>(offset - m_line_starts[line_index] + 1);
+  return lc;
+}
+
+}  // namespace gc2cl
