@@ -1,0 +1,462 @@
+// Pattern compilation (holes -> RE2 segments + structural steps) and matching.
+#include "rules/pattern.h"
+
+#include <cstring>
+
+namespace gc2cl {
+namespace {
+
+bool is_ident_start(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool is_ident_char(char c) { return is_ident_start(c) || (c >= '0' && c <= '9'); }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+const char* k_ident_re = "[A-Za-z_][A-Za-z0-9_]*";
+const char* k_number_re =
+    "(?:0[xX][0-9A-Fa-f]+|[0-9]+(?:\\.[0-9]*)?(?:[eE][+-]?[0-9]+)?|\\.[0-9]+(?:[eE][+-]?[0-9]+)?)"
+    "(?:[uU](?:ll|LL|l|L)?|(?:ll|LL|l|L)[uU]?|[fF])?";
+const char* k_type_re =
+    "[A-Za-z_][A-Za-z0-9_]*(?:\\s+[A-Za-z_][A-Za-z0-9_]*)*(?:\\s*\\*(?:\\s*const\\b)?)*";
+
+bool parse_kind(const std::string& name, HoleKind* kind) {
+  static const struct { const char* name; HoleKind kind; } table[] = {
+      {"ident", HoleKind::Ident},       {"number", HoleKind::Number},
+      {"type", HoleKind::Type},         {"parens", HoleKind::Parens},
+      {"brackets", HoleKind::Brackets}, {"braces", HoleKind::Braces},
+      {"angles", HoleKind::Angles},     {"arg", HoleKind::Arg},
+      {"args", HoleKind::Args}};
+  for (const auto& entry : table) {
+    if (name == entry.name) {
+      *kind = entry.kind;
+      return true;
+    }
+  }
+  return false;
+}
+
+// Characters that stand for themselves in RE2 when unescaped.
+bool is_plain_literal(char c) {
+  return std::strchr(".^$|?*+()[]{}\\", c) == nullptr && static_cast<unsigned char>(c) >= 0x20 &&
+         static_cast<unsigned char>(c) < 0x7f;
+}
+bool is_escaped_literal(char c) {
+  return std::strchr(".^$|?*+()[]{}\\/-<>#&~,;:=!%'\"@`", c) != nullptr;
+}
+
+bool has_top_level_alternation(const std::string& re) {
+  int depth = 0;
+  bool in_class = false;
+  for (std::size_t i = 0; i < re.size(); ++i) {
+    char c = re[i];
+    if (c == '\\') { ++i; continue; }
+    if (in_class) { if (c == ']') in_class = false; continue; }
+    if (c == '[') in_class = true;
+    else if (c == '(') ++depth;
+    else if (c == ')') --depth;
+    else if (c == '|' && depth == 0) return true;
+  }
+  return false;
+}
+
+// Reads one literal character at re[i] (plain or escaped); returns its width, 0 if not literal.
+std::size_t literal_at(const std::string& re, std::size_t i, char* out) {
+  if (i >= re.size()) return 0;
+  char c = re[i];
+  if (c == '\\') {
+    if (i + 1 < re.size() && is_escaped_literal(re[i + 1])) {
+      *out = re[i + 1];
+      return 2;
+    }
+    return 0;
+  }
+  if (is_plain_literal(c)) {
+    *out = c;
+    return 1;
+  }
+  return 0;
+}
+
+// The literal every match of `re` starts with (after leading \b / ^), "" if none is certain.
+std::string literal_prefix(const std::string& re) {
+  if (has_top_level_alternation(re)) return "";
+  std::size_t i = 0;
+  while (true) {
+    if (re.compare(i, 2, "\\b") == 0) i += 2;
+    else if (i < re.size() && re[i] == '^') i += 1;
+    else break;
+  }
+  std::string out;
+  while (i < re.size()) {
+    char c;
+    std::size_t w = literal_at(re, i, &c);
+    if (w == 0) break;
+    char next = i + w < re.size() ? re[i + w] : '\0';
+    if (next == '?' || next == '*' || next == '{') break;
+    out += c;
+    i += w;
+    if (next == '+') break;
+  }
+  return out;
+}
+
+// The longest literal run at the top level of `re` that every match contains.
+std::string longest_required_literal(const std::string& re) {
+  if (has_top_level_alternation(re)) return "";
+  std::string best, run;
+  int depth = 0;
+  bool in_class = false;
+  auto finish = [&] {
+    if (run.size() > best.size()) best = run;
+    run.clear();
+  };
+  for (std::size_t i = 0; i < re.size();) {
+    char c = re[i];
+    if (in_class) {
+      if (c == '\\') { i += 2; continue; }
+      if (c == ']') in_class = false;
+      ++i;
+      continue;
+    }
+    if (depth == 0) {
+      char lit;
+      std::size_t w = literal_at(re, i, &lit);
+      if (w > 0) {
+        char next = i + w < re.size() ? re[i + w] : '\0';
+        if (next == '?' || next == '*' || next == '{') {
+          finish();
+        } else {
+          run += lit;
+          if (next == '+') finish();
+        }
+        i += w;
+        continue;
+      }
+    }
+    finish();
+    if (c == '\\') { i += 2; continue; }
+    if (c == '[') in_class = true;
+    else if (c == '(') ++depth;
+    else if (c == ')') --depth;
+    ++i;
+  }
+  finish();
+  return best;
+}
+
+std::size_t skip_space(std::string_view view, std::size_t pos) {
+  while (pos < view.size() && is_space(view[pos])) ++pos;
+  return pos;
+}
+
+bool is_code_at(const MatchSubject& s, std::size_t i) {
+  return s.mask == nullptr || s.mask[i] == ByteKind::Code;
+}
+
+char closer_for(char open) {
+  switch (open) {
+    case '(': return ')';
+    case '[': return ']';
+    case '{': return '}';
+    case '<': return '>';
+  }
+  return '\0';
+}
+
+bool match_balanced(char open, const MatchSubject& s, std::size_t pos, Span* inner,
+                    std::size_t* end) {
+  const std::string_view v = s.view;
+  if (pos >= v.size() || v[pos] != open || !is_code_at(s, pos)) return false;
+  std::string stack(1, open);
+  for (std::size_t i = pos + 1; i < v.size(); ++i) {
+    if (!is_code_at(s, i)) continue;
+    const char c = v[i];
+    const bool angle_context = stack.back() == '<';
+    if (c == '(' || c == '[' || c == '{') {
+      stack.push_back(c);
+    } else if (c == '<') {
+      if (angle_context) stack.push_back(c);
+    } else if (c == '>') {
+      if (angle_context) stack.pop_back();
+    } else if (c == ')' || c == ']' || c == '}') {
+      if (closer_for(stack.back()) != c) return false;
+      stack.pop_back();
+    } else {
+      continue;
+    }
+    if (stack.empty()) {
+      *inner = Span{pos + 1, i};
+      *end = i + 1;
+      return true;
+    }
+  }
+  return false;
+}
+
+// arg / args: up to a ',' (arg only) or an unbalanced closing bracket at depth 0.
+bool match_argument(bool single, const MatchSubject& s, std::size_t pos, Span* inner,
+                    std::size_t* end) {
+  const std::string_view v = s.view;
+  std::string stack;
+  for (std::size_t i = pos; i < v.size(); ++i) {
+    if (!is_code_at(s, i)) continue;
+    const char c = v[i];
+    if (c == '(' || c == '[' || c == '{') {
+      stack.push_back(c);
+      continue;
+    }
+    if (c == ')' || c == ']' || c == '}') {
+      if (stack.empty()) {
+        *end = i;
+      } else {
+        if (closer_for(stack.back()) != c) return false;
+        stack.pop_back();
+        continue;
+      }
+    } else if (stack.empty() && c == ';') {
+      return false;
+    } else if (stack.empty() && single && c == ',') {
+      *end = i;
+    } else {
+      continue;
+    }
+    std::size_t last = i;
+    while (last > pos && is_space(v[last - 1])) --last;
+    *inner = Span{pos, last};
+    return !(single && inner->empty());
+  }
+  return false;
+}
+
+}  // namespace
+
+bool match_structural_hole(HoleKind kind, const MatchSubject& subject, std::size_t pos,
+                           Span* inner, std::size_t* end) {
+  pos = skip_space(subject.view, pos);
+  switch (kind) {
+    case HoleKind::Parens: return match_balanced('(', subject, pos, inner, end);
+    case HoleKind::Brackets: return match_balanced('[', subject, pos, inner, end);
+    case HoleKind::Braces: return match_balanced('{', subject, pos, inner, end);
+    case HoleKind::Angles: return match_balanced('<', subject, pos, inner, end);
+    case HoleKind::Arg: return match_argument(true, subject, pos, inner, end);
+    case HoleKind::Args: return match_argument(false, subject, pos, inner, end);
+    default: return false;
+  }
+}
+
+const HoleValue* PatternMatch::hole(const std::string& name) const {
+  for (const HoleValue& h : holes) {
+    if (h.name == name) return &h;
+  }
+  return nullptr;
+}
+
+bool Pattern::has_hole(const std::string& name) const {
+  for (const std::string& n : m_hole_names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+std::unique_ptr<Pattern> Pattern::compile(const std::string& source, std::string* error) {
+  std::unique_ptr<Pattern> p(new Pattern());
+  std::string segment;
+  std::vector<std::string> structural_names;
+  auto flush = [&](bool force) -> bool {
+    if (segment.empty() && !force) return true;
+    Step step;
+    step.is_regex = true;
+    RE2::Options options;
+    options.set_log_errors(false);
+    step.regex = std::make_unique<RE2>(segment, options);
+    if (!step.regex->ok()) {
+      *error = "invalid RE2 pattern: " + step.regex->error();
+      return false;
+    }
+    step.group_count = step.regex->NumberOfCapturingGroups();
+    step.group_names.assign(static_cast<std::size_t>(step.group_count), "");
+    for (const auto& entry : step.regex->CapturingGroupNames()) {
+      step.group_names[static_cast<std::size_t>(entry.first - 1)] = entry.second;
+      p->m_hole_names.push_back(entry.second);
+    }
+    p->m_steps.push_back(std::move(step));
+    segment.clear();
+    return true;
+  };
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const char c = source[i];
+    if (c == '\\' && i + 1 < source.size()) {
+      segment += c;
+      segment += source[++i];
+      continue;
+    }
+    if (c != '$' || i + 1 >= source.size() || source[i + 1] != '{') {
+      segment += c;
+      continue;
+    }
+    const std::size_t close = source.find('}', i + 2);
+    if (close == std::string::npos) {
+      *error = "unterminated hole '${' at offset " + std::to_string(i);
+      return nullptr;
+    }
+    const std::string body = source.substr(i + 2, close - i - 2);
+    const std::size_t colon = body.find(':');
+    const std::string name = body.substr(0, colon);
+    const std::string kind_name = colon == std::string::npos ? "ident" : body.substr(colon + 1);
+    bool valid_name = !name.empty() && is_ident_start(name[0]);
+    for (char n : name) valid_name = valid_name && is_ident_char(n);
+    if (!valid_name) {
+      *error = "invalid hole name '" + name + "' in '${" + body + "}'";
+      return nullptr;
+    }
+    HoleKind kind;
+    if (!parse_kind(kind_name, &kind)) {
+      *error = "unknown hole kind '" + kind_name + "' in '${" + body +
+               "}' (kinds: ident, number, type, parens, brackets, braces, angles, arg, args)";
+      return nullptr;
+    }
+    i = close;
+    if (kind == HoleKind::Ident) {
+      segment += "\\b(?P<" + name + ">" + k_ident_re + ")\\b";
+    } else if (kind == HoleKind::Number) {
+      segment += "\\b(?P<" + name + ">" + k_number_re + ")";
+    } else if (kind == HoleKind::Type) {
+      segment += "\\b(?P<" + name + ">" + k_type_re + ")";
+    } else {
+      if (p->m_steps.empty() && segment.empty() &&
+          (kind == HoleKind::Arg || kind == HoleKind::Args)) {
+        *error = "a pattern cannot start with an '" + kind_name + "' hole";
+        return nullptr;
+      }
+      if (!flush(false)) return nullptr;
+      Step step;
+      step.kind = kind;
+      step.hole_name = name;
+      p->m_steps.push_back(std::move(step));
+      p->m_hole_names.push_back(name);
+    }
+  }
+  if (!flush(p->m_steps.empty())) return nullptr;
+  // Duplicate names across segments (RE2 rejects duplicates within one segment itself).
+  for (std::size_t a = 0; a < p->m_hole_names.size(); ++a) {
+    for (std::size_t b = a + 1; b < p->m_hole_names.size(); ++b) {
+      if (p->m_hole_names[a] == p->m_hole_names[b]) {
+        *error = "hole '" + p->m_hole_names[a] + "' is defined twice";
+        return nullptr;
+      }
+    }
+  }
+  const Step& first = p->m_steps.front();
+  if (first.is_regex) {
+    p->m_first_literal_prefix = literal_prefix(first.regex->pattern());
+  } else {
+    p->m_first_is_bracket = true;
+  }
+  for (const Step& step : p->m_steps) {
+    if (!step.is_regex) continue;
+    std::string lit = longest_required_literal(step.regex->pattern());
+    if (lit.size() > p->m_required_literal.size()) p->m_required_literal = lit;
+  }
+  if (p->m_first_literal_prefix.size() > p->m_required_literal.size()) {
+    p->m_required_literal = p->m_first_literal_prefix;
+  }
+  return p;
+}
+
+void Pattern::record_groups(const Step& step, const MatchSubject& subject,
+                            const re2::StringPiece* groups, PatternMatch* out) const {
+  for (int g = 0; g < step.group_count; ++g) {
+    const std::string& name = step.group_names[static_cast<std::size_t>(g)];
+    if (name.empty()) continue;
+    const re2::StringPiece& piece = groups[g + 1];
+    HoleValue value;
+    value.name = name;
+    if (piece.data() != nullptr) {
+      const std::size_t b = static_cast<std::size_t>(piece.data() - subject.view.data());
+      value.span = Span{b, b + piece.size()};
+    } else {
+      const std::size_t b = static_cast<std::size_t>(groups[0].data() - subject.view.data());
+      value.span = Span{b, b};
+    }
+    out->holes.push_back(value);
+  }
+}
+
+bool Pattern::match_steps(const MatchSubject& subject, std::size_t step_index, std::size_t pos,
+                          PatternMatch* out) const {
+  re2::StringPiece text(subject.view.data(), subject.view.size());
+  std::vector<re2::StringPiece> groups;
+  for (std::size_t s = step_index; s < m_steps.size(); ++s) {
+    const Step& step = m_steps[s];
+    if (step.is_regex) {
+      groups.assign(static_cast<std::size_t>(step.group_count) + 1, re2::StringPiece());
+      if (!step.regex->Match(text, pos, text.size(), RE2::ANCHOR_START, groups.data(),
+                             step.group_count + 1)) {
+        return false;
+      }
+      record_groups(step, subject, groups.data(), out);
+      pos = static_cast<std::size_t>(groups[0].data() - text.data()) + groups[0].size();
+    } else {
+      Span inner;
+      std::size_t end = 0;
+      if (!match_structural_hole(step.kind, subject, pos, &inner, &end)) return false;
+      if (s == 0) out->span.begin = skip_space(subject.view, pos);
+      out->holes.push_back(HoleValue{step.hole_name, inner});
+      pos = end;
+    }
+  }
+  out->span.end = pos;
+  return true;
+}
+
+bool Pattern::find(const MatchSubject& subject, std::size_t from, PatternMatch* out) const {
+  const std::string_view v = subject.view;
+  if (!m_required_literal.empty() && v.find(m_required_literal, from) == std::string_view::npos) {
+    return false;
+  }
+  re2::StringPiece text(v.data(), v.size());
+  std::size_t pos = from;
+  const Step& first = m_steps.front();
+  std::vector<re2::StringPiece> groups(static_cast<std::size_t>(first.group_count) + 1);
+  while (pos <= v.size()) {
+    out->holes.clear();
+    std::size_t start = 0;
+    if (m_first_is_bracket) {
+      const char open = first.kind == HoleKind::Parens     ? '('
+                        : first.kind == HoleKind::Brackets ? '['
+                        : first.kind == HoleKind::Braces   ? '{'
+                                                           : '<';
+      start = v.find(open, pos);
+      if (start == std::string_view::npos) return false;
+      out->span.begin = start;
+      if (match_steps(subject, 0, start, out) && !out->span.empty()) return true;
+      pos = start + 1;
+      continue;
+    }
+    if (!m_first_literal_prefix.empty()) {
+      start = v.find(m_first_literal_prefix, pos);
+      if (start == std::string_view::npos) return false;
+      if (!first.regex->Match(text, start, text.size(), RE2::ANCHOR_START, groups.data(),
+                              first.group_count + 1)) {
+        pos = start + 1;
+        continue;
+      }
+    } else {
+      if (!first.regex->Match(text, pos, text.size(), RE2::UNANCHORED, groups.data(),
+                              first.group_count + 1)) {
+        return false;
+      }
+    }
+    start = static_cast<std::size_t>(groups[0].data() - text.data());
+    const std::size_t first_end = start + groups[0].size();
+    out->span.begin = start;
+    record_groups(first, subject, groups.data(), out);
+    if (match_steps(subject, 1, first_end, out) && !out->span.empty()) return true;
+    pos = start + 1;
+  }
+  return false;
+}
+
+}  // namespace gc2cl

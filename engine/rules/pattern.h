@@ -1,0 +1,78 @@
+// Pattern: a rule's RE2 pattern with engine-provided holes (`${name:kind}`), compiled into RE2
+// segments and structural holes (balanced groups, arguments) that the engine matches itself,
+// because RE2 cannot balance brackets. See rulesets/README.md, "Patterns and holes".
+#pragma once
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <re2/re2.h>
+
+#include "source_text.h"
+#include "span.h"
+
+namespace gc2cl {
+
+enum class HoleKind { Ident, Number, Type, Parens, Brackets, Braces, Angles, Arg, Args, Group };
+
+struct HoleValue {
+  std::string name;
+  Span span;  // in the matched text; for bracket holes the inside, without the brackets
+};
+
+struct PatternMatch {
+  Span span;
+  std::vector<HoleValue> holes;
+  const HoleValue* hole(const std::string& name) const;
+};
+
+// What a pattern is matched against: a view of the text (code bytes, or more when a rule opts in)
+// and the mask of the real text, which bracket balancing consults so that brackets in comments and
+// strings never count, whatever the view shows.
+struct MatchSubject {
+  std::string_view view;
+  const ByteKind* mask = nullptr;  // same length as view; nullptr = every byte is code
+};
+
+class Pattern {
+ public:
+  // Compiles `source`; on failure returns nullptr and sets `*error` (RE2's message for bad RE2).
+  static std::unique_ptr<Pattern> compile(const std::string& source, std::string* error);
+
+  // The first match whose start is >= `from`, or false.
+  bool find(const MatchSubject& subject, std::size_t from, PatternMatch* out) const;
+
+  const std::vector<std::string>& hole_names() const { return m_hole_names; }
+  bool has_hole(const std::string& name) const;
+  // A literal every match contains (for a quick "cannot match this text" test); may be empty.
+  const std::string& required_literal() const { return m_required_literal; }
+
+ private:
+  struct Step {
+    bool is_regex = false;
+    std::unique_ptr<RE2> regex;             // is_regex
+    std::vector<std::string> group_names;   // index i = capture group i+1 ("" = unnamed)
+    int group_count = 0;
+    HoleKind kind = HoleKind::Parens;       // !is_regex
+    std::string hole_name;                  // !is_regex
+  };
+  bool match_steps(const MatchSubject& subject, std::size_t step_index, std::size_t pos,
+                   PatternMatch* out) const;
+  void record_groups(const Step& step, const MatchSubject& subject,
+                     const re2::StringPiece* groups, PatternMatch* out) const;
+
+  std::vector<Step> m_steps;
+  std::vector<std::string> m_hole_names;
+  std::string m_required_literal;
+  std::string m_first_literal_prefix;  // literal the first segment's matches start with
+  bool m_first_is_bracket = false;
+};
+
+// Structural matching primitives, exposed for tests. `pos` is where the hole starts (whitespace is
+// skipped first). On success returns true, `inner` is the hole's value span and `*end` the position
+// matching continues from.
+bool match_structural_hole(HoleKind kind, const MatchSubject& subject, std::size_t pos,
+                           Span* inner, std::size_t* end);
+
+}  // namespace gc2cl
