@@ -101,6 +101,7 @@ class Scanner {
     const std::size_t n = c.size();
     m_tok.reserve(n / 4 + 16);
     std::size_t i = 0;
+    if (n >= 3 && c.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;  // a UTF-8 BOM is not a token
     while (i < n) {
       unsigned char ch = static_cast<unsigned char>(c[i]);
       ByteKind k = m_source.kind(i);
