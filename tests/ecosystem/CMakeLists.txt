@@ -1,0 +1,39 @@
+# Ecosystem suite: the review library (unit tests), the HTML page in a real headless browser, SARIF
+# against the official schema, the installed CMake package with gc2cl_translate(), and the
+# "write your first rule" guide executed as written. Script tests exit 77 (skipped) when their
+# tool (chromium, npm registry, OpenCL, the gc2cl binary) is missing.
+
+# Until engine/CMakeLists.txt adds `add_subdirectory(review)`, build the library from here.
+if(NOT TARGET gc2cl_review AND TARGET gc2cl_engine)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/engine/review ${CMAKE_BINARY_DIR}/engine/review)
+endif()
+if(NOT TARGET gc2cl_review)
+  message(STATUS "tests/ecosystem: gc2cl_review not available, suite skipped")
+  return()
+endif()
+
+add_library(ecosystem_fixture STATIC review_fixture.cc)
+target_link_libraries(ecosystem_fixture PUBLIC nlohmann_json::nlohmann_json)
+gc2cl_warnings(ecosystem_fixture)
+
+add_executable(ecosystem_tests review_test.cc ${PROJECT_SOURCE_DIR}/tests/catch_main.cc)
+target_link_libraries(ecosystem_tests PRIVATE gc2cl_review ecosystem_fixture Catch2::Catch2)
+gc2cl_warnings(ecosystem_tests)
+catch_discover_tests(ecosystem_tests TEST_PREFIX "ecosystem:")
+
+add_executable(review_render review_render.cc)
+target_link_libraries(review_render PRIVATE gc2cl_review ecosystem_fixture)
+gc2cl_warnings(review_render)
+
+set(eco_scripts ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+# Shared state for script tests (npm packages, staged install) lives in the build tree.
+set(eco_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+function(eco_script_test name)
+  add_test(NAME ecosystem:${name} COMMAND bash ${eco_scripts}/${name}.sh ${ARGN})
+  set_tests_properties(ecosystem:${name} PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE}
+                                                     TIMEOUT 600)
+endfunction()
+
+eco_script_test(review_browser $<TARGET_FILE:review_render> ${eco_work}/browser)
+eco_script_test(sarif_schema $<TARGET_FILE:review_render> ${eco_work}/sarif)

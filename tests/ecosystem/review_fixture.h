@@ -1,0 +1,13 @@
+// A small translation written out as an export folder, an out-dir and a gc2cl-report.json in the
+// report's shape, with provenance spans computed from the texts, so the review library is tested
+// through load_review_input() exactly as on a real out-dir.
+#pragma once
+#include <string>
+
+namespace gc2cl::testing {
+
+// Writes ROOT/export/{mini.cu,mini.h} and ROOT/out/{mini.cpp,mini.cl,mini.h,gc2cl-report.json}.
+// Returns false if a file cannot be written.
+bool write_review_fixture(const std::string& root);
+
+}  // namespace gc2cl::testing
