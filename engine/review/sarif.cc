@@ -124,7 +124,7 @@ std::string to_sarif(const std::vector<Diagnostic>& diagnostics, const SarifTool
   json driver = {{"name", valid_utf8(tool.name)}, {"rules", rule_list}};
   if (!tool.version.empty()) driver["version"] = valid_utf8(tool.version);
   if (!tool.information_uri.empty()) driver["informationUri"] = valid_utf8(tool.information_uri);
-  json run = {{"tool", {{"driver", driver}}}, {"results", results}, {"columnKind", "utf16CodeUnits"}};
+  json run = {{"tool", {{"driver", driver}}}, {"results", results}, {"columnKind", "unicodeCodePoints"}};
   if (!options.source_root_uri.empty()) {
     run["originalUriBaseIds"] = {{"SRCROOT", {{"uri", options.source_root_uri}}}};
   }
