@@ -1,17 +1,148 @@
 # The Frenet case study (FOT-4000): the GPU Coder export, the sequential baseline, the hand-written
 # OpenCL port, the gc2cl translation of the export (when gc2cl is built), frenet_run and the tests.
 
-if(GC2CL_BUILD_TESTS)
-  # The export must stay valid CUDA: compile every .cu with nvcc -c (skipped when nvcc is absent).
-  find_program(FRENET_NVCC nvcc PATHS /usr/local/cuda/bin)
-  if(NOT FRENET_NVCC)
-    set(FRENET_NVCC "")
+# Shared scenario, driver, comparison and the entry-point adapter.
+add_library(frenet_common STATIC
+  common/frenet_scenario.cc
+  common/frenet_driver.cc
+  common/frenet_compare.cc
+  common/entry_point_planner.cc)
+target_include_directories(frenet_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+gc2cl_warnings(frenet_common)
+
+# The sequential baseline (Embedded Coder style).
+add_library(frenet_baseline STATIC baseline/frenet_baseline.cc)
+target_include_directories(frenet_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/baseline)
+gc2cl_warnings(frenet_baseline)
+
+# The hand-written OpenCL port; its kernel source is embedded in the library.
+set(frenet_cl ${CMAKE_CURRENT_SOURCE_DIR}/opencl_handwritten/frenet_candidates.cl)
+file(READ ${frenet_cl} FRENET_CL_SOURCE)
+configure_file(opencl_handwritten/frenet_candidates_cl.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/frenet_candidates_cl.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${frenet_cl})
+add_library(frenet_handwritten STATIC opencl_handwritten/handwritten_planner.cc)
+target_include_directories(frenet_handwritten
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/opencl_handwritten
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(frenet_handwritten PUBLIC frenet_common PRIVATE OpenCL::OpenCL)
+gc2cl_warnings(frenet_handwritten)
+
+# frenet_translate(<lib> <out-subdir> <gc2cl target>): translates gpucoder_export/ with the
+# just-built gc2cl at build time and compiles the translated host .cpp files (not the example
+# main) into <lib>, linked with gc2cl_runtime. The translated .cl stays in the out dir; the
+# adapter points GC2CL_KERNEL_DIR there unless the user set it.
+file(GLOB frenet_export_files CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export/*.cu
+     ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export/*.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export/examples/*)
+file(GLOB frenet_export_tus CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export/*.cu)
+function(frenet_translate lib out_subdir target)
+  set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/${out_subdir})
+  set(cpp_files "")
+  foreach(tu IN LISTS frenet_export_tus)
+    get_filename_component(stem ${tu} NAME_WE)
+    list(APPEND cpp_files ${out_dir}/${stem}.cpp)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${cpp_files} ${out_dir}/frenet_planner.cl
+    COMMAND $<TARGET_FILE:gc2cl> translate ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export
+            -o ${out_dir} --target ${target} --force
+    DEPENDS gc2cl ${frenet_export_files}
+    COMMENT "gc2cl: translating the Frenet export for ${target}"
+    VERBATIM)
+  add_library(${lib} STATIC ${cpp_files} ${CMAKE_CURRENT_SOURCE_DIR}/run/translated_planner.cc)
+  target_include_directories(${lib} PUBLIC ${out_dir})
+  target_compile_definitions(${lib} PRIVATE FRENET_TRANSLATED_KERNEL_DIR="${out_dir}")
+  target_link_libraries(${lib} PUBLIC gc2cl_runtime frenet_common)
+endfunction()
+
+set(frenet_have_translated OFF)
+set(frenet_have_kalray OFF)
+if(TARGET gc2cl AND TARGET gc2cl_runtime)
+  frenet_translate(frenet_translated translated_pocl pocl-cpu)
+  set(frenet_have_translated ON)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/rulesets/targets/kalray-mppa-coolidge2.yaml)
+    # The Kalray target's packed translation, run here on PoCL: it proves the packing is right.
+    frenet_translate(frenet_translated_kalray translated_kalray kalray-mppa-coolidge2)
+    set(frenet_have_kalray ON)
   endif()
-  add_test(NAME frenet_export_nvcc_compile
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/nvcc_compile.sh "${FRENET_NVCC}"
-                   ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/nvcc_stubs
-                   ${CMAKE_CURRENT_BINARY_DIR}/nvcc_objects)
-  set_tests_properties(frenet_export_nvcc_compile PROPERTIES
-                       SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE} LABELS "frenet;nvcc")
 endif()
+
+# frenet_variant_exe(<exe> <source> [translated lib]): an executable that can run every variant,
+# the translated one from the given library.
+function(frenet_variant_exe exe source)
+  add_executable(${exe} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/run/variants.cc)
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/run)
+  target_link_libraries(${exe} PRIVATE frenet_baseline frenet_handwritten frenet_common)
+  if(ARGC GREATER 2)
+    target_link_libraries(${exe} PRIVATE ${ARGV2})
+    target_compile_definitions(${exe} PRIVATE FRENET_HAVE_TRANSLATED=1)
+  else()
+    target_compile_definitions(${exe} PRIVATE FRENET_HAVE_TRANSLATED=0)
+  endif()
+  gc2cl_warnings(${exe})
+endfunction()
+
+if(frenet_have_translated)
+  frenet_variant_exe(frenet_run run/frenet_run.cc frenet_translated)
+else()
+  frenet_variant_exe(frenet_run run/frenet_run.cc)
+endif()
+
+if(NOT GC2CL_BUILD_TESTS)
+  return()
+endif()
+
+# The export must stay valid CUDA: compile every .cu with nvcc -c (skipped when nvcc is absent).
+find_program(FRENET_NVCC nvcc PATHS /usr/local/cuda/bin)
+if(NOT FRENET_NVCC)
+  set(FRENET_NVCC "")
+endif()
+add_test(NAME frenet_export_nvcc_compile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/nvcc_compile.sh "${FRENET_NVCC}"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tests/nvcc_stubs
+                 ${CMAKE_CURRENT_BINARY_DIR}/nvcc_objects)
+set_tests_properties(frenet_export_nvcc_compile PROPERTIES
+                     SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE} LABELS "frenet;nvcc")
+
+# Unit tests: the scenario data and the baseline's scenario facts (spec §2.4).
+add_executable(frenet_unit_tests tests/frenet_scenario_test.cc ${PROJECT_SOURCE_DIR}/tests/catch_main.cc)
+target_include_directories(frenet_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/run)
+target_link_libraries(frenet_unit_tests PRIVATE frenet_baseline frenet_common Catch2::Catch2)
+catch_discover_tests(frenet_unit_tests TEST_PREFIX "frenet/" PROPERTIES LABELS frenet)
+
+# Differential tests (spec §5): each variant against the baseline, open and closed loop, at 4,000
+# and 8,000 candidates. Exit 77 = skipped (no OpenCL device, variant not built).
+function(frenet_diff_tests exe variant label)
+  foreach(candidates 4000 8000)
+    foreach(mode open closed)
+      set(name frenet_diff_${label}_${mode}_${candidates})
+      add_test(NAME ${name} COMMAND ${exe} ${variant} ${candidates} 45 ${mode})
+      set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE}
+                                              LABELS "frenet;differential")
+    endforeach()
+  endforeach()
+endfunction()
+
+if(frenet_have_translated)
+  frenet_variant_exe(frenet_diff tests/frenet_diff.cc frenet_translated)
+  frenet_diff_tests(frenet_diff translated translated)
+else()
+  frenet_variant_exe(frenet_diff tests/frenet_diff.cc)
+  add_test(NAME frenet_run_translated_not_built
+           COMMAND frenet_run --variant translated --cycles 1)
+  set_tests_properties(frenet_run_translated_not_built PROPERTIES LABELS frenet
+                       PASS_REGULAR_EXPRESSION "translated variant not built")
+endif()
+frenet_diff_tests(frenet_diff handwritten handwritten)
+if(frenet_have_kalray)
+  frenet_variant_exe(frenet_diff_kalray tests/frenet_diff.cc frenet_translated_kalray)
+  frenet_diff_tests(frenet_diff_kalray translated translated_kalray)
+endif()
+
+# frenet_run's trace format, checked on the baseline's first cycles.
+add_test(NAME frenet_run_trace_format COMMAND frenet_run --variant baseline --cycles 2 --trace)
+set_tests_properties(frenet_run_trace_format PROPERTIES LABELS frenet PASS_REGULAR_EXPRESSION
+  "^cycle=0 winner=[0-9]+ cost=[-0-9.e+]+ feasible=[0-9]+\ncycle=1 winner=[0-9]+ cost=[-0-9.e+]+ feasible=[0-9]+\n$")
