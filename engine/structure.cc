@@ -16,6 +16,7 @@ enum class Tok : std::uint8_t { Ident, Number, String, Char, Punct };
 struct Token {
   std::uint32_t begin;
   std::uint32_t end;
+  std::int32_t match;  // index of the partner bracket, -1 when none (or not a bracket)
   Tok kind;
 };
 
@@ -35,8 +36,8 @@ class Scanner {
       : m_source(source), m_code(source.code_view()), m_out() {}
 
   Structure run() {
-    if (m_code.size() > 0xFFFFFFF0u) {
-      problem("GC2CL-E106", 0, "file too large to scan (over 4 GiB)", "");
+    if (m_code.size() > 0x7FFFFFF0u) {
+      problem("GC2CL-E106", 0, "file too large to scan (over 2 GiB)", "");
       return std::move(m_out);
     }
     if (m_source.has_unterminated_literal()) {
@@ -99,7 +100,7 @@ class Scanner {
   void tokenize() {
     const std::string& c = m_code;
     const std::size_t n = c.size();
-    m_tok.reserve(n / 4 + 16);
+    m_tok.reserve(n / 2 + 16);  // generous: reserved pages that are never written cost nothing
     std::size_t i = 0;
     if (n >= 3 && c.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;  // a UTF-8 BOM is not a token
     while (i < n) {
@@ -158,7 +159,7 @@ class Scanner {
     }
   }
   void push(std::size_t b, std::size_t e, Tok k) {
-    m_tok.push_back(Token{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e), k});
+    m_tok.push_back(Token{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e), -1, k});
   }
 
   // ---- pass 2: brackets ----------------------------------------------------------------------
@@ -180,7 +181,6 @@ class Scanner {
 
   void match_brackets() {
     const std::size_t n = m_tok.size();
-    m_match.assign(n, -1);
     std::vector<std::uint32_t> stack;
     std::size_t open_count[3] = {0, 0, 0};
     for (std::size_t t = 0; t < n; ++t) {
@@ -206,8 +206,8 @@ class Scanner {
         char oc = m_code[m_tok[o].begin];
         --open_count[bracket_index(oc)];
         if (bracket_index(oc) == bi) {
-          m_match[o] = static_cast<std::int64_t>(t);
-          m_match[t] = o;
+          m_tok[o].match = static_cast<std::int32_t>(t);
+          m_tok[t].match = static_cast<std::int32_t>(o);
           break;
         }
         problem("GC2CL-E101",
@@ -230,7 +230,7 @@ class Scanner {
 
   // Index of the token just after the group opened at t (t itself + 1 when unmatched).
   std::size_t after_group(std::size_t t) const {
-    return m_match[t] >= 0 ? static_cast<std::size_t>(m_match[t]) + 1 : t + 1;
+    return m_tok[t].match >= 0 ? static_cast<std::size_t>(m_tok[t].match) + 1 : t + 1;
   }
 
   // ---- includes ------------------------------------------------------------------------------
@@ -242,7 +242,10 @@ class Scanner {
       std::size_t nl = b.find('\n', line);
       std::size_t line_end = nl == std::string::npos ? n : nl;
       std::size_t p = line;
-      while (p < line_end && (b[p] == ' ' || b[p] == '\t')) ++p;
+      // Whitespace and comments may come before the '#' (`/* x */ #include`).
+      while (p < line_end && (b[p] == ' ' || b[p] == '\t' ||
+                              m_source.kind(p) == ByteKind::BlockComment))
+        ++p;
       if (p < line_end && b[p] == '#' && m_source.kind(p) == ByteKind::Preprocessor) {
         // The directive runs to the first newline that is plain code (continuations and
         // multi-line comments inside it are followed).
@@ -421,28 +424,28 @@ class Scanner {
           std::size_t after = after_group(t);
           // extern "C" { / namespace X { : transparent scopes.
           if (t == stmt + 2 && is(stmt, "extern") && m_tok[stmt + 1].kind == Tok::String) {
-            scopes.push_back(Scope{m_match[t] >= 0 ? static_cast<std::size_t>(m_match[t])
+            scopes.push_back(Scope{m_tok[t].match >= 0 ? static_cast<std::size_t>(m_tok[t].match)
                                                    : std::string::npos,
                                    true});
             stmt = ++t;
             continue;
           }
-          if (t > stmt && is(stmt, "namespace") && t <= stmt + 2) {
-            scopes.push_back(Scope{m_match[t] >= 0 ? static_cast<std::size_t>(m_match[t])
+          if (t > stmt && is(stmt, "namespace") && namespace_name(stmt + 1, t)) {
+            scopes.push_back(Scope{m_tok[t].match >= 0 ? static_cast<std::size_t>(m_tok[t].match)
                                                    : std::string::npos,
                                    false});
             stmt = ++t;
             continue;
           }
           if (pending_type) {  // `struct A {..} {` is junk: skip it
-            t = m_match[t] < 0 ? n : after;
+            t = m_tok[t].match < 0 ? n : after;
             continue;
           }
           if (has_top_level(stmt, t, '=')) {  // initialiser: the ';' ends the declaration
-            t = m_match[t] < 0 ? n : after;
+            t = m_tok[t].match < 0 ? n : after;
             continue;
           }
-          if (m_match[t] < 0) after = n;  // an unclosed block runs to the end of the file
+          if (m_tok[t].match < 0) after = n;  // an unclosed block runs to the end of the file
           if (t > stmt && function_definition(stmt, t, in_extern_c())) {
             stmt = after;
             t = after;
@@ -466,6 +469,13 @@ class Scanner {
       ++t;
     }
     if (pending_type) finish_type(type_begin, stmt, n, type_tag, type_is_typedef);
+  }
+
+  // `namespace {`, `namespace coder {`, `namespace a::b {`, `inline namespace` aside.
+  bool namespace_name(std::size_t a, std::size_t e) const {
+    for (std::size_t k = a; k < e; ++k)
+      if (m_tok[k].kind != Tok::Ident && !is(k, "::")) return false;
+    return true;
   }
 
   bool has_top_level(std::size_t a, std::size_t e, char c) const {
@@ -507,8 +517,8 @@ class Scanner {
     std::size_t last = e;
     while (last > a) {
       std::size_t k = last - 1;
-      if (punct(k, ')') && m_match[k] >= 0) {
-        std::size_t o = static_cast<std::size_t>(m_match[k]);
+      if (punct(k, ')') && m_tok[k].match >= 0) {
+        std::size_t o = static_cast<std::size_t>(m_tok[k].match);
         if (o > a && m_tok[o - 1].kind == Tok::Ident &&
             (is(o - 1, "__attribute__") || is(o - 1, "throw") || is(o - 1, "noexcept"))) {
           last = o - 1;
@@ -522,9 +532,9 @@ class Scanner {
       }
       break;
     }
-    if (last <= a || !punct(last - 1, ')') || m_match[last - 1] < 0) return false;
+    if (last <= a || !punct(last - 1, ')') || m_tok[last - 1].match < 0) return false;
     close_paren = last - 1;
-    std::size_t open = static_cast<std::size_t>(m_match[close_paren]);
+    std::size_t open = static_cast<std::size_t>(m_tok[close_paren].match);
     if (open <= a) return false;
     std::size_t name_tok = open - 1;
     if (m_tok[name_tok].kind != Tok::Ident) return false;
@@ -541,7 +551,7 @@ class Scanner {
       if (tk.kind == Tok::Ident) {
         std::string s = text(k);
         if (k + 1 < name_tok && punct(k + 1, '(')) {
-          std::size_t close = m_match[k + 1] >= 0 ? static_cast<std::size_t>(m_match[k + 1]) : name_tok;
+          std::size_t close = m_tok[k + 1].match >= 0 ? static_cast<std::size_t>(m_tok[k + 1].match) : name_tok;
           if (close >= name_tok) return false;
           if (is_attribute_name(s)) {
             if (s == "__launch_bounds__")
@@ -657,8 +667,8 @@ class Scanner {
     std::size_t close_paren = 0;
     if (!parse_function(a, brace, extern_c, fn, close_paren)) return false;
     fn.is_definition = true;
-    std::size_t end_tok = m_match[brace] >= 0 ? static_cast<std::size_t>(m_match[brace]) : 0;
-    std::size_t body_end = m_match[brace] >= 0 ? m_tok[end_tok].end : m_code.size();
+    std::size_t end_tok = m_tok[brace].match >= 0 ? static_cast<std::size_t>(m_tok[brace].match) : 0;
+    std::size_t body_end = m_tok[brace].match >= 0 ? m_tok[end_tok].end : m_code.size();
     fn.body = Span{m_tok[brace].begin, body_end};
     fn.decl.end = body_end;
     m_out.functions.push_back(std::move(fn));
@@ -736,10 +746,10 @@ class Scanner {
     g.type = out;
     if (name_tok + 1 < semi && punct(name_tok + 1, '[')) {
       g.is_array = true;
-      std::size_t close = m_match[name_tok + 1] >= 0 ? static_cast<std::size_t>(m_match[name_tok + 1]) : semi;
+      std::size_t close = m_tok[name_tok + 1].match >= 0 ? static_cast<std::size_t>(m_tok[name_tok + 1].match) : semi;
       // Multi-dimensional: "2][3" (everything between the first '[' and the last ']').
-      while (close + 1 < semi && punct(close + 1, '[') && m_match[close + 1] >= 0)
-        close = static_cast<std::size_t>(m_match[close + 1]);
+      while (close + 1 < semi && punct(close + 1, '[') && m_tok[close + 1].match >= 0)
+        close = static_cast<std::size_t>(m_tok[close + 1].match);
       g.array_extent = normalise_span(Span{m_tok[name_tok + 1].end, m_tok[close].begin});
     }
     m_out.globals.push_back(std::move(g));
@@ -802,10 +812,10 @@ class Scanner {
     // Array suffix(es): name[extent] / name[] / name[2][3].
     std::size_t end = e;
     std::size_t first_bracket = std::string::npos, last_bracket = std::string::npos;
-    while (end > a && punct(end - 1, ']') && m_match[end - 1] >= 0 &&
-           static_cast<std::size_t>(m_match[end - 1]) >= a) {
+    while (end > a && punct(end - 1, ']') && m_tok[end - 1].match >= 0 &&
+           static_cast<std::size_t>(m_tok[end - 1].match) >= a) {
       if (last_bracket == std::string::npos) last_bracket = end - 1;
-      first_bracket = static_cast<std::size_t>(m_match[end - 1]);
+      first_bracket = static_cast<std::size_t>(m_tok[end - 1].match);
       end = first_bracket;
     }
     if (first_bracket != std::string::npos) {
@@ -816,13 +826,13 @@ class Scanner {
     // Function pointer / pointer-to-array declarator: T (*name)(args) or T (*name)[N].
     std::size_t group = std::string::npos;
     for (std::size_t k = a; k < end; ++k)
-      if (punct(k, '(') && m_match[k] >= 0 && k > a) {
+      if (punct(k, '(') && m_tok[k].match >= 0 && k > a) {
         group = k;
         break;
       }
     std::vector<std::size_t> words;  // identifiers that are not cv/restrict qualifiers
     if (group != std::string::npos) {
-      std::size_t gclose = static_cast<std::size_t>(m_match[group]);
+      std::size_t gclose = static_cast<std::size_t>(m_tok[group].match);
       for (std::size_t k = group + 1; k < gclose && k < end; ++k) {
         if (punct(k, '*')) ++p.pointer_depth;
         if (m_tok[k].kind == Tok::Ident && !is_cv_or_restrict(text(k))) p.name = text(k);
@@ -890,7 +900,7 @@ class Scanner {
       std::size_t close = std::string::npos;
       while (k < n) {
         if (punct(k, '(') || punct(k, '[') || punct(k, '{')) {
-          if (m_match[k] < 0) break;
+          if (m_tok[k].match < 0) break;
           k = after_group(k);
           continue;
         }
@@ -917,7 +927,7 @@ class Scanner {
         l.config.push_back(normalise_span(s));
       }
       std::size_t open = close + 1;
-      if (open >= n || !punct(open, '(') || m_match[open] < 0) {
+      if (open >= n || !punct(open, '(') || m_tok[open].match < 0) {
         problem("GC2CL-E103",
                 m_tok[close].begin,
                 "launch of '" + l.kernel + "' has no argument list after '>>>'",
@@ -925,7 +935,7 @@ class Scanner {
         t = close;
         continue;
       }
-      std::size_t rparen = static_cast<std::size_t>(m_match[open]);
+      std::size_t rparen = static_cast<std::size_t>(m_tok[open].match);
       Span args{m_tok[open].end, m_tok[rparen].begin};
       for (Span s : split_top_level(m_code, args)) {
         l.arg_spans.push_back(s);
@@ -957,7 +967,6 @@ class Scanner {
   const std::string& m_code;
   Structure m_out;
   std::vector<Token> m_tok;
-  std::vector<std::int64_t> m_match;
 };
 
 }  // namespace
