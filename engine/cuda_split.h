@@ -28,10 +28,28 @@ struct KernelRecord {
   bool exceeds_target_limits = false;
 };
 
+// One header of the export the TU may include (e.g. "frenet_planner_types.h"), so that the struct
+// types kernels use can be inlined into the .cl. Paths are relative to the export root.
+struct HeaderSource {
+  std::string relative_path;
+  const SourceText* text = nullptr;
+};
+
 struct SplitOptions {
   std::string relative_path;   // "frenet_planner.cu", relative to the export root
   std::string cl_file;         // "frenet_planner.cl": what the host code loads
   TargetProfile target;
+  std::vector<HeaderSource> headers;  // the export's headers; may be empty
+};
+
+// A function emitted into the .cl, with the .cu lines it came from, so that diagnostics the device
+// rule phases raise can be charged to the kernels that contain or call it (kernel_status.h).
+struct DeviceFunctionRecord {
+  std::string name;             // name in the .cl
+  bool is_kernel = false;
+  int first_line = 0;           // definition lines in the .cu (inclusive)
+  int last_line = 0;
+  std::vector<std::string> uses;  // helpers it calls, directly or not (names in the .cl)
 };
 
 struct SplitResult {
@@ -39,6 +57,7 @@ struct SplitResult {
   std::vector<Piece> device;   // the .cl document; empty when the TU has no device code
   std::vector<KernelRecord> kernels;
   std::vector<Diagnostic> diagnostics;  // unsupported constructs (file:line:col, code, reason)
+  std::vector<DeviceFunctionRecord> device_functions;  // what the .cl holds, in order
 };
 
 SplitResult split_cuda_tu(const SourceText& source, const Structure& structure,

@@ -1,0 +1,71 @@
+#include "translate/code_search.h"
+
+#include <cctype>
+
+namespace gc2cl {
+
+bool is_ident_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
+
+std::vector<std::size_t> find_identifier(const std::string& code, Span within,
+                                         const std::string& word) {
+  std::vector<std::size_t> hits;
+  if (word.empty()) return hits;
+  const std::size_t end = std::min(within.end, code.size());
+  std::size_t pos = within.begin;
+  while (pos < end) {
+    pos = code.find(word, pos);
+    if (pos == std::string::npos || pos + word.size() > end) break;
+    const bool left_ok = pos == 0 || !is_ident_char(code[pos - 1]);
+    const bool right_ok = pos + word.size() >= code.size() || !is_ident_char(code[pos + word.size()]);
+    if (left_ok && right_ok) hits.push_back(pos);
+    pos += word.size();
+  }
+  return hits;
+}
+
+std::size_t skip_space(const std::string& code, std::size_t pos) {
+  while (pos < code.size() && std::isspace(static_cast<unsigned char>(code[pos])) != 0) ++pos;
+  return pos;
+}
+
+bool calls_function(const std::string& code, Span within, const std::string& word) {
+  for (std::size_t hit : find_identifier(code, within, word)) {
+    const std::size_t next = skip_space(code, hit + word.size());
+    if (next < within.end && code[next] == '(') return true;
+  }
+  return false;
+}
+
+std::string line_indent(const std::string& bytes, std::size_t offset) {
+  std::size_t start = offset;
+  while (start > 0 && bytes[start - 1] != '\n') --start;
+  std::size_t end = start;
+  while (end < bytes.size() && (bytes[end] == ' ' || bytes[end] == '\t')) ++end;
+  return bytes.substr(start, end - start);
+}
+
+int count_newlines(const std::string& bytes, Span span) {
+  int n = 0;
+  for (std::size_t i = span.begin; i < span.end && i < bytes.size(); ++i)
+    if (bytes[i] == '\n') ++n;
+  return n;
+}
+
+std::string normalise_space(const std::string& text) {
+  std::string out;
+  bool pending_space = false;
+  for (char c : text) {
+    if (std::isspace(static_cast<unsigned char>(c)) != 0) {
+      pending_space = !out.empty();
+      continue;
+    }
+    if (pending_space) out.push_back(' ');
+    pending_space = false;
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace gc2cl

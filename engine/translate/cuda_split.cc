@@ -1,0 +1,789 @@
+// split_cuda_tu: plans every kernel (kernel_plan), then writes the device document (types,
+// constants, helpers, kernels in source order) and the host document (device code removed, launches
+// replaced by launch_call, the program reference and packed structs near the top).
+#include "cuda_split.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "translate/code_search.h"
+#include "translate/device_types.h"
+#include "translate/kernel_plan.h"
+#include "translate/launch_call.h"
+
+namespace gc2cl {
+namespace {
+
+struct TextEdit {
+  Span span;
+  std::string text;
+  std::string rule;
+};
+
+bool is_device_function(const Function& f) {
+  return f.kind == FunctionKind::Device || f.kind == FunctionKind::HostDevice;
+}
+
+std::string strip_token(std::string text, const std::string& token) {
+  std::size_t pos = 0;
+  while ((pos = text.find(token, pos)) != std::string::npos) {
+    const bool left = pos == 0 || !is_ident_char(text[pos - 1]);
+    const bool right = pos + token.size() >= text.size() || !is_ident_char(text[pos + token.size()]);
+    if (!left || !right) {
+      pos += token.size();
+      continue;
+    }
+    std::size_t end = pos + token.size();
+    while (end < text.size() && (text[end] == ' ' || text[end] == '\t')) ++end;
+    text.erase(pos, end - pos);
+  }
+  return text;
+}
+
+class Splitter {
+ public:
+  Splitter(const SourceText& source, const Structure& structure, const SplitOptions& options)
+      : m_src(source),
+        m_st(structure),
+        m_opt(options),
+        m_code(source.code_view()),
+        m_bytes(source.bytes()),
+        m_types(source, structure, options) {}
+
+  SplitResult run();
+
+ private:
+  void diag(const char* code, Severity severity, std::size_t offset, const std::string& rule,
+            const std::string& message, const std::string& hint = "");
+  int line_of(std::size_t offset) const { return m_src.line_col(offset).line; }
+  std::size_t doc_comment_begin(std::size_t decl_begin) const;
+  void name_kernels();
+  void classify_globals();
+  void build_call_graph();
+  void check_helpers();
+  void plan_kernels();
+  void resolve_launches();
+  void capability_warnings();
+  std::string helper_signature(const Function& f) const;
+  void emit_device();
+  void emit_host();
+  std::vector<Piece> kernel_body_pieces(std::size_t k);
+
+  const SourceText& m_src;
+  const Structure& m_st;
+  const SplitOptions& m_opt;
+  const std::string& m_code;
+  const std::string& m_bytes;
+  DeviceTypes m_types;
+  SplitResult m_result;
+
+  std::vector<int> m_kernel_defs;            // function indices
+  std::vector<int> m_helper_defs;
+  std::map<int, std::string> m_cl_names;     // kernel def -> OpenCL name
+  std::set<std::string> m_overloaded_helpers;
+  std::set<std::string> m_helper_names;
+  std::map<std::string, std::string> m_helper_unsupported;  // name -> reason
+  std::vector<int> m_const_init;             // global indices: __constant__ with initialiser
+  std::vector<int> m_const_runtime;          // __constant__ filled at run time
+  std::vector<int> m_device_globals;         // __device__ / file-scope __shared__ (unsupported)
+  std::map<int, std::set<std::string>> m_uses;  // function index -> helpers used, transitively
+  std::vector<KernelPlan> m_plans;            // parallel to m_kernel_defs
+  std::vector<std::vector<TextEdit>> m_body_edits;  // parallel: edits inside the kernel body
+  std::vector<std::string> m_hoisted;         // parallel: text inserted after the body's '{'
+  std::map<int, int> m_launch_plan;           // launch index -> plan index
+  std::vector<std::vector<int>> m_plan_launches;
+};
+
+void Splitter::diag(const char* code, Severity severity, std::size_t offset,
+                    const std::string& rule, const std::string& message, const std::string& hint) {
+  Diagnostic d;
+  d.code = code;
+  d.severity = severity;
+  d.file = m_opt.relative_path;
+  const LineCol lc = m_src.line_col(std::min(offset, m_src.size() ? m_src.size() - 1 : 0));
+  d.line = lc.line;
+  d.col = lc.col;
+  d.rule = rule;
+  d.message = message;
+  d.hint = hint;
+  m_result.diagnostics.push_back(d);
+}
+
+// Start of the comment block directly above a definition (no blank line in between).
+std::size_t Splitter::doc_comment_begin(std::size_t decl_begin) const {
+  std::size_t begin = decl_begin;
+  std::size_t pos = decl_begin;
+  for (;;) {
+    std::size_t p = pos;
+    int newlines = 0;
+    while (p > 0 && (m_bytes[p - 1] == ' ' || m_bytes[p - 1] == '\t' || m_bytes[p - 1] == '\n' ||
+                     m_bytes[p - 1] == '\r')) {
+      if (m_bytes[p - 1] == '\n') ++newlines;
+      --p;
+    }
+    if (p == 0 || newlines > 1) break;
+    const ByteKind k = m_src.kind(p - 1);
+    if (k != ByteKind::LineComment && k != ByteKind::BlockComment) break;
+    while (p > 0 && m_src.kind(p - 1) == k) --p;
+    // A line comment run stops at the start of its line; keep only whole-line comments.
+    std::size_t line_start = p;
+    while (line_start > 0 && (m_bytes[line_start - 1] == ' ' || m_bytes[line_start - 1] == '\t'))
+      --line_start;
+    if (line_start > 0 && m_bytes[line_start - 1] != '\n') break;
+    begin = line_start;
+    pos = line_start;
+  }
+  return begin;
+}
+
+void Splitter::name_kernels() {
+  std::set<std::string> taken;
+  for (const Function& f : m_st.functions) taken.insert(f.name);
+  std::map<std::string, int> seen;
+  for (std::size_t i = 0; i < m_st.functions.size(); ++i) {
+    const Function& f = m_st.functions[i];
+    if (f.kind == FunctionKind::Global && f.is_definition) {
+      m_kernel_defs.push_back(static_cast<int>(i));
+      int& n = seen[f.name];
+      std::string name = f.name;
+      if (n > 0) {
+        int suffix = n;
+        do {
+          name = f.name + "_" + std::to_string(suffix++);
+        } while (taken.count(name) != 0);
+        taken.insert(name);
+      }
+      ++n;
+      m_cl_names[static_cast<int>(i)] = name;
+    } else if (is_device_function(f)) {
+      m_helper_names.insert(f.name);
+      if (f.is_definition) m_helper_defs.push_back(static_cast<int>(i));
+    }
+  }
+  std::map<std::string, int> helper_count;
+  for (int i : m_helper_defs) ++helper_count[m_st.functions[static_cast<std::size_t>(i)].name];
+  for (const auto& [name, count] : helper_count)
+    if (count > 1) m_overloaded_helpers.insert(name);
+}
+
+void Splitter::classify_globals() {
+  for (std::size_t i = 0; i < m_st.globals.size(); ++i) {
+    const GlobalVar& g = m_st.globals[i];
+    const std::string decl = m_code.substr(g.decl.begin, g.decl.size());
+    if (g.qualifier == "__constant__") {
+      if (decl.find('=') != std::string::npos)
+        m_const_init.push_back(static_cast<int>(i));
+      else
+        m_const_runtime.push_back(static_cast<int>(i));
+    } else {
+      m_device_globals.push_back(static_cast<int>(i));
+      diag("GC2CL-W204", Severity::Warning, g.decl.begin, "generator/device-globals",
+           "file-scope " + g.qualifier + " variable '" + g.name +
+               "' has no OpenCL C 1.2 equivalent (program-scope variables must be __constant)",
+           "kernels that use it are reported as not translated");
+    }
+  }
+}
+
+void Splitter::build_call_graph() {
+  std::map<int, std::set<std::string>> direct;
+  std::vector<int> all = m_helper_defs;
+  all.insert(all.end(), m_kernel_defs.begin(), m_kernel_defs.end());
+  for (int fi : all) {
+    const Function& f = m_st.functions[static_cast<std::size_t>(fi)];
+    for (const std::string& h : m_helper_names)
+      if (calls_function(m_code, f.body, h)) direct[fi].insert(h);
+  }
+  for (int fi : all) {
+    std::set<std::string> seen;
+    std::vector<std::string> stack(direct[fi].begin(), direct[fi].end());
+    while (!stack.empty()) {
+      const std::string h = stack.back();
+      stack.pop_back();
+      if (!seen.insert(h).second) continue;
+      for (int hj : m_helper_defs)
+        if (m_st.functions[static_cast<std::size_t>(hj)].name == h)
+          for (const std::string& next : direct[hj]) stack.push_back(next);
+    }
+    m_uses[fi] = seen;
+  }
+}
+
+void Splitter::check_helpers() {
+  for (int hi : m_helper_defs) {
+    const Function& f = m_st.functions[static_cast<std::size_t>(hi)];
+    std::string reason;
+    for (const Param& p : f.params)
+      if (p.is_reference) reason = "parameter '" + p.name + "' is a C++ reference";
+    if (!find_identifier(m_code, f.body, "__shared__").empty())
+      reason = "declares __shared__ memory, which OpenCL allows only at kernel function scope";
+    for (int gi : m_const_runtime) {
+      const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
+      if (!find_identifier(m_code, f.body, g.name).empty())
+        reason = "reads __constant__ table '" + g.name +
+                 "', which is filled at run time and reaches kernels only as an argument";
+    }
+    for (int gi : m_device_globals) {
+      const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
+      if (!find_identifier(m_code, f.body, g.name).empty())
+        reason = "uses file-scope " + g.qualifier + " variable '" + g.name + "'";
+    }
+    if (!reason.empty() && m_helper_unsupported.count(f.name) == 0) {
+      m_helper_unsupported[f.name] = reason;
+      diag("GC2CL-W207", Severity::Warning, f.name_span.begin, "generator/device-helpers",
+           "__device__ helper '" + f.name + "' is not translated: " + reason,
+           "kernels calling it are reported as not translated");
+    }
+  }
+  // A helper calling an untranslated helper is untranslated too.
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int hi : m_helper_defs) {
+      const Function& f = m_st.functions[static_cast<std::size_t>(hi)];
+      if (m_helper_unsupported.count(f.name) != 0) continue;
+      for (const std::string& h : m_uses[hi])
+        if (m_helper_unsupported.count(h) != 0) {
+          m_helper_unsupported[f.name] = "calls '" + h + "', which is not translated";
+          changed = true;
+          break;
+        }
+    }
+  }
+}
+
+void Splitter::plan_kernels() {
+  for (int fi : m_kernel_defs) {
+    const Function& f = m_st.functions[static_cast<std::size_t>(fi)];
+    std::vector<ConstantTableUse> tables;
+    for (int gi : m_const_runtime) {
+      const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
+      if (!find_identifier(m_code, f.body, g.name).empty())
+        tables.push_back(ConstantTableUse{g.name, g.type, g.array_extent});
+    }
+    KernelPlan plan = plan_kernel(f, fi, m_cl_names[fi], tables, m_types, m_opt,
+                                  line_of(f.decl.begin));
+    std::vector<TextEdit> edits;
+    std::string hoisted;
+    // emxArray by value: only NAME.data crosses the boundary, as NAME_data.
+    for (const std::string& emx : plan.emx_names) {
+      for (std::size_t hit : find_identifier(m_code, f.body, emx)) {
+        std::size_t p = skip_space(m_code, hit + emx.size());
+        bool ok = p < m_code.size() && m_code[p] == '.';
+        std::size_t member_end = p;
+        if (ok) {
+          std::size_t m = skip_space(m_code, p + 1);
+          member_end = m;
+          while (member_end < m_code.size() && is_ident_char(m_code[member_end])) ++member_end;
+          ok = m_code.compare(m, member_end - m, "data") == 0 && member_end - m == 4;
+        }
+        if (!ok) {
+          plan.unsupported.push_back("emxArray '" + emx +
+                                     "' is used other than through " + emx +
+                                     ".data (its size pointer is host memory)");
+          break;
+        }
+        edits.push_back(TextEdit{Span{hit, member_end}, emx + "_data", "generator/emx-flatten"});
+      }
+    }
+    // __shared__ declared in a nested block: hoist to kernel scope, as OpenCL requires.
+    std::set<std::string> shared_names;
+    for (std::size_t hit : find_identifier(m_code, f.body, "__shared__")) {
+      int depth = 0;
+      for (std::size_t i = f.body.begin; i < hit; ++i) {
+        if (m_code[i] == '{') ++depth;
+        if (m_code[i] == '}') --depth;
+      }
+      const std::size_t semi = m_code.find(';', hit);
+      if (semi == std::string::npos || semi >= f.body.end) continue;
+      std::set<std::string> ids;
+      // The declared name: last identifier before '[' or ';'.
+      std::string decl = m_code.substr(hit, semi - hit);
+      const std::size_t bracket = decl.find('[');
+      std::string head = decl.substr(0, bracket);
+      std::size_t e = head.find_last_not_of(" \t\n");
+      std::size_t b = e;
+      while (b != std::string::npos && b > 0 && is_ident_char(head[b - 1])) --b;
+      const std::string name = e == std::string::npos ? "" : head.substr(b, e - b + 1);
+      if (!shared_names.insert(name).second) {
+        plan.unsupported.push_back("two __shared__ arrays named '" + name +
+                                   "' in nested blocks cannot both be hoisted to kernel scope");
+        continue;
+      }
+      if (depth > 1) {
+        hoisted += "\n  " + m_bytes.substr(hit, semi + 1 - hit);
+        edits.push_back(TextEdit{Span{hit, semi + 1}, "", "generator/shared-hoist"});
+      }
+    }
+    for (int gi : m_device_globals) {
+      const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
+      if (!find_identifier(m_code, f.body, g.name).empty())
+        plan.unsupported.push_back("uses file-scope " + g.qualifier + " variable '" + g.name + "'");
+    }
+    for (const std::string& h : m_uses[fi]) {
+      auto it = m_helper_unsupported.find(h);
+      if (it != m_helper_unsupported.end())
+        plan.unsupported.push_back("calls __device__ helper '" + h + "', which is not translated: " +
+                                   it->second);
+    }
+    for (const Launch& l : m_st.launches)
+      if (l.enclosing_function == fi)
+        plan.unsupported.push_back("launches kernel '" + l.kernel +
+                                   "' from device code (dynamic parallelism)");
+    if (!plan.unsupported.empty()) {
+      plan.record.status = "unsupported";
+      plan.record.reason = plan.unsupported.front();
+      plan.record.cl_file.clear();
+      diag("GC2CL-W201", Severity::Warning, f.name_span.begin, "generator/kernel-signature",
+           "kernel '" + f.name + "' is not translated: " + plan.record.reason,
+           plan.unsupported.size() > 1
+               ? std::to_string(plan.unsupported.size() - 1) + " more reason(s) in the report"
+               : "");
+    }
+    std::sort(edits.begin(), edits.end(),
+              [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
+    m_plans.push_back(plan);
+    m_body_edits.push_back(edits);
+    m_hoisted.push_back(hoisted);
+  }
+  m_plan_launches.resize(m_plans.size());
+}
+
+void Splitter::resolve_launches() {
+  for (std::size_t li = 0; li < m_st.launches.size(); ++li) {
+    const Launch& l = m_st.launches[li];
+    if (l.enclosing_function >= 0 &&
+        m_st.functions[static_cast<std::size_t>(l.enclosing_function)].kind != FunctionKind::Host)
+      continue;  // reported with the kernel/helper that contains it
+    std::vector<std::size_t> candidates;
+    for (std::size_t k = 0; k < m_plans.size(); ++k)
+      if (m_plans[k].cuda_name == l.kernel) candidates.push_back(k);
+    if (candidates.empty()) {
+      diag("GC2CL-E201", Severity::Error, l.name_span.begin, "generator/launch",
+           "launch of '" + l.kernel + "', which is not defined in this translation unit",
+           "kernels must be defined in the .cu that launches them (no relocatable device code)");
+      continue;
+    }
+    if (candidates.size() > 1) {
+      std::vector<std::size_t> by_count;
+      for (std::size_t k : candidates)
+        if (m_plans[k].cuda_param_count == static_cast<int>(l.args.size())) by_count.push_back(k);
+      if (by_count.size() != 1) {
+        diag("GC2CL-E202", Severity::Error, l.name_span.begin, "generator/launch",
+             "cannot tell which overload of '" + l.kernel + "' this launch calls",
+             "overloads are told apart by their number of parameters only");
+        continue;
+      }
+      candidates = by_count;
+    }
+    const std::size_t k = candidates.front();
+    if (m_plans[k].cuda_param_count != static_cast<int>(l.args.size())) {
+      diag("GC2CL-E203", Severity::Error, l.name_span.begin, "generator/launch",
+           "launch of '" + l.kernel + "' passes " + std::to_string(l.args.size()) +
+               " arguments; the kernel takes " + std::to_string(m_plans[k].cuda_param_count));
+      continue;
+    }
+    if (l.config.size() < 2 || l.config.size() > 4) {
+      diag("GC2CL-E204", Severity::Error, l.name_span.begin, "generator/launch",
+           "launch configuration must be <<<grid, block>>>");
+      continue;
+    }
+    if (l.config.size() >= 3) {
+      const std::string shmem = literal_block(l.config[2]);
+      if (shmem != "0, 1, 1") {
+        diag("GC2CL-W206", Severity::Warning, l.config_spans[2].begin, "generator/launch",
+             "dynamic shared memory size '" + l.config[2] + "' is not translated",
+             "GPU Coder never emits it; declare the __shared__ array with a fixed size");
+        m_plans[k].unsupported.push_back("launched with dynamic shared memory");
+      }
+    }
+    if (l.config.size() == 4) {
+      diag("GC2CL-W206", Severity::Warning, l.config_spans[3].begin, "generator/launch",
+           "launch on stream '" + l.config[3] + "' is not translated (streams are unsupported)",
+           "the launch is issued on the runtime's one in-order queue");
+    }
+    m_launch_plan[static_cast<int>(li)] = static_cast<int>(k);
+    m_plan_launches[k].push_back(static_cast<int>(li));
+  }
+  for (std::size_t k = 0; k < m_plans.size(); ++k) {
+    KernelPlan& plan = m_plans[k];
+    if (!plan.unsupported.empty() && plan.record.status != "unsupported") {
+      plan.record.status = "unsupported";
+      plan.record.reason = plan.unsupported.front();
+      plan.record.cl_file.clear();
+    }
+    if (m_plan_launches[k].empty()) continue;
+    std::string common;
+    bool all_literal = true;
+    for (int li : m_plan_launches[k]) {
+      const std::string b = literal_block(m_st.launches[static_cast<std::size_t>(li)].config[1]);
+      if (b.empty() || (!common.empty() && b != common)) {
+        all_literal = false;
+        break;
+      }
+      common = b;
+    }
+    if (all_literal) plan.reqd_work_group_size = common;
+  }
+}
+
+void Splitter::capability_warnings() {
+  const TargetProfile& t = m_opt.target;
+  if (t.fp64 && t.int64) return;
+  static const char* k_fp64[] = {"double", "real_T", "real64_T", "creal_T", "creal64_T"};
+  static const char* k_int64[] = {"int64_T", "uint64_T", "long", "size_t", "int64_t", "uint64_t",
+                                  "mwGetGlobalThreadIndex", "mwGetTotalThreadsLaunched"};
+  for (std::size_t k = 0; k < m_plans.size(); ++k) {
+    if (m_plans[k].record.status != "translated") continue;
+    const int fi = m_kernel_defs[k];
+    const Function& f = m_st.functions[static_cast<std::size_t>(fi)];
+    std::vector<Span> spans{f.decl};
+    for (int hi : m_helper_defs)
+      if (m_uses[fi].count(m_st.functions[static_cast<std::size_t>(hi)].name) != 0)
+        spans.push_back(m_st.functions[static_cast<std::size_t>(hi)].decl);
+    auto uses_any = [&](const char* const* words, std::size_t n) -> std::string {
+      for (const Span& s : spans)
+        for (std::size_t i = 0; i < n; ++i)
+          if (!find_identifier(m_code, s, words[i]).empty()) return words[i];
+      return "";
+    };
+    if (!t.fp64) {
+      const std::string w = uses_any(k_fp64, sizeof k_fp64 / sizeof *k_fp64);
+      if (!w.empty())
+        diag("GC2CL-W401", Severity::Warning, f.name_span.begin, "generator/target-capabilities",
+             "kernel '" + m_plans[k].cl_name + "' uses double precision ('" + w + "'), which the " +
+                 t.name + " target provides only with cl_khr_fp64",
+             "check the device's extensions, or generate single precision from the model");
+    }
+    if (!t.int64) {
+      const std::string w = uses_any(k_int64, sizeof k_int64 / sizeof *k_int64);
+      if (!w.empty())
+        diag("GC2CL-W402", Severity::Warning, f.name_span.begin, "generator/target-capabilities",
+             "kernel '" + m_plans[k].cl_name + "' uses 64-bit integers ('" + w + "'), which the " +
+                 t.name + " target provides only with cles_khr_int64",
+             "check the device's extensions");
+    }
+  }
+}
+
+std::string Splitter::helper_signature(const Function& f) const {
+  std::string s;
+  if (m_overloaded_helpers.count(f.name) != 0) s += "__attribute__((overloadable)) ";
+  s += f.return_type + " " + f.name + "(";
+  if (f.params.empty()) s += "void";
+  for (std::size_t i = 0; i < f.params.size(); ++i) {
+    const Param& p = f.params[i];
+    if (i) s += ", ";
+    if (p.pointer_depth == 1 || p.is_array) {
+      // Device helpers get global pointers: GPU Coder passes them kernel buffers.
+      s += "__global " + std::string(p.is_const ? "const " : "") + p.type + " *" + p.name;
+    } else {
+      s += normalise_space(m_bytes.substr(p.span.begin, p.span.size()));
+    }
+  }
+  return s + ")";
+}
+
+std::vector<Piece> Splitter::kernel_body_pieces(std::size_t k) {
+  const Function& f = m_st.functions[static_cast<std::size_t>(m_kernel_defs[k])];
+  std::vector<Piece> pieces;
+  pieces.push_back(Piece::copy(Span{f.body.begin, f.body.begin + 1}));
+  const std::string inserted = kernel_unpack_prologue(m_plans[k], "  ") + m_hoisted[k];
+  if (!inserted.empty())
+    pieces.push_back(Piece::generated(Span{f.body.begin + 1, f.body.begin + 1}, inserted,
+                                      m_plans[k].packed ? "generator/arg-packing"
+                                                        : "generator/shared-hoist"));
+  std::size_t pos = f.body.begin + 1;
+  for (const TextEdit& e : m_body_edits[k]) {
+    if (e.span.begin < pos) continue;
+    if (e.span.begin > pos) pieces.push_back(Piece::copy(Span{pos, e.span.begin}));
+    pieces.push_back(Piece::generated(e.span, e.text, e.rule));
+    pos = e.span.end;
+  }
+  pieces.push_back(Piece::copy(Span{pos, f.body.end}));
+  return pieces;
+}
+
+void Splitter::emit_device() {
+  if (m_kernel_defs.empty() && m_helper_defs.empty() && m_const_init.empty()) return;
+  std::vector<Piece>& out = m_result.device;
+  std::string base = m_opt.relative_path;
+  if (base.rfind('/') != std::string::npos) base = base.substr(base.rfind('/') + 1);
+  std::string head = "/* Generated by gc2cl from " + base + " \xE2\x80\x94 do not edit. */\n";
+  head += "#include \"gc2cl_device.h\"\n";
+
+  // What device code refers to: selects types and macros.
+  std::set<std::string> ids;
+  std::string device_code;
+  for (std::size_t k = 0; k < m_plans.size(); ++k) {
+    if (m_plans[k].record.status != "translated") continue;
+    const Function& f = m_st.functions[static_cast<std::size_t>(m_kernel_defs[k])];
+    collect_identifiers(m_code, f.body, &ids);
+    for (const Param& p : f.params)
+      if (p.type.compare(0, 9, "emxArray_") != 0) ids.insert(p.type);
+    device_code += m_code.substr(f.body.begin, f.body.size());
+  }
+  for (int hi : m_helper_defs) {
+    const Function& f = m_st.functions[static_cast<std::size_t>(hi)];
+    if (m_helper_unsupported.count(f.name) != 0) continue;
+    collect_identifiers(m_code, f.decl, &ids);
+    device_code += m_code.substr(f.decl.begin, f.decl.size());
+  }
+  for (int gi : m_const_init) collect_identifiers(m_code, m_st.globals[gi].decl, &ids);
+  if (device_code.find("atomicCAS") != std::string::npos &&
+      (device_code.find("long long") != std::string::npos ||
+       device_code.find("__double_as_longlong") != std::string::npos))
+    head += "#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable\n";
+
+  std::vector<const TypeDefinition*> types = m_types.needed(ids);
+  std::string header_types;
+  for (const TypeDefinition* t : types)
+    if (!t->from_tu) header_types += "\n/* from " + t->origin + " */\n" + t->text + "\n";
+  out.push_back(Piece::generated(Span{0, 0}, head + header_types, "generator/device-document"));
+
+  struct Item {
+    std::size_t pos;
+    std::vector<Piece> pieces;
+  };
+  std::vector<Item> items;
+  auto sep = [](std::size_t at) { return Piece::generated(Span{at, at}, "\n", "generator/device-document"); };
+  for (const TypeDefinition* t : types) {
+    if (!t->from_tu) continue;
+    Item it{t->tu_span.begin, {sep(t->tu_span.begin), Piece::copy(t->tu_span)}};
+    if (t->text.size() > t->tu_span.size())
+      it.pieces.push_back(Piece::generated(Span{t->tu_span.end, t->tu_span.end},
+                                           t->text.substr(t->tu_span.size()),
+                                           "generator/device-types"));
+    it.pieces.push_back(sep(t->tu_span.end));
+    items.push_back(it);
+  }
+  // File-scope #define lines whose macro device code uses.
+  for (std::size_t pos = 0; pos < m_bytes.size();) {
+    std::size_t eol = m_bytes.find('\n', pos);
+    if (eol == std::string::npos) eol = m_bytes.size();
+    std::size_t p = pos;
+    while (p < eol && (m_bytes[p] == ' ' || m_bytes[p] == '\t')) ++p;
+    if (p < eol && m_src.kind(p) == ByteKind::Preprocessor && m_bytes[p] == '#') {
+      std::size_t end = eol;  // continuation lines
+      while (end < m_bytes.size() && m_src.kind(end) == ByteKind::Preprocessor) {
+        std::size_t next = m_bytes.find('\n', end + 1);
+        end = next == std::string::npos ? m_bytes.size() : next;
+      }
+      std::size_t d = skip_space(m_bytes, p + 1);
+      bool inside_function = false;
+      for (const Function& f : m_st.functions)
+        if (f.is_definition && f.body.begin <= p && p < f.body.end) inside_function = true;
+      if (!inside_function && m_bytes.compare(d, 6, "define") == 0) {
+        std::size_t n = skip_space(m_bytes, d + 6);
+        std::size_t ne = n;
+        while (ne < m_bytes.size() && is_ident_char(m_bytes[ne])) ++ne;
+        if (ids.count(m_bytes.substr(n, ne - n)) != 0)
+          items.push_back(Item{pos, {sep(pos), Piece::copy(Span{pos, end})}});
+      }
+      pos = end < m_bytes.size() ? end + 1 : end;
+      continue;
+    }
+    pos = eol + 1;
+  }
+  for (int gi : m_const_init) {
+    const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
+    std::string text = m_bytes.substr(g.decl.begin, g.decl.size());
+    text = strip_token(strip_token(text, "static"), "__constant__");
+    items.push_back(Item{g.decl.begin,
+                         {sep(g.decl.begin),
+                          Piece::generated(g.decl, "__constant " + text, "generator/constant-memory"),
+                          sep(g.decl.end)}});
+  }
+  for (std::size_t i = 0; i < m_st.functions.size(); ++i) {
+    const Function& f = m_st.functions[i];
+    if (!is_device_function(f) || m_helper_unsupported.count(f.name) != 0) continue;
+    if (!f.is_definition) {
+      items.push_back(Item{f.decl.begin,
+                           {sep(f.decl.begin),
+                            Piece::generated(f.decl, helper_signature(f) + ";",
+                                             "generator/device-helpers")}});
+      continue;
+    }
+    const std::size_t doc = doc_comment_begin(f.decl.begin);
+    Item it{doc, {sep(doc)}};
+    if (doc < f.decl.begin) it.pieces.push_back(Piece::copy(Span{doc, f.decl.begin}));
+    it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.body.begin}, helper_signature(f) + "\n",
+                                         "generator/device-helpers"));
+    it.pieces.push_back(Piece::copy(f.body));
+    it.pieces.push_back(sep(f.body.end));
+    items.push_back(it);
+    DeviceFunctionRecord rec;
+    rec.name = f.name;
+    rec.first_line = line_of(f.decl.begin);
+    rec.last_line = line_of(f.decl.end > 0 ? f.decl.end - 1 : 0);
+    rec.uses.assign(m_uses[static_cast<int>(i)].begin(), m_uses[static_cast<int>(i)].end());
+    m_result.device_functions.push_back(rec);
+  }
+  for (std::size_t k = 0; k < m_plans.size(); ++k) {
+    if (m_plans[k].record.status != "translated") continue;
+    const Function& f = m_st.functions[static_cast<std::size_t>(m_kernel_defs[k])];
+    const std::size_t doc = doc_comment_begin(f.decl.begin);
+    Item it{doc, {sep(doc)}};
+    if (m_plans[k].packed)
+      it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.decl.begin},
+                                           packed_struct_cl(m_plans[k].layout) + "\n",
+                                           "generator/arg-packing"));
+    if (doc < f.decl.begin) it.pieces.push_back(Piece::copy(Span{doc, f.decl.begin}));
+    it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.body.begin},
+                                         kernel_signature_cl(m_plans[k]) + "\n",
+                                         "generator/kernel-signature"));
+    for (Piece& p : kernel_body_pieces(k)) it.pieces.push_back(p);
+    it.pieces.push_back(sep(f.body.end));
+    items.push_back(it);
+    DeviceFunctionRecord rec;
+    rec.name = m_plans[k].cl_name;
+    rec.is_kernel = true;
+    rec.first_line = line_of(f.decl.begin);
+    rec.last_line = line_of(f.decl.end > 0 ? f.decl.end - 1 : 0);
+    rec.uses.assign(m_uses[m_kernel_defs[k]].begin(), m_uses[m_kernel_defs[k]].end());
+    m_result.device_functions.push_back(rec);
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Item& a, const Item& b) { return a.pos < b.pos; });
+  for (Item& it : items)
+    for (Piece& p : it.pieces) out.push_back(p);
+}
+
+void Splitter::emit_host() {
+  std::vector<TextEdit> edits;
+  std::string base = m_opt.cl_file;
+  // A prototype goes with its line and one blank line after it, when nothing else is on them.
+  auto whole_lines = [&](Span span) {
+    std::size_t b = span.begin;
+    while (b > 0 && (m_bytes[b - 1] == ' ' || m_bytes[b - 1] == '\t')) --b;
+    if (b > 0 && m_bytes[b - 1] != '\n') return span;
+    std::size_t e = span.end;
+    while (e < m_bytes.size() && (m_bytes[e] == ' ' || m_bytes[e] == '\t' || m_bytes[e] == '\r')) ++e;
+    if (e < m_bytes.size() && m_bytes[e] != '\n') return span;
+    if (e < m_bytes.size()) ++e;
+    std::size_t blank = e;
+    while (blank < m_bytes.size() && (m_bytes[blank] == ' ' || m_bytes[blank] == '\t' || m_bytes[blank] == '\r')) ++blank;
+    if (blank < m_bytes.size() && m_bytes[blank] == '\n') e = blank + 1;
+    return Span{b, e};
+  };
+  std::size_t first_removed = m_bytes.size();
+  bool first_is_prototype = false;
+  for (std::size_t i = 0; i < m_st.functions.size(); ++i) {
+    const Function& f = m_st.functions[i];
+    if (f.kind != FunctionKind::Global && f.kind != FunctionKind::Device) continue;
+    if (!f.is_definition) {
+      const Span gone = whole_lines(f.decl);
+      edits.push_back(TextEdit{gone, "", "generator/host-document"});
+      if (gone.begin < first_removed) {
+        first_removed = gone.begin;
+        first_is_prototype = true;
+      }
+      continue;
+    }
+    const Span span{doc_comment_begin(f.decl.begin), f.decl.end};
+    std::string name = f.name;
+    auto cl = m_cl_names.find(static_cast<int>(i));
+    if (cl != m_cl_names.end()) name = cl->second;
+    edits.push_back(TextEdit{span,
+                         "/* gc2cl: " + std::string(f.kind == FunctionKind::Global ? "kernel " : "") +
+                             name + " moved to " + base + " */",
+                         "generator/host-document"});
+    if (span.begin < first_removed) {
+      first_removed = span.begin;
+      first_is_prototype = false;
+    }
+  }
+  for (const GlobalVar& g : m_st.globals) {
+    // The host reaches the symbol by name (cudaMemcpyToSymbol("NAME", ...), symbol_address).
+    edits.push_back(TextEdit{g.decl, "/* gc2cl: " + g.qualifier + " " + g.name + " moved to " + base +
+                                     " */",
+                         "generator/constant-memory"});
+    if (g.decl.begin < first_removed) {
+      first_removed = g.decl.begin;
+      first_is_prototype = false;
+    }
+  }
+  for (const auto& [li, k] : m_launch_plan) {
+    const Launch& l = m_st.launches[static_cast<std::size_t>(li)];
+    const int lines = count_newlines(m_bytes, l.statement) + 1;
+    const KernelPlan& plan = m_plans[static_cast<std::size_t>(k)];
+    const std::string text =
+        plan.record.status == "translated"
+            ? launch_call_text(plan, l, line_indent(m_bytes, l.statement.begin) + "    ", lines,
+                               static_cast<std::size_t>(m_src.line_col(l.statement.begin).col - 1))
+            : unsupported_launch_text(l, plan.cl_name, lines);
+    edits.push_back(TextEdit{l.statement, text, "generator/launch"});
+  }
+  // The program reference and packed structs: in place of the first prototype when it follows
+  // the includes, else right after the last include.
+  if (!m_kernel_defs.empty()) {
+    std::string anchor = "static const gc2cl::ProgramRef gc2cl_program{\"" + base + "\", nullptr};";
+    for (const KernelPlan& p : m_plans)
+      if (p.packed && p.record.status == "translated") anchor += "\n" + packed_struct_cpp(p.layout);
+    if (!anchor.empty() && anchor.back() == '\n') anchor.pop_back();
+    std::size_t last_include_end = 0;
+    for (const Include& inc : m_st.includes)
+      if (inc.span.begin < first_removed) last_include_end = std::max(last_include_end, inc.span.end);
+    bool merged = false;
+    if (first_is_prototype && first_removed >= last_include_end) {
+      for (TextEdit& e : edits)
+        if (e.span.begin == first_removed) {
+          e.text = anchor + "\n\n";
+          merged = true;
+        }
+    }
+    if (!merged)
+      edits.push_back(TextEdit{Span{last_include_end, last_include_end},
+                           (last_include_end == 0 ? "" : "\n") + anchor +
+                               (last_include_end == 0 ? "\n" : ""),
+                           "generator/host-document"});
+  }
+  std::stable_sort(edits.begin(), edits.end(),
+                   [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
+  std::size_t pos = 0;
+  for (const TextEdit& e : edits) {
+    if (e.span.begin < pos) continue;  // nested in an edit already made (launch inside a kernel)
+    if (e.span.begin > pos) m_result.host.push_back(Piece::copy(Span{pos, e.span.begin}));
+    m_result.host.push_back(Piece::generated(e.span, e.text, e.rule));
+    pos = e.span.end;
+  }
+  if (pos < m_bytes.size()) m_result.host.push_back(Piece::copy(Span{pos, m_bytes.size()}));
+}
+
+SplitResult Splitter::run() {
+  for (const Diagnostic& d : m_st.problems) m_result.diagnostics.push_back(d);
+  name_kernels();
+  classify_globals();
+  build_call_graph();
+  check_helpers();
+  plan_kernels();
+  resolve_launches();
+  capability_warnings();
+  emit_device();
+  emit_host();
+  for (const KernelPlan& p : m_plans) m_result.kernels.push_back(p.record);
+  for (const Launch& l : m_st.launches) {
+    if (l.enclosing_function < 0) continue;
+    const Function& f = m_st.functions[static_cast<std::size_t>(l.enclosing_function)];
+    if (f.kind == FunctionKind::Host) continue;
+    diag("GC2CL-W202", Severity::Warning, l.name_span.begin, "generator/launch",
+         "kernel launch inside device function '" + f.name +
+             "' (dynamic parallelism) has no OpenCL 1.2 equivalent");
+  }
+  std::stable_sort(m_result.diagnostics.begin(), m_result.diagnostics.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) {
+                     return a.line != b.line ? a.line < b.line : a.col < b.col;
+                   });
+  return m_result;
+}
+
+}  // namespace
+
+SplitResult split_cuda_tu(const SourceText& source, const Structure& structure,
+                          const SplitOptions& options) {
+  Splitter splitter(source, structure, options);
+  return splitter.run();
+}
+
+}  // namespace gc2cl

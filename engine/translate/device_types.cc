@@ -1,0 +1,185 @@
+#include "translate/device_types.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <functional>
+
+#include "translate/code_search.h"
+#include "translate/type_map.h"
+
+namespace gc2cl {
+namespace {
+
+// Built-in complex types of rtwtypes (gc2cl_device.h defines them for OpenCL).
+int builtin_struct_size(const std::string& type) {
+  if (type == "creal_T" || type == "creal64_T") return 16;
+  if (type == "creal32_T") return 8;
+  if (type == "cint32_T" || type == "cuint32_T") return 8;
+  if (type == "cint16_T" || type == "cuint16_T") return 4;
+  if (type == "cint8_T" || type == "cuint8_T") return 2;
+  return 0;
+}
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+}  // namespace
+
+void collect_identifiers(const std::string& code, Span span, std::set<std::string>* out) {
+  std::size_t i = span.begin;
+  const std::size_t end = std::min(span.end, code.size());
+  while (i < end) {
+    if (is_ident_char(code[i]) && std::isdigit(static_cast<unsigned char>(code[i])) == 0) {
+      std::size_t j = i;
+      while (j < end && is_ident_char(code[j])) ++j;
+      out->insert(code.substr(i, j - i));
+      i = j;
+    } else if (std::isdigit(static_cast<unsigned char>(code[i])) != 0) {
+      while (i < end && is_ident_char(code[i])) ++i;
+    } else {
+      ++i;
+    }
+  }
+}
+
+DeviceTypes::DeviceTypes(const SourceText& tu, const Structure& structure,
+                         const SplitOptions& options) {
+  // Headers first (they come first in the TU), depth-first in include order.
+  std::set<std::string> visited;
+  std::size_t rank = 0;
+  std::vector<std::pair<const SourceText*, std::string>> files;
+  std::function<void(const SourceText&, const std::vector<Include>&, const std::string&)> walk;
+  std::vector<Structure> header_structures;
+  header_structures.reserve(options.headers.size() + 1);
+  walk = [&](const SourceText& from, const std::vector<Include>& includes,
+             const std::string& from_path) {
+    (void)from;
+    for (const Include& inc : includes) {
+      if (inc.is_system || inc.target.empty()) continue;
+      const std::string candidates[] = {directory_of(from_path) + inc.target, inc.target};
+      for (const std::string& candidate : candidates) {
+        auto it = std::find_if(options.headers.begin(), options.headers.end(),
+                               [&](const HeaderSource& h) { return h.relative_path == candidate; });
+        if (it == options.headers.end() || it->text == nullptr) continue;
+        if (!visited.insert(candidate).second) break;
+        header_structures.push_back(scan_structure(*it->text));
+        const Structure& hs = header_structures.back();
+        walk(*it->text, hs.includes, candidate);
+        add_file(*it->text, hs, false, candidate, ++rank);
+        break;
+      }
+    }
+  };
+  walk(tu, structure.includes, options.relative_path);
+  add_file(tu, structure, true, options.relative_path, ++rank);
+}
+
+void DeviceTypes::add_file(const SourceText& text, const Structure& structure, bool from_tu,
+                           const std::string& origin, std::size_t file_rank) {
+  const std::string& code = text.code_view();
+  for (const TypeBlock& block : structure.types) {
+    if (block.name.empty() || m_types.count(block.name) != 0) continue;
+    const std::string block_code = code.substr(block.decl.begin, block.decl.size());
+    const std::size_t open = block_code.find('{');
+    const std::size_t close = block_code.rfind('}');
+    if (open == std::string::npos || close == std::string::npos || close < open) continue;
+    TypeDefinition def;
+    def.name = block.name;
+    def.text = text.bytes().substr(block.decl.begin, block.decl.size());
+    const std::string head = normalise_space(block_code.substr(0, open));
+    if (head.compare(0, 7, "typedef") != 0 && head.compare(0, 6, "struct") == 0)
+      def.text += "\ntypedef struct " + block.name + " " + block.name + ";";
+    def.body_code = block_code.substr(open + 1, close - open - 1);
+    def.from_tu = from_tu;
+    def.tu_span = block.decl;
+    def.origin = origin;
+    def.order = file_rank * 100000000 + block.decl.begin;
+    m_types[block.name] = def;
+    m_order.push_back(block.name);
+  }
+}
+
+bool DeviceTypes::is_known_struct(const std::string& type) const {
+  return m_types.count(type) != 0 || builtin_struct_size(type) > 0;
+}
+
+bool DeviceTypes::struct_has_pointers(const std::string& type) const {
+  auto it = m_types.find(type);
+  if (it == m_types.end()) return false;
+  if (it->second.body_code.find('*') != std::string::npos) return true;
+  // A member of another struct type that holds pointers.
+  std::set<std::string> ids;
+  collect_identifiers(it->second.body_code, Span{0, it->second.body_code.size()}, &ids);
+  for (const std::string& id : ids)
+    if (id != type && m_types.count(id) != 0 && struct_has_pointers(id)) return true;
+  return false;
+}
+
+int DeviceTypes::struct_size(const std::string& type) const {
+  const int builtin = builtin_struct_size(type);
+  if (builtin > 0) return builtin;
+  auto it = m_types.find(type);
+  if (it == m_types.end()) return 0;
+  // Members `T a;` or `T a[N];` of known scalars or structs, natural alignment.
+  int offset = 0;
+  int align = 1;
+  const std::string& body = it->second.body_code;
+  std::size_t start = 0;
+  while (start < body.size()) {
+    std::size_t semi = body.find(';', start);
+    if (semi == std::string::npos) break;
+    std::string member = normalise_space(body.substr(start, semi - start));
+    start = semi + 1;
+    if (member.empty()) continue;
+    int count = 1;
+    const std::size_t bracket = member.find('[');
+    if (bracket != std::string::npos) {
+      count = std::atoi(member.c_str() + bracket + 1);
+      if (count <= 0) return 0;
+      member = normalise_space(member.substr(0, bracket));
+    }
+    const std::size_t space = member.rfind(' ');
+    if (space == std::string::npos) return 0;
+    const std::string member_type = member.substr(0, space);
+    int size = classify_scalar(member_type).bytes;
+    int member_align = size;
+    if (size == 0) {
+      size = struct_size(member_type);
+      if (size == 0) return 0;
+      member_align = std::min(size, 8);
+    }
+    offset = (offset + member_align - 1) / member_align * member_align + size * count;
+    align = std::max(align, member_align);
+  }
+  return offset == 0 ? 0 : (offset + align - 1) / align * align;
+}
+
+std::vector<const TypeDefinition*> DeviceTypes::needed(
+    const std::set<std::string>& identifiers) const {
+  std::set<std::string> wanted;
+  std::vector<std::string> stack;
+  for (const std::string& id : identifiers)
+    if (m_types.count(id) != 0) stack.push_back(id);
+  while (!stack.empty()) {
+    const std::string name = stack.back();
+    stack.pop_back();
+    if (!wanted.insert(name).second) continue;
+    std::set<std::string> ids;
+    const std::string& body = m_types.at(name).body_code;
+    collect_identifiers(body, Span{0, body.size()}, &ids);
+    for (const std::string& id : ids)
+      if (m_types.count(id) != 0 && wanted.count(id) == 0) stack.push_back(id);
+  }
+  std::vector<const TypeDefinition*> out;
+  for (const std::string& name : m_order)
+    if (wanted.count(name) != 0) out.push_back(&m_types.at(name));
+  std::stable_sort(out.begin(), out.end(), [](const TypeDefinition* a, const TypeDefinition* b) {
+    return a->order < b->order;
+  });
+  return out;
+}
+
+}  // namespace gc2cl

@@ -1,0 +1,50 @@
+// The struct types device code needs: found in the TU or in the export headers it includes,
+// selected by the identifiers device code uses (transitively), and emitted into the .cl. Also
+// answers the kernel planner's questions about structs passed by value.
+#pragma once
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cuda_split.h"
+#include "structure.h"
+#include "translate/kernel_plan.h"
+
+namespace gc2cl {
+
+struct TypeDefinition {
+  std::string name;
+  std::string text;            // the block as written (+ a typedef line for `struct NAME {...};`)
+  std::string body_code;       // code between the braces
+  bool from_tu = false;
+  Span tu_span;                // when from_tu
+  std::string origin;          // relative path it came from
+  std::size_t order = 0;       // position in its file, for stable emission
+};
+
+class DeviceTypes : public TypeOracle {
+ public:
+  // Collects every braced type block of the TU and of the headers it includes ("X.h" resolved
+  // against the TU's folder and the export root), recursively through those headers.
+  DeviceTypes(const SourceText& tu, const Structure& structure, const SplitOptions& options);
+
+  bool is_known_struct(const std::string& type) const override;
+  bool struct_has_pointers(const std::string& type) const override;
+  int struct_size(const std::string& type) const override;
+
+  // The definitions needed by code that uses `identifiers`, dependencies first; header types
+  // first, then TU types in source order.
+  std::vector<const TypeDefinition*> needed(const std::set<std::string>& identifiers) const;
+
+ private:
+  void add_file(const SourceText& text, const Structure& structure, bool from_tu,
+                const std::string& origin, std::size_t file_rank);
+  std::map<std::string, TypeDefinition> m_types;
+  std::vector<std::string> m_order;  // names in emission order
+};
+
+// Every identifier occurring in the code bytes of `span`.
+void collect_identifiers(const std::string& code, Span span, std::set<std::string>* out);
+
+}  // namespace gc2cl
