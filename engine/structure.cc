@@ -335,7 +335,9 @@ class Scanner {
       std::string s = text(t);
       bool glue = out.empty() || prev == "::" || s == "::" || s == "<" || s == ">" || s == ">>" ||
                   s == "," || s == ")" || s == "]" || prev == "<" || prev == "(" || prev == "[" ||
-                  s == "[" || (s == "(" && !prev.empty() && is_ident_char(static_cast<unsigned char>(prev.back())));
+                  s == "[" ||
+                  (s == "(" && !prev.empty() &&
+                   (prev == ")" || is_ident_char(static_cast<unsigned char>(prev.back()))));
       if (!glue) out += ' ';
       out += s;
       prev = s;
@@ -881,6 +883,25 @@ class Scanner {
   }
 
   // ---- launches ------------------------------------------------------------------------------
+  // The kernel name before '<<<' at token t: `k<<<` or a template `k<float, 2><<<`.
+  std::size_t launch_name(std::size_t t) const {
+    if (t == 0) return std::string::npos;
+    if (m_tok[t - 1].kind == Tok::Ident) return t - 1;
+    if (!punct(t - 1, '>') && !is(t - 1, ">>")) return std::string::npos;
+    int depth = 0;
+    // Bounded walk back: template argument lists are short.
+    for (std::size_t k = t; k > 0 && t - k < 64; --k) {
+      std::size_t q = k - 1;
+      if (punct(q, '>')) ++depth;
+      else if (is(q, ">>")) depth += 2;
+      else if (punct(q, '<')) --depth;
+      else if (punct(q, ';') || punct(q, '{') || punct(q, '}')) return std::string::npos;
+      if (depth == 0)
+        return q > 0 && m_tok[q - 1].kind == Tok::Ident ? q - 1 : std::string::npos;
+    }
+    return std::string::npos;
+  }
+
   void scan_launches() {
     const std::size_t n = m_tok.size();
     // Function bodies in source order, for enclosing_function.
@@ -889,12 +910,12 @@ class Scanner {
       if (m_out.functions[f].is_definition) defs.push_back(f);
     for (std::size_t t = 0; t < n; ++t) {
       if (m_tok[t].kind != Tok::Punct || !is(t, "<<<")) continue;
-      if (t == 0 || m_tok[t - 1].kind != Tok::Ident) {
+      std::size_t name_tok = launch_name(t);
+      if (name_tok == std::string::npos) {
         problem("GC2CL-E105", m_tok[t].begin, "'<<<' without a kernel name before it",
                 "a launch is written NAME<<<grid, block>>>(args);");
         continue;
       }
-      std::size_t name_tok = t - 1;
       // Find the '>>>' at this bracket level.
       std::size_t k = t + 1;
       std::size_t close = std::string::npos;

@@ -628,3 +628,72 @@ TEST_CASE("structure: scans fast") {
 
 }  // namespace
 }  // namespace gc2cl
+
+namespace gc2cl {
+namespace {
+
+TEST_CASE("structure: rarer declaration shapes") {
+  const std::string text =
+      "static __global__ void __launch_bounds__(256, 1) ab_fn_ker(real_T * __restrict__ y);\n"
+      "template <typename T, int N>\n"
+      "__global__ void tk(T *x, const T v = T(0)) { x[0] = v; }\n"
+      "static real_T *pick(void);\n"
+      "int32_T vsum(int32_T n, ...);\n"
+      "void apply(void (*fn)(int32_T), real_T (*rows)[4]);\n"
+      "#if defined(A)\n"
+      "void alt(int32_T a)\n"
+      "#else\n"
+      "void alt(int64_T a)\n"
+      "#endif\n"
+      "{\n"
+      "}\n"
+      "static __device__ __attribute__((noinline)) real_T slow(real_T x) __attribute__((pure));\n"
+      "namespace a::b {\n"
+      "extern __shared__ real32_T dyn[];\n"
+      "static __constant__ real_T grid_tbl[3][4];\n"
+      "}\n"
+      "typedef struct emxArray_real_T {\n"
+      "  real_T *data;\n"
+      "} emxArray_real_T;\n"
+      "enum Mode { Fast = 1, Slow = 2 };\n"
+      "void host(void)\n"
+      "{\n"
+      "  tk<real_T, 4><<<grid, block>>>(/* out */ gpu_x, // value\n"
+      "    2.0);\n"
+      "  ab_fn_ker<<<dim3(1U, /* y */ 1U, 1U),\n"
+      "    dim3(256U, 1U, 1U)>>>\n"
+      "    (gpu_y);\n"
+      "}\n";
+  SourceText src("rare.cu", text);
+  Structure s = scan_structure(src);
+  CHECK(problems_text(s) == "");
+  check_functions(
+      src, s,
+      {{"global", "ab_fn_ker", false, true, false, "void", "256, 1", "real_T|y||1||", 1},
+       {"global", "tk", true, false, false, "void", "", "T|x||1||, T|v|const|0||", 3},
+       {"host", "pick", false, true, false, "real_T *", "", "", 4},
+       {"host", "vsum", false, false, false, "int32_T", "", "int32_T|n||0||, ...|||0||", 5},
+       {"host", "apply", false, false, false, "void", "",
+        "void(*)(int32_T)|fn||1||, real_T(*)|rows||1|[4]|", 6},
+       {"host", "alt", true, false, false, "void", "", "int64_T|a||0||", 10},
+       {"device", "slow", false, true, false, "real_T", "", "real_T|x||0||", 14},
+       {"host", "host", true, false, false, "void", "", "", 23}});
+  REQUIRE(s.globals.size() == 2);
+  CHECK(s.globals[0].qualifier == "__shared__");
+  CHECK(s.globals[0].name == "dyn");
+  CHECK(s.globals[0].is_array);
+  CHECK(s.globals[0].array_extent == "");
+  CHECK(s.globals[1].qualifier == "__constant__");
+  CHECK(s.globals[1].name == "grid_tbl");
+  CHECK(s.globals[1].array_extent == "3][4");
+  REQUIRE(s.types.size() == 2);
+  CHECK(s.types[0].name == "emxArray_real_T");
+  CHECK(s.types[1].name == "Mode");
+  check_launches(src, s,
+                 {{"tk", "grid | block", "gpu_x | 2.0", 25, 7},
+                  {"ab_fn_ker", "dim3(1U, 1U, 1U) | dim3(256U, 1U, 1U)", "gpu_y", 27, 7}});
+  CHECK(at(src, s.launches[0].statement).substr(0, 16) == "tk<real_T, 4><<<");
+}
+
+}  // namespace
+}  // namespace gc2cl
