@@ -1,0 +1,8 @@
+rules:
+  - id: test/bad-regex
+    phase: builtins
+    scope: device
+    status: supported
+    description: an unbalanced group
+    pattern: '\bfoo\s*(bar'
+    replace: 'baz'

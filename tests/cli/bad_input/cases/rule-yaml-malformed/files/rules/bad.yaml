@@ -1,0 +1,6 @@
+rules:
+  - id: test/bad
+    phase: builtins
+    scope: device
+    pattern: "unterminated
+    replace: x

@@ -1,0 +1,3 @@
+name: dotdot
+default_target: ../../outside/evil
+phases: [builtins]

@@ -1,0 +1,4 @@
+name: typo
+default_target: test-cpu
+phasess: [builtins]
+phases: [builtins]

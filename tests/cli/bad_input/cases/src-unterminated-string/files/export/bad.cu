@@ -1,0 +1,4 @@
+void f(void)
+{
+  const char *s = "no closing quote;
+}

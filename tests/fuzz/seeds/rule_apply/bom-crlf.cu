@@ -1,0 +1,5 @@
+﻿static __global__ void bom_kernel(float *x)
+{
+  x[threadIdx.x] = 0;
+}
+

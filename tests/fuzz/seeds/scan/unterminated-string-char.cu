@@ -1,0 +1,5 @@
+void f(void)
+{
+  const char *s = "no end;
+  char c = '\'
+}
