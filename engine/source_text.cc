@@ -64,7 +64,7 @@ SourceText::SourceText(std::string path, std::string bytes)
   std::size_t run_start = 0;   // start of the current identifier/number run in code, or npos
   bool in_run = false;
   std::string raw_delim;       // `)delim"` that closes the current raw string
-  std::vector<std::size_t> keep;  // literal bytes the views keep: prefixes and quotes
+  std::vector<std::size_t> keep;  // literal bytes the views keep: the quotes
 
   auto record_unterminated = [&](std::size_t offset) {
     if (!m_unterminated.has_value) {
@@ -122,10 +122,8 @@ SourceText::SourceText(std::string path, std::string bytes)
           Prefix p = in_run ? literal_prefix(b, run_start, i) : Prefix{};
           literal_start = i - p.length;
           ByteKind k = string_kind();
-          for (std::size_t j = literal_start; j <= i; ++j) {
-            m_mask[j] = k;
-            keep.push_back(j);
-          }
+          for (std::size_t j = literal_start; j <= i; ++j) m_mask[j] = k;
+          keep.push_back(i);
           in_run = false;
           at_line_start = false;
           if (p.raw) {
@@ -159,10 +157,8 @@ SourceText::SourceText(std::string path, std::string bytes)
           if (p.raw) p.length = 0;  // R'x' is not a thing: R is an identifier
           literal_start = i - p.length;
           ByteKind k = char_kind();
-          for (std::size_t j = literal_start; j <= i; ++j) {
-            m_mask[j] = k;
-            keep.push_back(j);
-          }
+          for (std::size_t j = literal_start; j <= i; ++j) m_mask[j] = k;
+          keep.push_back(i);
           in_run = false;
           at_line_start = false;
           state = State::Char;
@@ -261,9 +257,9 @@ SourceText::SourceText(std::string path, std::string bytes)
       ((state == State::String || state == State::Char) && !in_pp))
     record_unterminated(literal_start);
 
-  // Views: literals keep their quote characters and prefix letters (recorded in `keep` during
-  // the pass) so a rule can still see that a literal is there; everything else that is not code
-  // becomes a space, newlines excepted.
+  // Views: literals keep their opening and closing quote characters (recorded in `keep` during
+  // the pass) so a rule can still see that a literal is there; everything else that is not code,
+  // encoding prefixes and raw-string delimiters included, becomes a space, newlines excepted.
   m_code_view.assign(n, ' ');
   m_code_pp_view.assign(n, ' ');
   for (std::size_t j = 0; j < n; ++j) {

@@ -47,12 +47,12 @@ TEST_CASE("source_text: mask and views for every byte kind") {
        "c = ' '; s = \"   \";", false, 0},
       {"s = \"a\\\\\"; t", "ccccsssssccc", "s = \"   \"; t", "s = \"   \"; t", false, 0},
       // Raw strings: the delimiter decides the end, `)"` inside does not.
-      {"r = R\"xy(a)\"b)xy\" + 1;", "ccccsssssssssssssccccc", "r = R\"          \" + 1;",
-       "r = R\"          \" + 1;", false, 0},
-      {"R\"d(a\nb)d\" x", "sssssssssscc", "R\"   \n   \" x", "R\"   \n   \" x", false, 0},
+      {"r = R\"xy(a)\"b)xy\" + 1;", "ccccsssssssssssssccccc", "r =  \"          \" + 1;",
+       "r =  \"          \" + 1;", false, 0},
+      {"R\"d(a\nb)d\" x", "sssssssssscc", " \"   \n   \" x", " \"   \n   \" x", false, 0},
       {"r = u8R\"(q)\" L\"w\" u'c' U\"d\";", "ccccsssssssscsssschhhhcssssc",
-       "r = u8R\"   \" L\" \" u' ' U\" \";", "r = u8R\"   \" L\" \" u' ' U\" \";", false, 0},
-      {"p = L'a';", "cccchhhhc", "p = L' ';", "p = L' ';", false, 0},
+       "r =    \"   \"  \" \"  ' '  \" \";", "r =    \"   \"  \" \"  ' '  \" \";", false, 0},
+      {"p = L'a';", "cccchhhhc", "p =  ' ';", "p =  ' ';", false, 0},
       {"FOOR\"x\";", "ccccsssc", "FOOR\" \";", "FOOR\" \";", false, 0},  // FOOR is no prefix
       {"\"a\"\"b\"", "ssssss", "\" \"\" \"", "\" \"\" \"", false, 0},
       // Preprocessor lines, continuations, comments inside them.
@@ -84,7 +84,7 @@ TEST_CASE("source_text: mask and views for every byte kind") {
       {"a /* open", "ccbbbbbbb", "a        ", "a        ", true, 2},
       {"s = \"open\nx", "ccccssssscc", "s = \"    \nx", "s = \"    \nx", true, 4},
       {"c = 'x", "cccchh", "c = ' ", "c = ' ", true, 4},
-      {"R\"d(never", "sssssssss", "R\"       ", "R\"       ", true, 0},
+      {"R\"d(never", "sssssssss", " \"       ", " \"       ", true, 0},
   };
   for (const MaskCase& c : cases) {
     SourceText s("t.cu", c.input);
