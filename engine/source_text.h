@@ -17,7 +17,9 @@ enum class ByteKind : std::uint8_t {
   BlockComment,
   String,        // "..." and raw strings R"d(...)d", quotes and prefix included
   Char,          // '...'
-  Preprocessor,  // a # line, with its \ continuations (comments inside it are still comments)
+  Preprocessor,  // a # line, with its \ continuations (comments inside it are still comments;
+                 // literals inside it, as in #include "a.h", are Preprocessor too). The newline
+                 // that ends a directive or a line comment is Code.
 };
 
 struct LineCol {
@@ -43,10 +45,15 @@ class SourceText {
   // Like code_view() but preprocessor lines are kept (for rules that opt in to them).
   const std::string& code_and_preprocessor_view() const { return m_code_pp_view; }
 
+  // Offsets past the end are clamped to size(); line_col(size()) is the position after the last
+  // byte. Spliced lines (backslash-newline) count as separate lines, as editors show them.
   LineCol line_col(std::size_t offset) const;
+  // Number of '\n' + 1: an empty file has one (empty) line, "a\n" has two.
   std::size_t line_count() const { return m_line_starts.size(); }
 
-  // True when the scan ended inside a block comment / string / char literal (reported by callers).
+  // True when a block comment or raw string never ends, or a string / char literal meets an
+  // unescaped newline (the literal then stops there, so one stray quote cannot hide the rest of
+  // the file). Directives are exempt (#error don't). The offset is that of the first one.
   bool has_unterminated_literal() const { return m_unterminated.has_value; }
   std::size_t unterminated_offset() const { return m_unterminated.offset; }
 

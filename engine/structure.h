@@ -19,7 +19,8 @@ struct Param {
   bool is_const = false;      // `const` anywhere before the name (const T *p, const T x[N], const T n)
   int pointer_depth = 0;      // number of '*'
   bool is_array = false;      // declared as name[extent] or name[]
-  std::string array_extent;   // "1000000" for x[1000000]; "" for x[] or a non-array
+  std::string array_extent;   // "1000000" for x[1000000]; "" for x[] or a non-array; a
+                              // multi-dimensional x[2][3] gives "2][3" (first '[' .. last ']')
   bool is_reference = false;  // T &x (C++ only; reported in kernels)
 };
 
@@ -36,6 +37,8 @@ struct Function {
   std::string launch_bounds;   // text inside __launch_bounds__(...), "" if absent
   std::vector<Param> params;   // empty for (void) or ()
   Span decl;                   // first qualifier .. ';' of a prototype or '}' of a definition
+                               // (a function-like macro invocation before it is not included;
+                               // an unclosed body runs to the end of the file, reported)
   Span name_span;
   Span params_span;            // between '(' and ')' of the parameter list, exclusive
   Span signature;              // decl.begin .. ')' of the parameter list, inclusive
@@ -53,18 +56,21 @@ struct GlobalVar {
 };
 
 struct TypeBlock {
-  Span decl;                   // `typedef struct ... } NAME;` or `struct NAME { ... };`
-  std::string name;            // typedef name, or the struct tag
+  Span decl;                   // `typedef struct ... } NAME;` or `struct NAME { ... };` (also
+                               // union / enum / class blocks); `typedef struct tag NAME;` is none
+  std::string name;            // typedef name, or the struct tag ("" for an anonymous block)
 };
 
 struct Include {
-  Span span;                   // the whole #include line (continuations included), without '\n'
+  Span span;                   // the whole #include line (continuations and a trailing comment
+                               // included), without the final '\n' (or "\r\n")
   std::string target;          // text between <> or ""
   bool is_system = false;      // <...>
 };
 
 struct Launch {
-  Span statement;              // kernel name .. ';' inclusive
+  Span statement;              // kernel name .. ';' inclusive (.. ')' when the ';' is missing,
+                               // which is reported as GC2CL-E103)
   Span name_span;
   std::string kernel;
   std::vector<std::string> config;  // <<<...>>> split at top-level commas, each trimmed and
