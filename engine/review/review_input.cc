@@ -101,21 +101,28 @@ Severity parse_severity(const std::string& name) {
   return Severity::Error;
 }
 
-// One provenance record; `output_path` is filled from the record when it names its output.
-bool parse_provenance(const json& record, ProvenanceEntry* entry, std::string* output_path) {
+// One provenance record, in the report's shape (rulesets/README.md, "gc2cl-report.json"):
+// {"rule", "source": {"begin","end"}, "output": {"begin","end"}} or with [begin, end] arrays or
+// *_span keys. `output_path` is filled when the record names its output file. A record without a
+// source span (generated text standing for no source bytes) gets `*has_source = false`.
+bool parse_provenance(const json& record, ProvenanceEntry* entry, std::string* output_path,
+                      bool* has_source) {
   if (!record.is_object()) return false;
   entry->rule = string_field(record, {"rule", "rule_id", "generator"});
-  *output_path = string_field(record, {"output", "output_file", "out"});
+  *output_path = string_field(record, {"output_file", "output", "out"});
   const json* source = nullptr;
   const json* output = nullptr;
   for (const char* name : {"source_span", "source", "src"}) {
-    if (record.contains(name) && !record[name].is_string()) source = &record[name];
+    if (record.contains(name) && !record[name].is_string() && !record[name].is_null()) {
+      source = &record[name];
+    }
   }
-  for (const char* name : {"output_span", "out_span", "dest"}) {
+  for (const char* name : {"output_span", "output", "out_span", "dest"}) {
     if (record.contains(name) && !record[name].is_string()) output = &record[name];
   }
-  if (source == nullptr || output == nullptr) return false;
-  return parse_span(*source, &entry->source) && parse_span(*output, &entry->output);
+  if (output == nullptr || !parse_span(*output, &entry->output)) return false;
+  *has_source = source != nullptr;
+  return source == nullptr || parse_span(*source, &entry->source);
 }
 
 struct Loader {
@@ -173,7 +180,8 @@ struct Loader {
       file.source_path = string_field(entry, {"source", "path", "input"});
       file.kind = string_field(entry, {"kind", "class", "classification"});
       if (file.source_path.empty()) return fail("an entry of 'files' names no source");
-      if (!load_text(export_dir, file.source_path, &file.original)) continue;
+      // A symlink is reported, never followed (GC2CL-W025): do not read through it either.
+      if (file.kind != "symlink" && !load_text(export_dir, file.source_path, &file.original)) continue;
       const json* outputs = nullptr;
       for (const char* name : {"outputs", "emitted", "output"}) {
         if (entry.contains(name)) outputs = &entry[name];
@@ -189,13 +197,7 @@ struct Loader {
             text.relative_path = output.get<std::string>();
           } else if (output.is_object()) {
             text.relative_path = string_field(output, {"path", "file", "output"});
-            if (output.contains("provenance") && output["provenance"].is_array()) {
-              for (const json& record : output["provenance"]) {
-                ProvenanceEntry p;
-                std::string ignored;
-                if (parse_provenance(record, &p, &ignored)) text.provenance.push_back(p);
-              }
-            }
+            if (output.contains("provenance")) add_records(output["provenance"], &text);
           }
           if (text.relative_path.empty()) return fail("an output of '" + file.source_path +
                                                       "' has no path");
@@ -212,29 +214,48 @@ struct Loader {
     }
   }
 
+  // Appends a list of records to `text`. A record without a source span is an insertion where
+  // the previous record's source ended.
+  void add_records(const json& list, EmittedText* text) {
+    if (!list.is_array()) return fail("provenance of '" + text->relative_path + "' is not a list");
+    for (const json& record : list) {
+      ProvenanceEntry p;
+      std::string ignored;
+      bool has_source = true;
+      if (!parse_provenance(record, &p, &ignored, &has_source)) {
+        return fail("a provenance record of '" + text->relative_path + "' has no output span");
+      }
+      if (!has_source) {
+        std::size_t at = text->provenance.empty() ? 0 : text->provenance.back().source.end;
+        p.source = Span{at, at};
+      }
+      text->provenance.push_back(p);
+    }
+  }
+
   void read_provenance(const json& report, const std::map<std::string, EmittedText*>& by_output) {
     if (!report.contains("provenance")) return;
     const json& list = report["provenance"];
     if (list.is_object()) {
-      // {"x.cpp": [records...], ...}
+      // {"a.cl": [records...], ...}: the report's documented shape.
       for (auto it = list.begin(); it != list.end(); ++it) {
         auto target = by_output.find(it.key());
-        if (target == by_output.end() || !it.value().is_array()) continue;
-        for (const json& record : it.value()) {
-          ProvenanceEntry p;
-          std::string ignored;
-          if (parse_provenance(record, &p, &ignored)) target->second->provenance.push_back(p);
+        if (target == by_output.end()) {
+          return fail("provenance names '" + it.key() + "', which no file lists as an output");
         }
+        add_records(it.value(), target->second);
       }
       return;
     }
     if (!list.is_array()) return fail("'provenance' is neither a list nor an object");
     for (const json& record : list) {
-      ProvenanceEntry p;
       std::string output_path;
-      if (!parse_provenance(record, &p, &output_path)) continue;
+      if (record.is_object()) output_path = string_field(record, {"output_file", "output"});
       auto target = by_output.find(output_path);
-      if (target != by_output.end()) target->second->provenance.push_back(p);
+      if (target == by_output.end()) {
+        return fail("a provenance record names output '" + output_path + "', which no file lists");
+      }
+      add_records(json::array({record}), target->second);
     }
   }
 
@@ -372,6 +393,31 @@ ReviewLoadResult parse_review_report(const std::string& report_json, const std::
     }
   }
   return loader.result;
+}
+
+void merge_rule_descriptions(ReviewInput* input, const std::vector<RuleInfo>& described) {
+  std::map<std::string, RuleInfo> rules;
+  for (const RuleInfo& r : input->rules) rules[r.id] = r;
+  // The report lists every rule it applied; an id it lacks is a leftover check (or the report has
+  // no rule list): add it when diagnostics name it, counting them, or when nothing was listed.
+  std::map<std::string, int> diagnosed;
+  for (const Diagnostic& d : input->diagnostics) ++diagnosed[d.rule];
+  bool listed = !rules.empty();
+  for (const RuleInfo& d : described) {
+    auto it = rules.find(d.id);
+    if (it == rules.end()) {
+      if (listed && diagnosed.count(d.id) == 0) continue;
+      RuleInfo info = d;
+      info.hits = diagnosed.count(d.id) != 0 ? diagnosed[d.id] : 0;
+      rules.emplace(d.id, info);
+      continue;
+    }
+    if (!d.description.empty()) it->second.description = d.description;
+    if (!d.status.empty()) it->second.status = d.status;
+    if (!d.message.empty()) it->second.message = d.message;
+  }
+  input->rules.clear();
+  for (auto& [id, info] : rules) input->rules.push_back(std::move(info));
 }
 
 ReviewLoadResult load_review_input(const std::string& export_dir, const std::string& out_dir,

@@ -66,4 +66,9 @@ ReviewLoadResult load_review_input(const std::string& export_dir, const std::str
 ReviewLoadResult parse_review_report(const std::string& report_json, const std::string& export_dir,
                                      const std::string& out_dir);
 
+// Fills description/status/message of `input->rules` from `described` (matched by id). A described
+// id the report does not list (a leftover check) is added when a diagnostic names it, with the
+// number of such diagnostics as hits; all are added (0 hits) when the report lists no rules.
+void merge_rule_descriptions(ReviewInput* input, const std::vector<RuleInfo>& described);
+
 }  // namespace gc2cl

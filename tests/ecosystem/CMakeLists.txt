@@ -13,7 +13,7 @@ if(NOT TARGET gc2cl_review)
 endif()
 
 add_library(ecosystem_fixture STATIC review_fixture.cc)
-target_link_libraries(ecosystem_fixture PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(ecosystem_fixture PUBLIC gc2cl_review PRIVATE nlohmann_json::nlohmann_json)
 gc2cl_warnings(ecosystem_fixture)
 
 add_executable(ecosystem_tests review_test.cc ${PROJECT_SOURCE_DIR}/tests/catch_main.cc)

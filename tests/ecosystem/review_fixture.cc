@@ -81,9 +81,15 @@ struct Edit {
   const char* output;   // substring of the output ("" = deletion)
 };
 
+int line_of(const std::string& text, std::size_t offset) {
+  int line = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
+  return line;
+}
+
 // Finds each edit's substrings in order, so repeated text maps to the right occurrence.
 nlohmann::json spans(const std::string& original, const std::string& output,
-                     const std::vector<Edit>& edits, const std::string& output_path) {
+                     const std::vector<Edit>& edits) {
   nlohmann::json list = nlohmann::json::array();
   std::size_t src_at = 0, out_at = 0;
   for (const Edit& e : edits) {
@@ -91,10 +97,15 @@ nlohmann::json spans(const std::string& original, const std::string& output,
     std::size_t o = std::string(e.output).empty() ? out_at : output.find(e.output, out_at);
     if (s == std::string::npos || o == std::string::npos) return nullptr;
     std::size_t s_end = s + std::string(e.source).size(), o_end = o + std::string(e.output).size();
-    list.push_back({{"rule", e.rule},
-                    {"output", output_path},
-                    {"source_span", {s, s_end}},
-                    {"output_span", {o, o_end}}});
+    nlohmann::json record = {{"rule", e.rule},
+                             {"source_file", "mini.cu"},
+                             {"output", {{"begin", o}, {"end", o_end}, {"line", line_of(output, o)}}}};
+    if (std::string(e.source).empty() && std::string(e.rule) == "generator/device-prelude") {
+      // Generated text standing for no source bytes: the report writes no source span.
+    } else {
+      record["source"] = {{"begin", s}, {"end", s_end}, {"line", line_of(original, s)}};
+    }
+    list.push_back(record);
     src_at = s_end;
     out_at = o_end;
   }
@@ -108,6 +119,21 @@ bool write(const std::string& path, const std::string& bytes) {
 }
 
 }  // namespace
+
+std::vector<RuleInfo> fixture_rule_descriptions() {
+  return {
+      {"gpucoder/include-cuda-runtime", 0, "cuda_runtime.h becomes the helper runtime header",
+       "supported", ""},
+      {"gpucoder/static-cast", 0, "static_cast<T>(e) becomes (T)(e) in OpenCL C", "supported", ""},
+      {"gpucoder/block-index", 0, "blockIdx.x -> get_group_id(0)", "supported", ""},
+      {"gpucoder/thread-index", 0, "threadIdx.x -> get_local_id(0)", "supported", ""},
+      {"gpucoder/warp-shuffle", 0, "warp shuffles have no OpenCL 1.2 equivalent", "unsupported",
+       "warp shuffle is not supported"},
+      {"gpucoder/cublas-call", 0, "cuBLAS calls are reported", "unsupported", ""},
+      {"leftover/host-cuda", 0, "CUDA token left in host code", "leftover check", ""},
+      {"leftover/threadIdx", 0, "threadIdx left in device code", "leftover check", ""},
+  };
+}
 
 bool write_review_fixture(const std::string& root) {
   std::string ex = root + "/export", out = root + "/out";
@@ -126,7 +152,7 @@ bool write_review_fixture(const std::string& root) {
       {"generator/launch", "mini_kernel1<<<1U, 256U>>>(*gpu_x, *gpu_y);",
        "gc2cl::launch(gc2cl_program, \"mini_kernel1\", 1U, 256U,\n"
        "                {gc2cl::global_arg(*gpu_x), gc2cl::global_arg(*gpu_y)});"},
-  }, "mini.cpp");
+  });
   nlohmann::json cl_prov = spans(cu, cl, {
       {"generator/device-prelude", "", "#include \"gc2cl_device.h\"\n"},
       {"generator/kernel-signature",
@@ -135,14 +161,15 @@ bool write_review_fixture(const std::string& root) {
       {"gpucoder/static-cast", "static_cast<int32_T>(", "(int32_T)("},
       {"gpucoder/block-index", "blockIdx.x", "get_group_id(0)"},
       {"gpucoder/thread-index", "threadIdx.x", "get_local_id(0)"},
-  }, "mini.cl");
+  });
   if (cpp_prov.is_null() || cl_prov.is_null()) return false;
-  nlohmann::json provenance = cpp_prov;
-  for (auto& p : cl_prov) provenance.push_back(p);
+  nlohmann::json provenance = {{"mini.cpp", cpp_prov}, {"mini.cl", cl_prov}};
 
   std::size_t shfl_line = 23;
   nlohmann::json report = {
-      {"tool", {{"name", "gc2cl"}, {"version", "0.1.0"}}},
+      {"gc2cl_version", "0.1.0"},
+      {"report_version", 1},
+      {"ruleset", "gpucoder"},
       {"export", "mini"},
       {"target", "pocl-cpu"},
       {"files",
@@ -158,19 +185,10 @@ bool write_review_fixture(const std::string& root) {
          {"param_bytes", 0}, {"original_param_count", 0}, {"packed", false},
          {"exceeds_target_limits", false}}}},
       {"rules",
-       {{{"id", "gpucoder/include-cuda-runtime"}, {"hits", 1}, {"status", "supported"},
-         {"description", "cuda_runtime.h becomes the helper runtime header"}},
-        {{"id", "gpucoder/static-cast"}, {"hits", 1}, {"status", "supported"},
-         {"description", "static_cast<T>(e) becomes (T)(e) in OpenCL C"}},
-        {{"id", "gpucoder/block-index"}, {"hits", 1}, {"status", "supported"},
-         {"description", "blockIdx.x -> get_group_id(0)"}},
-        {{"id", "gpucoder/thread-index"}, {"hits", 1}, {"status", "supported"},
-         {"description", "threadIdx.x -> get_local_id(0)"}},
-        {{"id", "gpucoder/warp-shuffle"}, {"hits", 1}, {"status", "unsupported"},
-         {"description", "warp shuffles have no OpenCL 1.2 equivalent"},
-         {"message", "warp shuffle is not supported"}},
-        {{"id", "gpucoder/cublas-call"}, {"hits", 0}, {"status", "unsupported"},
-         {"description", "cuBLAS calls are reported"}}}},
+       {{"gpucoder/include-cuda-runtime", 1}, {"gpucoder/static-cast", 1},
+        {"gpucoder/block-index", 1}, {"gpucoder/thread-index", 1}, {"gpucoder/warp-shuffle", 1},
+        {"gpucoder/cublas-call", 0}}},
+      {"rules_never_fired", {"gpucoder/cublas-call"}},
       {"diagnostics",
        {{{"code", "GC2CL-W201"}, {"severity", "warning"}, {"file", "mini.cu"}, {"line", shfl_line},
          {"col", 3}, {"rule", "gpucoder/warp-shuffle"}, {"message", "warp shuffle <__shfl_down_sync> is not supported"},

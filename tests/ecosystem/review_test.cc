@@ -29,6 +29,7 @@ gc2cl::ReviewInput fixture_input() {
   gc2cl::ReviewLoadResult r = gc2cl::load_review_input(root + "/export", root + "/out");
   for (const auto& e : r.errors) INFO(e.code << " " << e.file << ": " << e.message);
   REQUIRE(r.ok);
+  gc2cl::merge_rule_descriptions(&r.input, gc2cl::testing::fixture_rule_descriptions());
   return r.input;
 }
 
@@ -63,10 +64,19 @@ TEST_CASE("load_review_input reads files, outputs, provenance, kernels, rules, d
   REQUIRE(in.diagnostics.size() == 2);
   CHECK(in.diagnostics[0].line == 23);
   CHECK(in.diagnostics[0].severity == gc2cl::Severity::Warning);
-  // Rules: the report's six plus the generators seen only in provenance, sorted by id.
-  REQUIRE(in.rules.size() == 10);
+  // Rules: the report's six, the generators seen only in provenance, and the one leftover check
+  // a diagnostic names (not the undiagnosed one), sorted by id; descriptions merged in.
+  REQUIRE(in.rules.size() == 11);
   CHECK(in.rules.front().id == "generator/device-prelude");
-  CHECK(in.rules.back().id == "gpucoder/warp-shuffle");
+  CHECK(in.rules.back().id == "leftover/host-cuda");
+  CHECK(in.rules.back().hits == 1);
+  CHECK(in.rules[8].id == "gpucoder/thread-index");
+  CHECK(in.rules[8].description == "threadIdx.x -> get_local_id(0)");
+  // A record without a source span is an insertion where the previous source ended (here: 0).
+  const gc2cl::ProvenanceEntry& prelude = in.files[0].outputs[1].provenance[0];
+  CHECK(prelude.rule == "generator/device-prelude");
+  CHECK(prelude.source.begin == 0);
+  CHECK(prelude.source.empty());
 }
 
 TEST_CASE("load_review_input failures are values naming the problem") {
@@ -156,11 +166,11 @@ TEST_CASE("render_review_html: self-contained, escaped, every change linked to i
   // Summary figures.
   CHECK(html.find("<div class=\"card\" id=\"sum-kernels-translated\"><b>1</b>") != std::string::npos);
   CHECK(html.find("<div class=\"card\" id=\"sum-kernels-unsupported\"><b>1</b>") != std::string::npos);
-  CHECK(html.find("<b>9</b><span>rules fired of 10</span>") != std::string::npos);
+  CHECK(html.find("<b>10</b><span>rules fired of 11</span>") != std::string::npos);
   // Every provenance entry is a row in a change table, linked to its rule's row.
   CHECK(count(html, "<tr class=\"change\"") == 8);
   for (const gc2cl::RuleInfo& r : in.rules) {
-    if (r.hits == 0 || r.id.rfind("gpucoder/warp", 0) == 0) continue;
+    if (r.hits == 0 || r.id.rfind("gpucoder/warp", 0) == 0 || r.id.rfind("leftover/", 0) == 0) continue;
     INFO("rule " << r.id);
     CHECK(html.find(">" + r.id + "</a>") != std::string::npos);
   }

@@ -2,7 +2,7 @@
 # The review page in a real headless Chromium: the DOM after scripts ran holds every file, every
 # change row with its rule link, and the diagnostics; a screenshot is taken and checked to be a
 # non-blank 1400x900 PNG (kept in WORK/review.png for a human to look at).
-#   review_browser.sh REVIEW_RENDER WORK [EXPORT OUT]   (default: the built-in fixture)
+#   review_browser.sh REVIEW_RENDER WORK [EXPORT OUT [RENDER_OPTION...]]   (default: the fixture)
 # Exit 77 (skipped) when no chromium is installed.
 set -euo pipefail
 render=$1 work=$2
@@ -14,11 +14,14 @@ fi
 rm -rf "$work" && mkdir -p "$work"
 if [ $# -ge 4 ]; then
   export_dir=$3 out_dir=$4
+  shift 4
+  options=("$@")
 else
   "$render" --fixture "$work/fixture"
   export_dir=$work/fixture/export out_dir=$work/fixture/out
+  options=(--fixture-rules)
 fi
-"$render" "$export_dir" "$out_dir" "$work/review.html"
+"$render" "$export_dir" "$out_dir" "$work/review.html" "${options[@]}"
 
 profile=$(mktemp -d)
 trap 'rm -rf "$profile"' EXIT
@@ -51,11 +54,9 @@ for f in files:
 # Every recorded edit is a change row whose rule cell names its rule.
 rows = re.findall(r'<tr class="change" id="[^"]+"><td>\d+</td><td>(.*?)</td>', dom)
 check(attrs.get("changes") == str(len(rows)), "change rows counted by script and by DOM differ")
-edits = [p["rule"] for p in report.get("provenance", []) if p.get("rule")]
-for f in report["files"]:
-    for o in f.get("outputs", []):
-        if isinstance(o, dict):
-            edits += [p["rule"] for p in o.get("provenance", []) if p.get("rule")]
+prov = report.get("provenance", {})
+records = [r for lst in prov.values() for r in lst] if isinstance(prov, dict) else prov
+edits = [r["rule"] for r in records if r.get("rule")]
 if edits:
     rules_on_rows = [re.sub(r"<[^>]+>", "", r) for r in rows]
     check(sorted(rules_on_rows) == sorted(edits), f"rows name {sorted(rules_on_rows)}, report {sorted(edits)}")

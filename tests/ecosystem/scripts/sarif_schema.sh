@@ -27,7 +27,7 @@ files=("$@")
 if [ ${#files[@]} -eq 0 ]; then
   rm -rf "$work/fixture"
   "$render" --fixture "$work/fixture"
-  "$render" "$work/fixture/export" "$work/fixture/out" "$work/review.html" "$work/fixture.sarif"
+  "$render" "$work/fixture/export" "$work/fixture/out" "$work/review.html" --sarif "$work/fixture.sarif" --fixture-rules
   "$render" --sarif-edge-cases "$work/edge-cases.sarif"
   files=("$work/fixture.sarif" "$work/edge-cases.sarif")
 fi
