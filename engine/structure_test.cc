@@ -697,3 +697,103 @@ TEST_CASE("structure: rarer declaration shapes") {
 
 }  // namespace
 }  // namespace gc2cl
+
+namespace gc2cl {
+namespace {
+
+TEST_CASE("structure: file-scope near misses, one per line of the table") {
+  const char* const cases[] = {
+      "if (a) { b(); }\n",
+      "while (x) {}\n",
+      "switch (k) { case 1: break; }\n",
+      "for (;;) {}\n",
+      "return f(x);\n",
+      "x = sizeof(int);\n",
+      "#define F(x) void f(x) {}\n",
+      "#define K static __global__ void k(int n);\n",
+      "FOO(bar)\n",
+      "FOO(bar);\n",
+      "a.b(c);\n",
+      "p->f(x);\n",
+      "int v = g(1);\n",
+      "static real_T (*gpu_clone)[100];\n",
+      "typedef void (*cb_t)(int);\n",
+      "typedef int fn_t(int);\n",
+      "/* void f(int x) {} */\n",
+      "// static __global__ void k(dim3 blockArg);\n",
+      "const char* s = \"void f(int);\";\n",
+      "Foo obj(1, 2);\n",
+      "dim3 grid(1U, 1U, 1U);\n",
+      "static boolean_T gpuConstsCopied_foo = false;\n",
+      "x = (y)(z);\n",
+      "*p = f(q);\n",
+  };
+  for (const char* text : cases) {
+    SourceText src("near.cu", text);
+    Structure s = scan_structure(src);
+    std::string found;
+    for (const Function& f : s.functions) found += f.name + " ";
+    INFO("input: " << text << "found functions: " << found);
+    CHECK(s.functions.empty());
+    CHECK(s.launches.empty());
+    CHECK(s.globals.empty());
+    CHECK(s.problems.empty());
+  }
+}
+
+TEST_CASE("structure: random mutations keep every span inside the text") {
+  const std::string seed =
+      "#include \"a.h\"\n"
+      "static __global__ __launch_bounds__(1024, 1) void k(const real_T x[100],\n"
+      "  real_T *y, const int32_T n)\n"
+      "{\n  y[0] = x[static_cast<int32_T>(n)]; /* c */ // d\n  s = \"q\\\"\"; c = '\\'';\n}\n"
+      "typedef struct { real_T *data; } emx;\n"
+      "__constant__ real_T t[2] = {1.0, 2.0};\n"
+      "void h(void)\n{\n  k<<<dim3(1U, 1U, 1U),\n    dim3(32U, 1U, 1U)>>>\n    (*gpu_x, gpu_y, n);\n}\n";
+  const char alphabet[] = "(){}[]<>;,\"'/*\\#\n xk:";
+  std::uint32_t state = 42;
+  auto next = [&]() {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  std::size_t launches_seen = 0;
+  for (int round = 0; round < 3000; ++round) {
+    std::string text = seed;
+    int edits = 1 + static_cast<int>(next() % 4);
+    for (int e = 0; e < edits; ++e) {
+      std::size_t pos = next() % (text.size() + 1);
+      if (next() % 2 == 0 && pos < text.size())
+        text.erase(pos, 1);
+      else
+        text.insert(pos, 1, alphabet[next() % (sizeof alphabet - 1)]);
+    }
+    SourceText src("m.cu", text);
+    Structure s = scan_structure(src);
+    const std::size_t n = text.size();
+    auto inside = [&](Span sp) { return sp.begin <= sp.end && sp.end <= n; };
+    bool ok = true;
+    for (const Function& f : s.functions) {
+      ok = ok && inside(f.decl) && inside(f.name_span) && inside(f.params_span) &&
+           inside(f.signature) && inside(f.body) && !f.name.empty();
+      ok = ok && f.decl.begin <= f.name_span.begin && f.name_span.end <= f.decl.end;
+      for (const Param& p : f.params)
+        ok = ok && (p.span.empty() || (p.span.begin >= f.params_span.begin &&
+                                       p.span.end <= f.params_span.end));
+    }
+    for (const Launch& l : s.launches) {
+      ok = ok && inside(l.statement) && l.name_span.begin == l.statement.begin;
+      for (Span sp : l.config_spans) ok = ok && inside(sp) && sp.end <= l.statement.end;
+      for (Span sp : l.arg_spans) ok = ok && inside(sp) && sp.end <= l.statement.end;
+      ok = ok && l.enclosing_function < static_cast<int>(s.functions.size());
+    }
+    for (const Diagnostic& d : s.problems)
+      ok = ok && d.line >= 1 && static_cast<std::size_t>(d.line) <= src.line_count();
+    launches_seen += s.launches.size();
+    INFO("round " << round << " input:\n" << text);
+    REQUIRE(ok);
+  }
+  CHECK(launches_seen > 1000);  // most mutations leave the launch recognisable
+}
+
+}  // namespace
+}  // namespace gc2cl
