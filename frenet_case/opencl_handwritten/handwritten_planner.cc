@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "frenet_candidates_cl.h"  // k_frenet_candidates_cl: the kernel source, embedded at build time
@@ -14,6 +15,8 @@ namespace frenet {
 namespace {
 
 enum class WaitMode { block, poll };
+
+constexpr double k_infinity = std::numeric_limits<double>::infinity();
 
 std::string env_or(const char* name, const char* fallback)
 {
@@ -87,6 +90,7 @@ class HandwrittenPlanner final : public Planner {
     }
     std::string options = "-cl-std=CL1.2";
     if (env_or("FRENET_CL_FP_CONTRACT", "off") == "off") options += " -DFRENET_FP_CONTRACT_OFF";
+    options += " " + env_or("FRENET_CL_BUILD_OPTIONS", "");
     rc = clBuildProgram(m_program, static_cast<cl_uint>(devices.size()), devices.data(),
                         options.c_str(), nullptr, nullptr);
     if (rc != CL_SUCCESS) {
@@ -170,7 +174,6 @@ class HandwrittenPlanner final : public Planner {
       rc |= clSetKernelArg(cl.kernel, 18, sizeof(cl_mem), &m_coef);
       rc |= clSetKernelArg(cl.kernel, 19, sizeof(cl_mem), &m_obstacles);
       rc |= clSetKernelArg(cl.kernel, 20, sizeof(cl_mem), &m_cost);
-      rc |= clSetKernelArg(cl.kernel, 21, sizeof(cl_mem), &m_feasible);
       if (rc != CL_SUCCESS) {
         error = cl_error("clSetKernelArg", rc);
         return false;
@@ -187,34 +190,31 @@ class HandwrittenPlanner final : public Planner {
         error = cl_error("clEnqueueNDRangeKernel", rc);
         return false;
       }
-      cl_event done[2] = {nullptr, nullptr};
-      rc = clEnqueueReadBuffer(cl.queue, m_feasible, CL_FALSE, begin, end - begin,
-                               &out.feasible[begin], 0, nullptr, &done[0]);
-      if (rc == CL_SUCCESS) {
-        rc = clEnqueueReadBuffer(cl.queue, m_cost, CL_FALSE, begin * sizeof(double),
-                                 (end - begin) * sizeof(double), &out.cost[begin], 0, nullptr,
-                                 &done[1]);
-      }
+      cl_event done = nullptr;
+      rc = clEnqueueReadBuffer(cl.queue, m_cost, CL_FALSE, begin * sizeof(double),
+                               (end - begin) * sizeof(double), &out.cost[begin], 0, nullptr,
+                               &done);
       if (rc != CL_SUCCESS) {
         error = cl_error("clEnqueueReadBuffer", rc);
         return false;
       }
       clFlush(cl.queue);
-      reads.push_back(done[0]);
-      reads.push_back(done[1]);
+      reads.push_back(done);
     }
     const bool waited = wait_all(reads, error);
     for (cl_event e : reads) clReleaseEvent(e);
     if (!waited) return false;
 
-    // Argmin over feasible candidates, ties to the smallest index.
+    // Feasible <=> finite cost. Argmin over feasible candidates, ties to the smallest index.
     int winner = -1;
     int n_feasible = 0;
     double best = 0.0;
     for (int c = 0; c < n_cand; ++c) {
-      if (!out.feasible[static_cast<size_t>(c)]) continue;
-      ++n_feasible;
       const double cost = out.cost[static_cast<size_t>(c)];
+      const bool ok = cost < k_infinity;
+      out.feasible[static_cast<size_t>(c)] = ok;
+      if (!ok) continue;
+      ++n_feasible;
       if (winner < 0 || cost < best) {
         best = cost;
         winner = c;
@@ -266,12 +266,8 @@ class HandwrittenPlanner final : public Planner {
   {
     if (n_cand <= m_capacity) return true;
     if (m_cost) clReleaseMemObject(m_cost);
-    if (m_feasible) clReleaseMemObject(m_feasible);
     cl_int rc = CL_SUCCESS;
     m_cost = clCreateBuffer(m_context, CL_MEM_WRITE_ONLY, n_cand * sizeof(double), nullptr, &rc);
-    if (rc == CL_SUCCESS) {
-      m_feasible = clCreateBuffer(m_context, CL_MEM_WRITE_ONLY, n_cand, nullptr, &rc);
-    }
     if (rc != CL_SUCCESS) {
       error = cl_error("clCreateBuffer", rc);
       m_capacity = 0;
@@ -312,7 +308,7 @@ class HandwrittenPlanner final : public Planner {
       if (cl.kernel) clReleaseKernel(cl.kernel);
       if (cl.queue) clReleaseCommandQueue(cl.queue);
     }
-    for (cl_mem mem : {m_knots, m_coef, m_obstacles, m_cost, m_feasible}) {
+    for (cl_mem mem : {m_knots, m_coef, m_obstacles, m_cost}) {
       if (mem) clReleaseMemObject(mem);
     }
     if (m_program) clReleaseProgram(m_program);
@@ -328,7 +324,6 @@ class HandwrittenPlanner final : public Planner {
   cl_mem m_coef = nullptr;
   cl_mem m_obstacles = nullptr;
   cl_mem m_cost = nullptr;
-  cl_mem m_feasible = nullptr;
   size_t m_capacity = 0;
   size_t m_local_size = 0;
   WaitMode m_wait = WaitMode::block;

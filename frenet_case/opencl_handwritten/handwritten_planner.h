@@ -17,6 +17,7 @@ namespace frenet {
 //   GC2CL_WAIT      block (default): blocking read; poll: flush, then busy-poll the event status
 //   FRENET_CL_LOCAL_SIZE  work-group size (default 0: the runtime chooses)
 //   FRENET_CL_FP_CONTRACT off|on  (default off: #pragma OPENCL FP_CONTRACT OFF)
+//   FRENET_CL_BUILD_OPTIONS  extra clBuildProgram options (for experiments)
 // Returns nullptr and sets `error` when no OpenCL device or fp64 is available or the program does
 // not build.
 std::unique_ptr<Planner> make_handwritten_planner(std::string& error);
