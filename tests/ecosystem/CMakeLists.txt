@@ -37,3 +37,15 @@ endfunction()
 
 eco_script_test(review_browser $<TARGET_FILE:review_render> ${eco_work}/browser)
 eco_script_test(sarif_schema $<TARGET_FILE:review_render> ${eco_work}/sarif)
+eco_script_test(cmake_package ${CMAKE_BINARY_DIR} ${eco_work}/package
+                ${PROJECT_SOURCE_DIR}/examples/cmake_project)
+
+# The gc2cl binary is engine/main.cc's target; until it exists the script tests that need it skip.
+if(TARGET gc2cl)
+  set(eco_gc2cl $<TARGET_FILE:gc2cl>)
+else()
+  set(eco_gc2cl ${CMAKE_BINARY_DIR}/engine/gc2cl)
+endif()
+eco_script_test(first_rule ${eco_gc2cl} ${PROJECT_SOURCE_DIR}/docs/write-your-first-rule.md
+                ${PROJECT_SOURCE_DIR}/examples/cmake_project/export/scale/rtwtypes.h
+                ${eco_work}/first_rule)
