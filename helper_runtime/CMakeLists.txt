@@ -1,1 +1,55 @@
-# Filled in by the component's owner.
+# helper_runtime: the CUDA-runtime and MathWorks-utility emulation translated host code links.
+#   gc2cl_runtime_core  pure C++ (pointer table, address space, memory API over a backend seam,
+#                       launch geometry, config, profile aggregation): unit-tested without OpenCL.
+#   gc2cl_runtime       + the OpenCL backend (context, queues, programs, launch). Alias gc2cl::runtime.
+set(GC2CL_DEVICE_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/device CACHE INTERNAL
+    "gc2cl_device.h folder, put on the -I path of every program the runtime builds")
+
+add_library(gc2cl_runtime_core STATIC
+  src/address_space.cc
+  src/cl_errors.cc
+  src/cuda_error_names.cc
+  src/device_memory.cc
+  src/error_state.cc
+  src/launch_geometry.cc
+  src/pointer_table.cc
+  src/profile_stats.cc
+  src/runtime_config.cc
+)
+target_include_directories(gc2cl_runtime_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# cl_errors.cc reads the OpenCL status constants from CL/cl.h; nothing links OpenCL here.
+target_include_directories(gc2cl_runtime_core PRIVATE
+                           $<TARGET_PROPERTY:OpenCL::OpenCL,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(gc2cl_runtime_core PRIVATE CL_TARGET_OPENCL_VERSION=120)
+set_target_properties(gc2cl_runtime_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_runtime_core)
+
+add_library(gc2cl_runtime STATIC
+  src/cl_context.cc
+  src/cl_memory.cc
+  src/cuda_api.cc
+  src/launch.cc
+  src/program_cache.cc
+  src/runtime.cc
+  src/wait.cc
+)
+add_library(gc2cl::runtime ALIAS gc2cl_runtime)
+target_include_directories(gc2cl_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(gc2cl_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120
+                           GC2CL_DEVICE_INCLUDE_DIR="${GC2CL_DEVICE_INCLUDE_DIR}")
+# An out-dir project that builds the runtime itself may name its kernel folder at build time
+# (third place in the .cl search order of docs/contracts.md).
+if(GC2CL_KERNEL_BUILD_DIR)
+  target_compile_definitions(gc2cl_runtime PRIVATE GC2CL_KERNEL_BUILD_DIR="${GC2CL_KERNEL_BUILD_DIR}")
+endif()
+target_link_libraries(gc2cl_runtime PUBLIC gc2cl_runtime_core OpenCL::OpenCL Threads::Threads
+                                    ${CMAKE_DL_LIBS})
+set_target_properties(gc2cl_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_runtime)
+
+if(GC2CL_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -177,12 +177,21 @@ cudaError_t runtime_info(RuntimeInfo* info);
 // source build, beside the .cl file (or in GC2CL_KERNEL_DIR).
 cudaError_t save_program_binary(const ProgramRef& program, const char* path);
 
+// How the program behind `program` was obtained, once it has been used: "source PATH",
+// "embedded source" or "binary PATH"; "" before its first launch.
+std::string program_origin(const ProgramRef& program);
+
 // Device address of a named symbol buffer (see cudaMemcpyToSymbol), created zero-filled with
 // `bytes` on first use; pass it to kernels with global_arg. nullptr on failure.
 void* symbol_address(const char* symbol, size_t bytes);
 
 // True if `p` lies inside a live allocation.
 bool is_device_pointer(const void* p);
+
+// Adds a folder to the .cl search order's third place ("the directory given at build time by the
+// out-dir's CMake project"). A translation unit compiled with -DGC2CL_KERNEL_BUILD_DIR="..."
+// registers that folder automatically through this header (see the end of the file).
+void add_kernel_search_dir(const char* dir);
 
 // Profiling (GC2CL_PROFILE=1): every kernel and transfer is timed through OpenCL events.
 enum class ProfileKind { kernel, transfer };
@@ -207,6 +216,16 @@ ProfileSnapshot profile_snapshot();
 void profile_reset();
 // Prints the summary table to stderr (also done at exit when GC2CL_PROFILE=1).
 void print_profile_summary();
+
+#ifdef GC2CL_KERNEL_BUILD_DIR
+namespace detail {
+inline bool register_build_kernel_dir() {
+  add_kernel_search_dir(GC2CL_KERNEL_BUILD_DIR);
+  return true;
+}
+inline const bool k_build_kernel_dir_registered = register_build_kernel_dir();
+}  // namespace detail
+#endif
 
 }  // namespace gc2cl
 

@@ -1,0 +1,264 @@
+#include "cl_memory.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "cl_errors.h"
+#include "error_state.h"
+#include "wait.h"
+
+namespace gc2cl {
+namespace {
+cudaError_t cl_fail(const std::string& what, cl_int err) { return fail(cuda_error_from_cl(err), cl_failure(what, err)); }
+constexpr size_t k_staging_block = 1024 * 1024;
+constexpr size_t k_staging_cap = 64 * 1024 * 1024;  // synchronise rather than stage more than this
+}  // namespace
+
+ClStream::ClStream(cl_context context, std::vector<cl_command_queue> queues, WaitStrategy wait,
+                   bool profiling, size_t base_address_align)
+    : m_context(context),
+      m_queues(std::move(queues)),
+      m_q0(m_queues.front()),
+      m_wait(wait),
+      m_profiling(profiling),
+      m_multi(m_queues.size() > 1),
+      m_align(base_address_align ? base_address_align : 1),
+      m_chunks(m_queues.size()) {}
+
+ClStream::~ClStream() {
+  synchronize();
+  for (auto& entry : m_sub_buffers)
+    for (auto& sub : entry.second) clReleaseMemObject(sub.second);
+  m_sub_buffers.clear();
+}
+
+void ClStream::command_done(std::vector<cl_event>&& events, ProfileKind kind, const char* name, uint64_t bytes) {
+  if (m_multi) {
+    for (cl_event e : m_deps) clReleaseEvent(e);
+    m_deps = events;
+    if (m_profiling)
+      for (cl_event e : events) clRetainEvent(e);
+  }
+  if (m_profiling) {
+    m_timed.push_back(Timed{std::move(events), kind, name, bytes});
+  }
+}
+
+void ClStream::collect_profile() {
+  for (Timed& t : m_timed) {
+    cl_ulong start = ~cl_ulong(0), end = 0;
+    bool ok = true;
+    for (cl_event e : t.events) {
+      cl_ulong s = 0, f = 0;
+      ok = ok && clGetEventProfilingInfo(e, CL_PROFILING_COMMAND_START, sizeof s, &s, nullptr) == CL_SUCCESS &&
+           clGetEventProfilingInfo(e, CL_PROFILING_COMMAND_END, sizeof f, &f, nullptr) == CL_SUCCESS;
+      start = std::min(start, s);
+      end = std::max(end, f);
+      clReleaseEvent(e);
+    }
+    if (ok && end >= start) m_profile.add(t.kind, t.name, static_cast<double>(end - start) * 1e-6, t.bytes);
+  }
+  m_timed.clear();
+}
+
+void ClStream::queue_drained() {
+  for (StagingBlock& b : m_staging) b.used = 0;
+  m_staged_bytes = 0;
+  if (m_multi) {
+    for (cl_event e : m_deps) clReleaseEvent(e);
+    m_deps.clear();
+  }
+  if (m_profiling) collect_profile();
+}
+
+cudaError_t ClStream::synchronize() {
+  cudaError_t e = cudaSuccess;
+  if (m_multi) {
+    e = wait_for_events(m_wait, wait_count(), wait_list(), "cudaDeviceSynchronize");
+  } else {
+    e = finish_queue(m_wait, m_q0, "cudaDeviceSynchronize");
+  }
+  queue_drained();
+  return e;
+}
+
+unsigned char* ClStream::stage(const void* src, size_t bytes) {
+  const size_t need = (bytes + 63) & ~size_t(63);
+  for (StagingBlock& b : m_staging) {
+    if (b.size - b.used >= need) {
+      unsigned char* p = b.data.get() + b.used;
+      b.used += need;
+      std::memcpy(p, src, bytes);
+      return p;
+    }
+  }
+  StagingBlock b;
+  b.size = std::max(k_staging_block, need);
+  b.data.reset(new unsigned char[b.size]);
+  b.used = need;
+  std::memcpy(b.data.get(), src, bytes);
+  unsigned char* p = b.data.get();
+  m_staging.push_back(std::move(b));
+  return p;
+}
+
+cudaError_t ClStream::enqueue_write(cl_mem dst, size_t offset, const void* src, size_t bytes, const char* name) {
+  const bool staged = bytes <= k_stage_limit;
+  if (staged && m_staged_bytes + bytes > k_staging_cap) {
+    const cudaError_t e = synchronize();
+    if (e != cudaSuccess) return e;
+  }
+  const void* from = staged ? stage(src, bytes) : src;
+  if (staged) m_staged_bytes += bytes;
+  // Unstaged copies must finish before returning (src is the caller's); staged ones need an event
+  // only for ordering/profiling.
+  const bool want_event = needs_event() || !staged;
+  cl_event ev = nullptr;
+  const cl_int err = clEnqueueWriteBuffer(m_q0, dst, CL_FALSE, offset, bytes, from, wait_count(), wait_list(),
+                                          want_event ? &ev : nullptr);
+  if (err != CL_SUCCESS) return cl_fail("clEnqueueWriteBuffer", err);
+  if (!staged) {
+    clFlush(m_q0);
+    const cudaError_t e = wait_for_events(m_wait, 1, &ev, "cudaMemcpy HostToDevice");
+    if (m_profiling && e == cudaSuccess) {
+      m_timed.push_back(Timed{{ev}, ProfileKind::transfer, name, bytes});
+    } else {
+      clReleaseEvent(ev);
+    }
+    // This write was the newest command: everything before it is complete too.
+    if (e == cudaSuccess) queue_drained();
+    return e;
+  }
+  if (want_event) command_done({ev}, ProfileKind::transfer, name, bytes);
+  if (m_multi) clFlush(m_q0);
+  return cudaSuccess;
+}
+
+cudaError_t ClStream::create_buffer(size_t bytes, BufferHandle* out) {
+  cl_int err = CL_SUCCESS;
+  cl_mem m = clCreateBuffer(m_context, CL_MEM_READ_WRITE, bytes, nullptr, &err);
+  if (!m) return cl_fail("cudaMalloc(" + std::to_string(bytes) + "): clCreateBuffer", err);
+  *out = m;
+  return cudaSuccess;
+}
+
+void ClStream::release_buffer(BufferHandle buffer) {
+  cl_mem m = static_cast<cl_mem>(buffer);
+  auto it = m_sub_buffers.find(m);
+  if (it != m_sub_buffers.end()) {
+    for (auto& sub : it->second) clReleaseMemObject(sub.second);
+    m_sub_buffers.erase(it);
+  }
+  // OpenCL keeps the storage alive until the commands already queued on it complete.
+  clReleaseMemObject(m);
+}
+
+cudaError_t ClStream::write(BufferHandle dst, size_t offset, const void* src, size_t bytes) {
+  return enqueue_write(static_cast<cl_mem>(dst), offset, src, bytes, "HtoD");
+}
+
+cudaError_t ClStream::write_args(cl_mem dst, const void* src, size_t bytes) {
+  return enqueue_write(dst, 0, src, bytes, "HtoD(args)");
+}
+
+cudaError_t ClStream::read(BufferHandle src, size_t offset, void* dst, size_t bytes) {
+  cl_event ev = nullptr;
+  cl_int err = clEnqueueReadBuffer(m_q0, static_cast<cl_mem>(src), CL_FALSE, offset, bytes, dst, wait_count(),
+                                   wait_list(), &ev);
+  if (err != CL_SUCCESS) return cl_fail("cudaMemcpy DeviceToHost: clEnqueueReadBuffer", err);
+  clFlush(m_q0);
+  const cudaError_t e = wait_for_events(m_wait, 1, &ev, "cudaMemcpy DeviceToHost");
+  if (m_profiling) {
+    if (e == cudaSuccess) {
+      m_timed.push_back(Timed{{ev}, ProfileKind::transfer, "DtoH", bytes});
+    } else {
+      clReleaseEvent(ev);
+    }
+  } else {
+    clReleaseEvent(ev);
+  }
+  // The read was the newest command and the queue is in order (or every command was chained to
+  // its predecessor): everything before it is complete as well.
+  if (e == cudaSuccess) queue_drained();
+  return e;
+}
+
+cudaError_t ClStream::copy(BufferHandle src, size_t src_offset, BufferHandle dst, size_t dst_offset, size_t bytes) {
+  cl_event ev = nullptr;
+  const cl_int err = clEnqueueCopyBuffer(m_q0, static_cast<cl_mem>(src), static_cast<cl_mem>(dst), src_offset,
+                                         dst_offset, bytes, wait_count(), wait_list(), needs_event() ? &ev : nullptr);
+  if (err != CL_SUCCESS) return cl_fail("cudaMemcpy DeviceToDevice: clEnqueueCopyBuffer", err);
+  if (needs_event()) command_done({ev}, ProfileKind::transfer, "DtoD", bytes);
+  clFlush(m_q0);
+  return cudaSuccess;
+}
+
+cudaError_t ClStream::fill(BufferHandle dst, size_t offset, unsigned char value, size_t bytes) {
+  cl_event ev = nullptr;
+  const cl_int err = clEnqueueFillBuffer(m_q0, static_cast<cl_mem>(dst), &value, 1, offset, bytes, wait_count(),
+                                         wait_list(), needs_event() ? &ev : nullptr);
+  if (err != CL_SUCCESS) return cl_fail("cudaMemset: clEnqueueFillBuffer", err);
+  if (needs_event()) command_done({ev}, ProfileKind::transfer, "memset", bytes);
+  clFlush(m_q0);
+  return cudaSuccess;
+}
+
+cudaError_t ClStream::enqueue_kernel(cl_kernel kernel, const NdRange& range, const char* name) {
+  if (!m_multi) {
+    cl_event ev = nullptr;
+    const cl_int err = clEnqueueNDRangeKernel(m_q0, kernel, range.work_dim, nullptr, range.global, range.local, 0,
+                                              nullptr, m_profiling ? &ev : nullptr);
+    if (err != CL_SUCCESS) return cl_fail(std::string("launch of kernel '") + name + "': clEnqueueNDRangeKernel", err);
+    if (m_profiling) command_done({ev}, ProfileKind::kernel, name, 0);
+    clFlush(m_q0);
+    return cudaSuccess;
+  }
+  split_dim0(range, static_cast<unsigned>(m_queues.size()), m_chunks.data());
+  std::vector<cl_event> events;
+  events.reserve(m_queues.size());
+  for (size_t i = 0; i < m_queues.size(); ++i) {
+    size_t offset[3] = {m_chunks[i].offset0, 0, 0};
+    size_t global[3] = {m_chunks[i].global0, range.global[1], range.global[2]};
+    cl_event ev = nullptr;
+    const cl_int err = clEnqueueNDRangeKernel(m_queues[i], kernel, range.work_dim, offset, global, range.local,
+                                              wait_count(), wait_list(), &ev);
+    if (err != CL_SUCCESS) {
+      for (cl_event e : events) clReleaseEvent(e);
+      // Commands already enqueued stay ordered: wait for them before reporting.
+      for (size_t j = 0; j < i; ++j) clFinish(m_queues[j]);
+      return cl_fail(std::string("launch of kernel '") + name + "' on sub-device " + std::to_string(i) +
+                         ": clEnqueueNDRangeKernel",
+                     err);
+    }
+    events.push_back(ev);
+  }
+  for (cl_command_queue q : m_queues) clFlush(q);
+  command_done(std::move(events), ProfileKind::kernel, name, 0);
+  return cudaSuccess;
+}
+
+cudaError_t ClStream::sub_buffer(cl_mem parent, size_t parent_size, size_t offset, cl_mem* out) {
+  if (offset % m_align != 0) {
+    return fail(cudaErrorMisalignedAddress,
+                "offset " + std::to_string(offset) + " into its allocation is not a multiple of the device's " +
+                    std::to_string(m_align) +
+                    "-byte base address alignment (CL_DEVICE_MEM_BASE_ADDR_ALIGN), so no sub-buffer can start there");
+  }
+  auto& subs = m_sub_buffers[parent];
+  for (auto& sub : subs) {
+    if (sub.first == offset) {
+      *out = sub.second;
+      return cudaSuccess;
+    }
+  }
+  cl_buffer_region region{offset, parent_size - offset};
+  cl_int err = CL_SUCCESS;
+  cl_mem m = clCreateSubBuffer(parent, CL_MEM_READ_WRITE, CL_BUFFER_CREATE_TYPE_REGION, &region, &err);
+  if (!m) return cl_fail("clCreateSubBuffer(offset " + std::to_string(offset) + ")", err);
+  subs.emplace_back(offset, m);
+  *out = m;
+  return cudaSuccess;
+}
+
+}  // namespace gc2cl

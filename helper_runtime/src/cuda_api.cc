@@ -1,0 +1,202 @@
+// The CUDA runtime entry points and gc2cl queries of opencl_helper.h: lock, make sure the runtime
+// is up, delegate. Errors are recorded for cudaGetLastError by the layers below.
+#include <cstdio>
+
+#include "cl_context.h"
+#include "error_state.h"
+#include "opencl_helper.h"
+#include "profile_stats.h"
+#include "runtime.h"
+
+using gc2cl::Runtime;
+
+namespace {
+using Lock = std::lock_guard<std::mutex>;
+}  // namespace
+
+cudaError_t cudaMalloc(void** devPtr, size_t size) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  if (devPtr) *devPtr = nullptr;
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.memory().allocate(size, devPtr);
+}
+
+cudaError_t cudaFree(void* devPtr) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  if (!devPtr) return cudaSuccess;
+  if (!rt.initialised()) {
+    return gc2cl::fail(cudaErrorInvalidDevicePointer, "cudaFree: unknown device pointer (the runtime holds no allocations)");
+  }
+  return rt.memory().release(devPtr);
+}
+
+cudaError_t cudaMemcpy(void* dst, const void* src, size_t count, enum cudaMemcpyKind kind) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.memory().copy(dst, src, count, kind);
+}
+
+cudaError_t cudaMemset(void* devPtr, int value, size_t count) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.memory().set(devPtr, value, count);
+}
+
+cudaError_t cudaMemcpyToSymbol(const char* symbol, const void* src, size_t count, size_t offset,
+                               enum cudaMemcpyKind kind) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.memory().copy_to_symbol(symbol, src, count, offset, kind);
+}
+
+cudaError_t cudaMemcpyFromSymbol(void* dst, const char* symbol, size_t count, size_t offset,
+                                 enum cudaMemcpyKind kind) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.memory().copy_from_symbol(dst, symbol, count, offset, kind);
+}
+
+cudaError_t cudaGetLastError(void) { return gc2cl::take_last_error(); }
+cudaError_t cudaPeekAtLastError(void) { return gc2cl::peek_last_error(); }
+
+cudaError_t cudaDeviceSynchronize(void) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.stream().synchronize();
+}
+
+cudaError_t cudaDeviceReset(void) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  rt.shutdown();
+  return cudaSuccess;
+}
+
+cudaError_t cudaGetDeviceCount(int* count) {
+  if (!count) return gc2cl::fail(cudaErrorInvalidValue, "cudaGetDeviceCount: count is null");
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  *count = 0;
+  gc2cl::RuntimeConfig config;
+  std::string error;
+  if (!gc2cl::read_runtime_config([](const char* n) -> const char* { return std::getenv(n); }, &config, &error))
+    return gc2cl::fail(cudaErrorInitializationError, error);
+  return gc2cl::count_cl_devices(config, count);
+}
+
+cudaError_t cudaSetDevice(int device) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  if (device < 0) return gc2cl::fail(cudaErrorInvalidDevice, "cudaSetDevice(" + std::to_string(device) + ")");
+  if (rt.initialised()) {
+    if (device == rt.config().device) return cudaSuccess;
+    return gc2cl::fail(cudaErrorNotSupported, "cudaSetDevice(" + std::to_string(device) +
+                                                  "): the runtime already uses device " +
+                                                  std::to_string(rt.config().device) + " (call cudaDeviceReset first)");
+  }
+  rt.device_override = device;
+  return cudaSuccess;
+}
+
+cudaError_t cudaGetDevice(int* device) {
+  if (!device) return gc2cl::fail(cudaErrorInvalidValue, "cudaGetDevice: device is null");
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  if (e != cudaSuccess) return e;
+  *device = rt.config().device;
+  return cudaSuccess;
+}
+
+namespace gc2cl {
+
+cudaError_t initialize() {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  return rt.ready();
+}
+
+void shutdown() {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  rt.shutdown();
+}
+
+cudaError_t runtime_info(RuntimeInfo* info) {
+  if (!info) return fail(cudaErrorInvalidValue, "runtime_info: info is null");
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  if (e != cudaSuccess) return e;
+  info->platform_name = rt.setup().platform_name;
+  info->device_name = rt.setup().device_name;
+  info->clusters = static_cast<unsigned>(rt.setup().devices.size());
+  info->wait = rt.config().wait;
+  info->profiling = rt.setup().profiling;
+  info->build_options = rt.programs().base_options();
+  if (!rt.config().extra_build_options.empty()) info->build_options += " " + rt.config().extra_build_options;
+  return cudaSuccess;
+}
+
+cudaError_t save_program_binary(const ProgramRef& program, const char* path) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.programs().save_binary(program, path);
+}
+
+std::string program_origin(const ProgramRef& program) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  return rt.initialised() ? rt.programs().origin(program) : std::string();
+}
+
+void* symbol_address(const char* symbol, size_t bytes) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  if (rt.ready() != cudaSuccess) return nullptr;
+  return rt.memory().symbol_address(symbol, bytes);
+}
+
+bool is_device_pointer(const void* p) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  return rt.initialised() && rt.memory().table().find(reinterpret_cast<uintptr_t>(p)) != nullptr;
+}
+
+ProfileSnapshot profile_snapshot() {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  ProfileSnapshot snap;
+  if (!rt.initialised() || !rt.stream().profiling()) return snap;
+  rt.stream().synchronize();
+  snap = rt.stream().profile().snapshot();
+  snap.enabled = true;
+  return snap;
+}
+
+void profile_reset() {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  if (!rt.initialised() || !rt.stream().profiling()) return;
+  rt.stream().synchronize();
+  rt.stream().profile().reset();
+}
+
+void print_profile_summary() {
+  const ProfileSnapshot snap = profile_snapshot();
+  if (!snap.enabled) {
+    std::fputs("gc2cl profile: profiling is off (set GC2CL_PROFILE=1)\n", stderr);
+    return;
+  }
+  std::fputs(format_profile(snap).c_str(), stderr);
+}
+
+}  // namespace gc2cl

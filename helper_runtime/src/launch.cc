@@ -1,0 +1,107 @@
+// gc2cl::launch: the call each `kernel<<<grid, block>>>(args)` becomes. The hot path is a pointer-
+// keyed hash lookup of the cached kernel, clSetKernelArg per argument (device addresses resolved
+// through the pointer table, sub-buffers for offsets, packed structs staged into a cached buffer)
+// and one non-blocking enqueue: no synchronisation.
+#include <string>
+
+#include "cl_errors.h"
+#include "error_state.h"
+#include "launch_geometry.h"
+#include "opencl_helper.h"
+#include "runtime.h"
+
+namespace gc2cl {
+namespace {
+
+std::string dims(dim3 d) {
+  return "(" + std::to_string(d.x) + "," + std::to_string(d.y) + "," + std::to_string(d.z) + ")";
+}
+
+cudaError_t arg_fail(cudaError_t code, const KernelEntry& k, unsigned index, const std::string& what) {
+  return fail(code, "kernel '" + k.name + "' argument " + std::to_string(index) + ": " + what);
+}
+
+cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelArg> args) {
+  unsigned index = 0;
+  for (const KernelArg& a : args) {
+    cl_int err = CL_SUCCESS;
+    switch (a.kind) {
+      case KernelArg::Kind::global: {
+        cl_mem m = nullptr;
+        if (a.pointer) {
+          const uintptr_t address = reinterpret_cast<uintptr_t>(a.pointer);
+          const Allocation* alloc = rt.memory().table().find(address);
+          if (!alloc) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%p", a.pointer);
+            return arg_fail(cudaErrorInvalidDevicePointer, k, index,
+                            std::string(buf) + " is not inside a live device allocation");
+          }
+          const size_t offset = address - alloc->base;
+          m = static_cast<cl_mem>(alloc->buffer);
+          if (offset != 0) {
+            const cudaError_t e = rt.stream().sub_buffer(m, alloc->size, offset, &m);
+            if (e != cudaSuccess) {
+              const std::string detail = last_error_detail();
+              return arg_fail(e, k, index, detail.substr(detail.find(": ") + 2));
+            }
+          }
+        }
+        err = clSetKernelArg(k.kernel, index, sizeof(cl_mem), &m);
+        break;
+      }
+      case KernelArg::Kind::scalar:
+        err = clSetKernelArg(k.kernel, index, a.size, a.data());
+        break;
+      case KernelArg::Kind::packed: {
+        if (!a.pointer || a.size == 0) return arg_fail(cudaErrorInvalidValue, k, index, "packed_arg without bytes");
+        if (k.packed_size[index] < a.size) {
+          if (k.packed[index]) clReleaseMemObject(k.packed[index]);
+          k.packed[index] = nullptr;
+          k.packed_size[index] = 0;
+          BufferHandle b = nullptr;
+          const cudaError_t e = rt.stream().create_buffer(a.size, &b);
+          if (e != cudaSuccess) return e;
+          k.packed[index] = static_cast<cl_mem>(b);
+          k.packed_size[index] = a.size;
+        }
+        const cudaError_t e = rt.stream().write_args(k.packed[index], a.pointer, a.size);
+        if (e != cudaSuccess) return e;
+        err = clSetKernelArg(k.kernel, index, sizeof(cl_mem), &k.packed[index]);
+        break;
+      }
+    }
+    if (err != CL_SUCCESS) {
+      return arg_fail(cuda_error_from_cl(err), k, index,
+                      cl_failure("clSetKernelArg(" + std::to_string(a.size) + " bytes)", err));
+    }
+    ++index;
+  }
+  return cudaSuccess;
+}
+
+}  // namespace
+
+void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block,
+            std::initializer_list<KernelArg> args) {
+  Runtime& rt = Runtime::instance();
+  std::lock_guard<std::mutex> lock(rt.mutex());
+  if (rt.ready() != cudaSuccess) return;
+  KernelEntry* k = nullptr;
+  if (rt.programs().kernel(program, kernel, &k) != cudaSuccess) return;
+  NdRange range;
+  if (make_ndrange(grid, block, &range) != cudaSuccess) {
+    fail(cudaErrorInvalidConfiguration, "launch of kernel '" + k->name + "' with grid " + dims(grid) + " block " +
+                                            dims(block) + ": every dimension must be at least 1");
+    return;
+  }
+  if (args.size() != k->num_args) {
+    fail(cudaErrorInvalidValue, "launch of kernel '" + k->name + "': " + std::to_string(args.size()) +
+                                    " arguments given, the kernel takes " + std::to_string(k->num_args));
+    return;
+  }
+  if (set_args(rt, *k, args) != cudaSuccess) return;
+  rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str());
+}
+
+}  // namespace gc2cl

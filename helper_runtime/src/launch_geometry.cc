@@ -1,0 +1,29 @@
+#include "launch_geometry.h"
+
+namespace gc2cl {
+
+cudaError_t make_ndrange(dim3 grid, dim3 block, NdRange* out) {
+  const unsigned g[3] = {grid.x, grid.y, grid.z};
+  const unsigned b[3] = {block.x, block.y, block.z};
+  NdRange r;
+  for (int d = 0; d < 3; ++d) {
+    if (g[d] == 0 || b[d] == 0) return cudaErrorInvalidConfiguration;
+    r.global[d] = static_cast<size_t>(g[d]) * static_cast<size_t>(b[d]);
+    r.local[d] = b[d];
+  }
+  r.work_dim = (r.global[2] != 1 || r.local[2] != 1) ? 3 : (r.global[1] != 1 || r.local[1] != 1) ? 2 : 1;
+  *out = r;
+  return cudaSuccess;
+}
+
+void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks) {
+  if (parts == 0) return;
+  const size_t groups = range.global[0] / range.local[0];
+  const size_t per = (groups + parts - 1) / parts;
+  for (unsigned i = 0; i < parts; ++i) {
+    chunks[i].offset0 = static_cast<size_t>(i) * per * range.local[0];
+    chunks[i].global0 = per * range.local[0];
+  }
+}
+
+}  // namespace gc2cl

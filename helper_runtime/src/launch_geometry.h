@@ -1,0 +1,38 @@
+// NDRange geometry of a launch: CUDA grid/block → OpenCL global/local sizes, and the split of one
+// launch over N sub-devices ("clusters") along dimension 0. Pure C++, no OpenCL.
+#ifndef GC2CL_RUNTIME_LAUNCH_GEOMETRY_H
+#define GC2CL_RUNTIME_LAUNCH_GEOMETRY_H
+
+#include <cstddef>
+
+#include "opencl_helper.h"
+
+namespace gc2cl {
+
+struct NdRange {
+  unsigned work_dim = 1;  // 1, 2 or 3: trailing dimensions of size 1 are dropped
+  size_t global[3] = {1, 1, 1};
+  size_t local[3] = {1, 1, 1};
+};
+
+// global = grid * block per dimension, local = block. cudaErrorInvalidConfiguration if any
+// dimension is 0 (CUDA rejects those launches too).
+cudaError_t make_ndrange(dim3 grid, dim3 block, NdRange* out);
+
+// One of N equal contiguous chunks of dimension 0, as enqueued on sub-device `index`:
+// global_offset[0] = offset0, global[0] = global0 (other dimensions unchanged).
+struct Chunk {
+  size_t offset0 = 0;
+  size_t global0 = 0;
+};
+
+// Splits range.global[0] / range.local[0] work-groups into `parts` chunks of ceil(groups / parts)
+// groups each: the group count is padded up to a multiple of `parts`, so every chunk has the same
+// size and the device side can recover the full grid as get_num_groups(0) * GC2CL_CLUSTERS. The
+// padding work-groups run like surplus CUDA blocks (GPU Coder kernels guard `idx < n`).
+// Writes `parts` chunks to `chunks` (capacity >= parts).
+void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks);
+
+}  // namespace gc2cl
+
+#endif  // GC2CL_RUNTIME_LAUNCH_GEOMETRY_H

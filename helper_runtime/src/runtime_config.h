@@ -1,0 +1,31 @@
+// The runtime's settings, read from the environment switches of docs/contracts.md. Parsing is pure
+// (the variable lookup is passed in), so it is unit-tested without touching the real environment.
+#ifndef GC2CL_RUNTIME_CONFIG_H
+#define GC2CL_RUNTIME_CONFIG_H
+
+#include <string>
+
+#include "opencl_helper.h"
+
+namespace gc2cl {
+
+struct RuntimeConfig {
+  std::string platform;      // GC2CL_PLATFORM: "" = first platform with a device; digits = index
+  int device = 0;            // GC2CL_DEVICE
+  unsigned clusters = 1;     // GC2CL_CLUSTERS (1 = no sub-devices)
+  WaitStrategy wait = WaitStrategy::block;  // GC2CL_WAIT=block|poll
+  bool profile = false;      // GC2CL_PROFILE=1
+  std::string kernel_dir;    // GC2CL_KERNEL_DIR
+  bool program_binary = false;  // GC2CL_PROGRAM_BINARY=1
+  bool save_binary = false;     // GC2CL_SAVE_BINARY=1
+  std::string extra_build_options;  // GC2CL_BUILD_OPTIONS, appended after the defaults
+};
+
+using EnvLookup = const char* (*)(const char* name);
+
+// Fills *config; on an invalid value returns false with *error naming the variable and value.
+bool read_runtime_config(EnvLookup lookup, RuntimeConfig* config, std::string* error);
+
+}  // namespace gc2cl
+
+#endif  // GC2CL_RUNTIME_CONFIG_H

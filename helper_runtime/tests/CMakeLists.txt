@@ -1,0 +1,48 @@
+# helper_runtime tests.
+#   gc2cl_runtime_unit_tests  pure C++ (no OpenCL linked): pointer table, address space, memory
+#                             API over a fake backend, launch parameters/geometry, config, profile.
+#   gc2cl_runtime_cl_tests    the whole runtime on a real OpenCL device (PoCL here); exits 77, which
+#                             CTest reports as skipped, when no OpenCL platform exists.
+add_executable(gc2cl_runtime_unit_tests
+  ${PROJECT_SOURCE_DIR}/tests/catch_main.cc
+  cl_errors_test.cc
+  device_memory_test.cc
+  launch_parameters_test.cc
+  pointer_table_test.cc
+  profile_stats_test.cc
+  runtime_config_test.cc
+)
+target_include_directories(gc2cl_runtime_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src
+                           $<TARGET_PROPERTY:OpenCL::OpenCL,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(gc2cl_runtime_unit_tests PRIVATE CL_TARGET_OPENCL_VERSION=120)
+target_link_libraries(gc2cl_runtime_unit_tests PRIVATE gc2cl_runtime_core Catch2::Catch2)
+gc2cl_warnings(gc2cl_runtime_unit_tests)
+catch_discover_tests(gc2cl_runtime_unit_tests TEST_PREFIX "runtime.unit.")
+
+add_executable(gc2cl_runtime_cl_tests
+  cl_test_main.cc
+  cl_runtime_test.cc
+  cl_launch_test.cc
+  cl_modes_test.cc
+  mathworks_host_test.cc
+)
+target_include_directories(gc2cl_runtime_cl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
+target_compile_definitions(gc2cl_runtime_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
+                           GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
+                           GC2CL_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+target_link_libraries(gc2cl_runtime_cl_tests PRIVATE gc2cl_runtime Catch2::Catch2)
+gc2cl_warnings(gc2cl_runtime_cl_tests)
+catch_discover_tests(gc2cl_runtime_cl_tests TEST_PREFIX "runtime.cl."
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+
+# GC2CL_PROFILE=1 prints the summary at exit: run a tiny program and match its stderr.
+add_executable(gc2cl_runtime_profile_exit profile_exit_main.cc)
+target_compile_definitions(gc2cl_runtime_profile_exit PRIVATE
+                           GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
+target_link_libraries(gc2cl_runtime_profile_exit PRIVATE gc2cl_runtime)
+gc2cl_warnings(gc2cl_runtime_profile_exit)
+add_test(NAME runtime.cl.profile_summary_at_exit COMMAND gc2cl_runtime_profile_exit)
+set_tests_properties(runtime.cl.profile_summary_at_exit PROPERTIES
+  ENVIRONMENT "GC2CL_PROFILE=1"
+  SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE}
+  PASS_REGULAR_EXPRESSION "kernel +scale +3 .*transfer +DtoH +1 .*total: 3 kernels")

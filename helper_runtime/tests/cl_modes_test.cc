@@ -1,0 +1,301 @@
+// Runtime modes chosen by environment: sub-devices (GC2CL_CLUSTERS), wait strategies
+// (GC2CL_WAIT), program binaries (save, GC2CL_PROGRAM_BINARY, GC2CL_SAVE_BINARY), profiling.
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "opencl_helper.h"
+#include "test_env.h"
+#include "test_kernel_types.h"
+
+namespace {
+
+// A workload touching every launch feature; returns all results concatenated as doubles.
+std::vector<double> workload() {
+  std::vector<double> out;
+  const int n = 3000;
+  std::vector<double> a(n), b(n), c(n);
+  for (int i = 0; i < n; ++i) {
+    a[i] = i * 0.25;
+    b[i] = 1.0 / (i + 1);
+  }
+  double *ga, *gb, *gc;
+  cudaMalloc(&ga, n * sizeof(double));
+  cudaMalloc(&gb, n * sizeof(double));
+  cudaMalloc(&gc, n * sizeof(double));
+  cudaMemcpy(ga, a.data(), n * sizeof(double), cudaMemcpyHostToDevice);
+  cudaMemcpy(gb, b.data(), n * sizeof(double), cudaMemcpyHostToDevice);
+  // one work-item per element, odd block count (padded under clusters)
+  gc2cl::launch(k_test_program, "scale", dim3(47U), dim3(64U),
+                {gc2cl::global_arg(ga), gc2cl::scalar_arg<double>(1.5), gc2cl::scalar_arg<int>(n)});
+  // grid-stride, small grid
+  gc2cl::launch(k_test_program, "grid_stride_add", dim3(3U), dim3(128U),
+                {gc2cl::global_arg(ga), gc2cl::global_arg(gb), gc2cl::global_arg(gc), gc2cl::scalar_arg<int>(n)});
+  // packed + offset (16 doubles = 128 bytes)
+  packed_axpy_args args{};
+  args.a = 2.0;
+  args.n = n - 16;
+  args.flag = 1;
+  gc2cl::launch(k_test_program, "packed_axpy", dim3(12U), dim3(256U),
+                {gc2cl::global_arg(ga + 16), gc2cl::packed_arg(&args, sizeof args), gc2cl::global_arg(gc)});
+  // a 1-block scalar kernel
+  uint64_t* counter = nullptr;
+  cudaMalloc(&counter, sizeof(uint64_t));
+  cudaMemset(counter, 0, sizeof(uint64_t));
+  gc2cl::launch(k_test_program, "count", dim3(1U), dim3(32U),
+                {gc2cl::global_arg(counter), gc2cl::scalar_arg<int>(1)});
+  gc2cl::launch(k_test_program, "count", dim3(5U), dim3(32U),
+                {gc2cl::global_arg(counter), gc2cl::scalar_arg<int>(150)});
+  cudaMemcpy(c.data(), gc, n * sizeof(double), cudaMemcpyDeviceToHost);
+  out.insert(out.end(), c.begin(), c.end());
+  uint64_t count = 0;
+  cudaMemcpy(&count, counter, sizeof count, cudaMemcpyDeviceToHost);
+  out.push_back(static_cast<double>(count));
+  // the index helpers over a 2-D grid
+  const dim3 grid(4U, 2U), block(4U, 2U);
+  const int total = 64;
+  uint64_t *gidx, *gtotal;
+  int *gblock, *gthread, *gper, *gblocks;
+  unsigned char* glast;
+  cudaMalloc(&gidx, total * 8);
+  cudaMalloc(&gtotal, total * 8);
+  cudaMalloc(&gblock, total * 4);
+  cudaMalloc(&gthread, total * 4);
+  cudaMalloc(&gper, total * 4);
+  cudaMalloc(&gblocks, total * 4);
+  cudaMalloc(&glast, total);
+  gc2cl::launch(k_test_program, "ids", grid, block,
+                {gc2cl::global_arg(gidx), gc2cl::global_arg(gblock), gc2cl::global_arg(gthread),
+                 gc2cl::global_arg(gtotal), gc2cl::global_arg(gper), gc2cl::global_arg(gblocks),
+                 gc2cl::global_arg(glast)});
+  std::vector<uint64_t> u(total);
+  std::vector<int> s(total);
+  std::vector<unsigned char> l(total);
+  for (uint64_t* p : {gidx, gtotal}) {
+    cudaMemcpy(u.data(), p, total * 8, cudaMemcpyDeviceToHost);
+    for (uint64_t v : u) out.push_back(static_cast<double>(v));
+  }
+  for (int* p : {gblock, gthread, gper, gblocks}) {
+    cudaMemcpy(s.data(), p, total * 4, cudaMemcpyDeviceToHost);
+    for (int v : s) out.push_back(v);
+  }
+  cudaMemcpy(l.data(), glast, total, cudaMemcpyDeviceToHost);
+  for (unsigned char v : l) out.push_back(v);
+  // 2-D
+  int* g2 = nullptr;
+  cudaMalloc(&g2, 45 * 20 * sizeof(int));
+  gc2cl::launch(k_test_program, "index2d", dim3(3U, 3U), dim3(16U, 8U),
+                {gc2cl::global_arg(g2), gc2cl::scalar_arg<int>(45), gc2cl::scalar_arg<int>(20)});
+  std::vector<int> o2(45 * 20);
+  cudaMemcpy(o2.data(), g2, o2.size() * sizeof(int), cudaMemcpyDeviceToHost);
+  for (int v : o2) out.push_back(v);
+  for (void* p : {static_cast<void*>(ga), static_cast<void*>(gb), static_cast<void*>(gc), static_cast<void*>(counter),
+                  static_cast<void*>(gidx), static_cast<void*>(gtotal), static_cast<void*>(gblock),
+                  static_cast<void*>(gthread), static_cast<void*>(gper), static_cast<void*>(gblocks),
+                  static_cast<void*>(glast), static_cast<void*>(g2)})
+    cudaFree(p);
+  return out;
+}
+
+std::string scratch_dir() {
+  const std::string dir = GC2CL_TEST_SCRATCH_DIR;
+  mkdir(dir.c_str(), 0755);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("GC2CL_CLUSTERS=2 spreads launches over two sub-devices with identical results", "[cl][clusters]") {
+  std::vector<double> one, two;
+  {
+    ScopedEnv env({{"GC2CL_CLUSTERS", "1"}});
+    one = workload();
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+  }
+  {
+    ScopedEnv env({{"GC2CL_CLUSTERS", "2"}});
+    gc2cl::RuntimeInfo info;
+    const cudaError_t e = gc2cl::runtime_info(&info);
+    if (e == cudaErrorNotSupported) {
+      WARN("device cannot be split into 2 sub-devices: " << gc2cl::last_error_detail());
+      return;
+    }
+    REQUIRE(e == cudaSuccess);
+    CHECK(info.clusters == 2);
+    CHECK(info.build_options.find("-DGC2CL_CLUSTERS=2") != std::string::npos);
+    two = workload();
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+  }
+  REQUIRE(one.size() == two.size());
+  CHECK(one == two);
+  CHECK(one[3000] == 151.0);  // count: 1 + 150 work-items, padding blocks guarded out
+}
+
+TEST_CASE("GC2CL_CLUSTERS larger than the compute units is a clear error", "[cl][clusters]") {
+  ScopedEnv env({{"GC2CL_CLUSTERS", "256"}});
+  CHECK(gc2cl::initialize() == cudaErrorNotSupported);
+  CHECK(std::string(gc2cl::last_error_detail()).find("GC2CL_CLUSTERS=256") != std::string::npos);
+  cudaGetLastError();
+}
+
+TEST_CASE("both wait strategies give the same results", "[cl][wait]") {
+  std::vector<double> block_result, poll_result;
+  {
+    ScopedEnv env({{"GC2CL_WAIT", "block"}});
+    gc2cl::RuntimeInfo info;
+    REQUIRE(gc2cl::runtime_info(&info) == cudaSuccess);
+    CHECK(info.wait == gc2cl::WaitStrategy::block);
+    block_result = workload();
+    REQUIRE(cudaDeviceSynchronize() == cudaSuccess);
+  }
+  {
+    ScopedEnv env({{"GC2CL_WAIT", "poll"}});
+    gc2cl::RuntimeInfo info;
+    REQUIRE(gc2cl::runtime_info(&info) == cudaSuccess);
+    CHECK(info.wait == gc2cl::WaitStrategy::poll);
+    poll_result = workload();
+    // a longer kernel, then a synchronisation point that has to wait for it
+    double* x = nullptr;
+    cudaMalloc(&x, 256 * sizeof(double));
+    cudaMemset(x, 0, 256 * sizeof(double));
+    gc2cl::launch(k_test_program, "busy", 4U, 64U, {gc2cl::global_arg(x), gc2cl::scalar_arg<int>(20000)});
+    REQUIRE(cudaDeviceSynchronize() == cudaSuccess);
+    double v = 0.0;
+    cudaMemcpy(&v, x + 255, sizeof v, cudaMemcpyDeviceToHost);
+    CHECK(v > 0.0);
+    cudaFree(x);
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+  }
+  CHECK(block_result == poll_result);
+  {
+    ScopedEnv env({{"GC2CL_WAIT", "poll"}, {"GC2CL_CLUSTERS", "2"}});
+    if (gc2cl::initialize() == cudaSuccess) {
+      CHECK(workload() == block_result);
+      CHECK(cudaDeviceSynchronize() == cudaSuccess);
+    }
+    cudaGetLastError();
+  }
+}
+
+TEST_CASE("a saved program binary is loaded with GC2CL_PROGRAM_BINARY=1", "[cl][binary]") {
+  const std::string dir = scratch_dir() + "/binary";
+  mkdir(dir.c_str(), 0755);
+  const std::string path = dir + "/test_kernels.pocl";
+  std::remove(path.c_str());
+  std::vector<double> from_source;
+  {
+    ScopedEnv env({});
+    REQUIRE(gc2cl::save_program_binary(k_test_program, path.c_str()) == cudaSuccess);
+    from_source = workload();
+  }
+  struct stat st{};
+  REQUIRE(stat(path.c_str(), &st) == 0);
+  CHECK(st.st_size > 0);
+  {
+    ScopedEnv env({{"GC2CL_PROGRAM_BINARY", "1"}, {"GC2CL_KERNEL_DIR", dir}});
+    const std::vector<double> from_binary = workload();
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+    CHECK(gc2cl::program_origin(k_test_program) == "binary " + path);
+    CHECK(from_binary == from_source);
+  }
+  {
+    // without the switch the source is used even though the binary is there
+    ScopedEnv env({{"GC2CL_KERNEL_DIR", dir}});
+    workload();
+    CHECK(gc2cl::program_origin(k_test_program).find("source ") == 0);
+  }
+  {
+    // a corrupt binary is an error with the OpenCL name, not a crash
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    std::fputs("not a binary", f);
+    std::fclose(f);
+    ScopedEnv env({{"GC2CL_PROGRAM_BINARY", "1"}, {"GC2CL_KERNEL_DIR", dir}});
+    gc2cl::launch(k_test_program, "scale", 1U, 1U, {});
+    const cudaError_t e = cudaGetLastError();
+    CHECK(e != cudaSuccess);
+    CHECK(std::string(gc2cl::last_error_detail()).find(path) != std::string::npos);
+  }
+}
+
+TEST_CASE("GC2CL_SAVE_BINARY=1 writes NAME.pocl beside the kernels", "[cl][binary]") {
+  const std::string dir = scratch_dir() + "/autosave";
+  mkdir(dir.c_str(), 0755);
+  // copy the .cl and its include into the scratch folder so the binary lands there
+  for (const char* name : {"test_kernels.cl", "test_kernel_types.h"}) {
+    std::FILE* in = std::fopen((std::string(GC2CL_TEST_KERNEL_DIR) + "/" + name).c_str(), "rb");
+    std::FILE* out = std::fopen((dir + "/" + name).c_str(), "wb");
+    REQUIRE(in);
+    REQUIRE(out);
+    char buf[4096];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, in)) > 0) std::fwrite(buf, 1, n, out);
+    std::fclose(in);
+    std::fclose(out);
+  }
+  gc2cl::RuntimeInfo info;
+  {
+    ScopedEnv env({{"GC2CL_SAVE_BINARY", "1"}, {"GC2CL_KERNEL_DIR", dir}});
+    REQUIRE(gc2cl::runtime_info(&info) == cudaSuccess);
+    workload();
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+  }
+  const bool pocl = info.platform_name.find("Portable Computing Language") != std::string::npos;
+  const std::string path = dir + (pocl ? "/test_kernels.pocl" : "/test_kernels.clbin");
+  struct stat st{};
+  REQUIRE(stat(path.c_str(), &st) == 0);
+  {
+    ScopedEnv env({{"GC2CL_PROGRAM_BINARY", "1"}, {"GC2CL_KERNEL_DIR", dir}});
+    workload();
+    CHECK(gc2cl::program_origin(k_test_program) == "binary " + path);
+    CHECK(cudaGetLastError() == cudaSuccess);
+  }
+}
+
+TEST_CASE("GC2CL_PROFILE=1 times every kernel and transfer", "[cl][profile]") {
+  ScopedEnv env({{"GC2CL_PROFILE", "1"}});
+  CHECK_FALSE(gc2cl::profile_snapshot().enabled);  // not initialised yet: nothing recorded
+  workload();
+  REQUIRE(cudaGetLastError() == cudaSuccess);
+  gc2cl::ProfileSnapshot snap = gc2cl::profile_snapshot();
+  REQUIRE(snap.enabled);
+  auto find = [&](const std::string& name) -> const gc2cl::ProfileEntry* {
+    for (const auto& e : snap.entries)
+      if (e.name == name) return &e;
+    return nullptr;
+  };
+  REQUIRE(find("scale") != nullptr);
+  CHECK(find("scale")->count == 1);
+  CHECK(find("scale")->kind == gc2cl::ProfileKind::kernel);
+  REQUIRE(find("count") != nullptr);
+  CHECK(find("count")->count == 2);
+  REQUIRE(find("HtoD") != nullptr);
+  CHECK(find("HtoD")->count == 2);
+  CHECK(find("HtoD")->bytes == 2 * 3000 * sizeof(double));
+  REQUIRE(find("HtoD(args)") != nullptr);
+  REQUIRE(find("DtoH") != nullptr);
+  CHECK(find("DtoH")->count == 10);
+  REQUIRE(find("memset") != nullptr);
+  CHECK(snap.kernel_count == 7);
+  CHECK(snap.kernel_ms > 0.0);
+  CHECK(snap.transfer_count == 2 + 1 + 10 + 1);
+  gc2cl::profile_reset();
+  snap = gc2cl::profile_snapshot();
+  CHECK(snap.kernel_count == 0);
+  CHECK(snap.entries.empty());
+}
+
+TEST_CASE("profiling also works across sub-devices", "[cl][profile][clusters]") {
+  ScopedEnv env({{"GC2CL_PROFILE", "1"}, {"GC2CL_CLUSTERS", "2"}});
+  if (gc2cl::initialize() != cudaSuccess) {
+    cudaGetLastError();
+    return;
+  }
+  workload();
+  const gc2cl::ProfileSnapshot snap = gc2cl::profile_snapshot();
+  CHECK(snap.kernel_count == 7);  // one entry per launch, spanning its chunks
+  CHECK(cudaGetLastError() == cudaSuccess);
+}

@@ -1,0 +1,135 @@
+// MathWorks launch-parameter emulation (gpucoder_patterns.md §4) and NDRange geometry.
+#include <catch2/catch.hpp>
+
+#include "MWLaunchParametersUtilities.hpp"
+#include "launch_geometry.h"
+
+namespace {
+std::string str(const dim3& d) {
+  return "(" + std::to_string(d.x) + "," + std::to_string(d.y) + "," + std::to_string(d.z) + ")";
+}
+}  // namespace
+
+TEST_CASE("dim3 converts like CUDA's", "[dim3]") {
+  dim3 a;
+  dim3 b = 8160U;
+  dim3 c(15U, 20U);
+  CHECK(str(a) == "(1,1,1)");
+  CHECK(str(b) == "(8160,1,1)");
+  CHECK(str(c) == "(15,20,1)");
+}
+
+TEST_CASE("mwGetLaunchParameters1D", "[launch_parameters]") {
+  struct Case {
+    double n;
+    unsigned max_threads, max_blocks;
+    const char* grid;
+    const char* block;
+    bool valid;
+  } cases[] = {
+      {0.0, 1024U, 65535U, "(0,1,1)", "(0,1,1)", false},
+      {-3.0, 1024U, 65535U, "(0,1,1)", "(0,1,1)", false},
+      {1.0, 1024U, 65535U, "(1,1,1)", "(32,1,1)", true},
+      {32.0, 1024U, 65535U, "(1,1,1)", "(32,1,1)", true},
+      {33.0, 1024U, 65535U, "(1,1,1)", "(64,1,1)", true},
+      {100.0, 1024U, 65535U, "(1,1,1)", "(128,1,1)", true},
+      {512.0, 1024U, 65535U, "(1,1,1)", "(512,1,1)", true},
+      {513.0, 1024U, 65535U, "(2,1,1)", "(512,1,1)", true},
+      {4000.0, 1024U, 65535U, "(8,1,1)", "(512,1,1)", true},
+      {1000000.0, 1024U, 65535U, "(1954,1,1)", "(512,1,1)", true},
+      // beyond 512 x maxBlocks: maxThreadsPerBlock threads per block
+      {512.0 * 65535.0, 1024U, 65535U, "(65535,1,1)", "(512,1,1)", true},
+      {512.0 * 65535.0 + 1.0, 1024U, 65535U, "(32768,1,1)", "(1024,1,1)", true},
+      {10000.0, 1000U, 4U, "(10,1,1)", "(1024,1,1)", true},  // 1000 rounded up to 1024
+  };
+  for (const Case& c : cases) {
+    INFO("n = " << c.n << " maxThreads " << c.max_threads << " maxBlocks " << c.max_blocks);
+    dim3 grid(7U, 7U, 7U), block(7U, 7U, 7U);
+    const bool valid = mwGetLaunchParameters1D(c.n, &grid, &block, c.max_threads, c.max_blocks);
+    CHECK(str(grid) == c.grid);
+    CHECK(str(block) == c.block);
+    CHECK(valid == c.valid);
+  }
+}
+
+TEST_CASE("mwGetLaunchParameters2D and the older mwGetLaunchParameters", "[launch_parameters]") {
+  dim3 grid, block;
+  CHECK(mwGetLaunchParameters2D(1024.0, &grid, &block, 1024U, 65535U));
+  CHECK(str(grid) == "(1,1,1)");
+  CHECK(str(block) == "(32,32,1)");
+  CHECK(mwGetLaunchParameters2D(1025.0, &grid, &block));
+  CHECK(str(grid) == "(2,2,1)");
+  CHECK(mwGetLaunchParameters2D(300.0 * 400.0, &grid, &block));
+  CHECK(str(grid) == "(11,11,1)");  // ceil(sqrt(117.19)) = 11
+  CHECK_FALSE(mwGetLaunchParameters2D(0.0, &grid, &block));
+  CHECK(str(grid) == "(0,0,1)");
+  CHECK(mwGetLaunchParameters(4000.0, &grid, &block, 65535ULL));
+  CHECK(str(grid) == "(8,1,1)");
+  CHECK(str(block) == "(512,1,1)");
+  CHECK_FALSE(mwGetLaunchParameters(0.0, &grid, &block, 65535ULL));
+}
+
+TEST_CASE("mwApplyLaunchParameters + mwValidateLaunchParameters", "[launch_parameters]") {
+  struct Case {
+    double n;
+    dim3 grid_hint, block_hint;
+    const char* grid;
+    const char* block;
+    bool valid;
+  } cases[] = {
+      {4000.0, dim3(64U), dim3(512U), "(8,1,1)", "(512,1,1)", true},       // shrunk to what n needs
+      {4000.0, dim3(4U), dim3(512U), "(4,1,1)", "(512,1,1)", true},        // fewer: grid-stride covers
+      {0.0, dim3(64U), dim3(512U), "(0,1,1)", "(512,1,1)", false},          // nothing to do
+      {10000.0, dim3(20U, 20U), dim3(32U, 32U), "(1,20,1)", "(32,32,1)", true},
+      {1.0, dim3(1U), dim3(32U), "(1,1,1)", "(32,1,1)", true},
+      {100.0, dim3(1U), dim3(2048U), "(1,1,1)", "(2048,1,1)", false},      // block too large
+  };
+  for (const Case& c : cases) {
+    INFO("n = " << c.n << " hint " << str(c.grid_hint) << " x " << str(c.block_hint));
+    dim3 grid, block;
+    mwApplyLaunchParameters(c.n, c.grid_hint, c.block_hint, &grid, &block);
+    CHECK(str(grid) == c.grid);
+    CHECK(str(block) == c.block);
+    CHECK(mwValidateLaunchParameters(grid, block) == c.valid);
+  }
+  CHECK_FALSE(mwValidateLaunchParameters(dim3(1U, 70000U), dim3(32U)));
+  CHECK(mwValidateLaunchParameters(dim3(100000U), dim3(1024U)));
+}
+
+TEST_CASE("NDRange from grid and block", "[launch_geometry]") {
+  gc2cl::NdRange r;
+  REQUIRE(gc2cl::make_ndrange(dim3(8U), dim3(512U), &r) == cudaSuccess);
+  CHECK(r.work_dim == 1);
+  CHECK(r.global[0] == 4096);
+  CHECK(r.local[0] == 512);
+  REQUIRE(gc2cl::make_ndrange(dim3(15U, 20U), dim3(32U, 32U), &r) == cudaSuccess);
+  CHECK(r.work_dim == 2);
+  CHECK(r.global[0] == 480);
+  CHECK(r.global[1] == 640);
+  CHECK(r.local[1] == 32);
+  REQUIRE(gc2cl::make_ndrange(dim3(1U, 1U, 2U), dim3(4U, 1U, 1U), &r) == cudaSuccess);
+  CHECK(r.work_dim == 3);
+  REQUIRE(gc2cl::make_ndrange(dim3(1U), dim3(1U, 4U), &r) == cudaSuccess);
+  CHECK(r.work_dim == 2);
+  CHECK(gc2cl::make_ndrange(dim3(0U), dim3(32U), &r) == cudaErrorInvalidConfiguration);
+  CHECK(gc2cl::make_ndrange(dim3(1U), dim3(32U, 0U), &r) == cudaErrorInvalidConfiguration);
+}
+
+TEST_CASE("splitting a launch over sub-devices", "[launch_geometry]") {
+  gc2cl::NdRange r;
+  REQUIRE(gc2cl::make_ndrange(dim3(8U), dim3(64U), &r) == cudaSuccess);
+  gc2cl::Chunk c[4];
+  gc2cl::split_dim0(r, 2, c);
+  CHECK(c[0].offset0 == 0);
+  CHECK(c[0].global0 == 256);
+  CHECK(c[1].offset0 == 256);
+  CHECK(c[1].global0 == 256);
+  gc2cl::split_dim0(r, 3, c);  // 8 groups over 3: padded to 9, 3 each
+  CHECK(c[0].global0 == 192);
+  CHECK(c[2].offset0 == 384);
+  CHECK(c[2].global0 == 192);
+  REQUIRE(gc2cl::make_ndrange(dim3(1U), dim3(32U), &r) == cudaSuccess);
+  gc2cl::split_dim0(r, 4, c);  // one block: each sub-device runs one (surplus ones are guarded)
+  CHECK(c[3].offset0 == 96);
+  CHECK(c[3].global0 == 32);
+}
