@@ -739,6 +739,17 @@ void Splitter::emit_host() {
                                (last_include_end == 0 ? "\n" : ""),
                            "generator/host-document"});
   }
+  // nvcc includes cuda_runtime.h implicitly; the host file needs its replacement explicitly.
+  bool has_runtime_include = false;
+  for (const Include& inc : m_st.includes)
+    if (inc.target == "cuda_runtime.h" || inc.target == "cuda.h" ||
+        inc.target == "cuda_runtime_api.h" || inc.target == "opencl_helper.h")
+      has_runtime_include = true;
+  if (!has_runtime_include) {
+    const std::size_t at = m_st.includes.empty() ? 0 : m_st.includes.front().span.begin;
+    edits.insert(edits.begin(),
+                 TextEdit{Span{at, at}, "#include \"opencl_helper.h\"\n", "generator/host-document"});
+  }
   std::stable_sort(edits.begin(), edits.end(),
                    [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
   std::size_t pos = 0;

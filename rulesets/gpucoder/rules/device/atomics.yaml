@@ -1,0 +1,42 @@
+rules:
+  - id: atomics/integer
+    phase: atomics
+    scope: device
+    status: supported
+    description: atomicAdd/Sub/Exch/Min/Max/And/Or/Xor on int/uint -> atomic_add/... (OpenCL 1.2 core, __global or __local)
+    note: CUDA's native float atomicAdd has no OpenCL 1.2 builtin; such a call fails the OpenCL build and is reported by --check
+    pattern: '\b(?P<f>atomicAdd|atomicSub|atomicExch|atomicMin|atomicMax|atomicAnd|atomicOr|atomicXor)\s*\('
+    replace: '${f|cl}('
+    maps:
+      cl: {atomicAdd: atomic_add, atomicSub: atomic_sub, atomicExch: atomic_xchg, atomicMin: atomic_min, atomicMax: atomic_max, atomicAnd: atomic_and, atomicOr: atomic_or, atomicXor: atomic_xor}
+    examples:
+      - input: "atomicAdd(&count[0], 1);"
+        expect: "atomic_add(&count[0], 1);"
+    untouched:
+      - "// atomicAdd(&count[0], 1)"
+      - "myatomicAdd(x);"
+  - id: atomics/cas
+    phase: atomics
+    scope: device
+    status: supported
+    description: atomicCAS(p, cmp, val) -> atom_cmpxchg(p, cmp, val) (32-bit core; 64-bit through cl_khr_int64_base_atomics)
+    pattern: '\batomicCAS\s*\('
+    replace: 'atom_cmpxchg('
+    examples:
+      - input: "old = atomicCAS(address_as_up, assumed, v);"
+        expect: "old = atom_cmpxchg(address_as_up, assumed, v);"
+    untouched:
+      - "// atomicCAS(p, a, b)"
+  - id: atomics/inc-dec
+    phase: report
+    scope: device
+    status: unsupported
+    description: atomicInc / atomicDec (wrap-around semantics) are reported
+    pattern: '\b(?P<f>atomicInc|atomicDec)\s*\('
+    message: 'atomicInc/atomicDec wrap at a limit; OpenCL atomic_inc does not'
+    code: GC2CL-W226
+    examples:
+      - input: "atomicInc(&c, 10U);"
+        expect: "atomicInc(&c, 10U);"
+    untouched:
+      - "// atomicInc(&c, 10U)"

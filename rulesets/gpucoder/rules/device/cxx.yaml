@@ -1,0 +1,108 @@
+rules:
+  - id: cxx/static-cast
+    phase: casts
+    scope: device
+    status: supported
+    description: static_cast<T>(e) -> ((T)(e)), nested casts included
+    pattern: '\bstatic_cast\s*${t:angles}\s*${e:parens}'
+    replace: '((${t})(${e}))'
+    repeat: true
+    examples:
+      - input: "o = static_cast<int32_T>(mwGetGlobalThreadIndex());"
+        expect: "o = ((int32_T)(mwGetGlobalThreadIndex()));"
+      - input: "x = static_cast<real_T>(static_cast<int32_T>(i) + 1) / 2.0;"
+        expect: "x = ((real_T)(((int32_T)(i)) + 1)) / 2.0;"
+      - input: "for (; i <= static_cast<uint64_T>(n\n   - 1); i++)"
+        expect: "for (; i <= ((uint64_T)(n\n   - 1)); i++)"
+    untouched:
+      - "// static_cast<int>(x)"
+      - "my_static_cast<int>(x);"
+      - "printf(\"static_cast<int>(x)\");"
+  - id: cxx/reinterpret-cast
+    phase: cxx-lowering
+    scope: device
+    status: partial
+    description: reinterpret_cast<T>(e) -> ((T)(e)); pointer casts then get their address space from address-spaces rules
+    pattern: '\breinterpret_cast\s*${t:angles}\s*${e:parens}'
+    replace: '((${t})(${e}))'
+    repeat: true
+    examples:
+      - input: "u = reinterpret_cast<uint32_T *>(p);"
+        expect: "u = ((uint32_T *)(p));"
+    untouched:
+      - "// reinterpret_cast<int *>(p)"
+  - id: cxx/brace-init-for
+    phase: cxx-lowering
+    scope: device
+    status: supported
+    description: 'for (T i{v}; ...) -> for (T i = v; ...)'
+    pattern: '\bfor\s*\(\s*${t:type}\s+${i}\s*${v:braces}\s*;'
+    replace: 'for (${t} ${i} = ${v};'
+    examples:
+      - input: "for (uint64_T loopIdx{gThreadId}; loopIdx <= n; loopIdx += gStride) {"
+        expect: "for (uint64_T loopIdx = gThreadId; loopIdx <= n; loopIdx += gStride) {"
+      - input: "for (int32_T n{0}; n < N; n++) {"
+        expect: "for (int32_T n = 0; n < N; n++) {"
+    untouched:
+      - "// for (int32_T n{0}; n < N; n++)"
+      - "for (n = 0; n < N; n++) {"
+  - id: cxx/brace-init-declaration
+    phase: types
+    scope: device
+    status: supported
+    description: 'T x{v}; -> T x = v; for rtwtypes and built-in scalar types'
+    pattern: '\b${t:type}\s+${x}\s*${v:braces}\s*;'
+    replace: '${t} ${x} = ${v};'
+    where:
+      t: {matches: '(const\s+)?(u?int(8|16|32|64)_T|real(32|64)?_T|boolean_T|char_T|int|unsigned int|unsigned|float|double|bool|char|long|unsigned long|size_t)'}
+      v: {matches: '[^{}]+'}
+    examples:
+      - input: "  real_T acc{0.0};"
+        expect: "  real_T acc = 0.0;"
+    untouched:
+      - "// real_T acc{0.0};"
+      - "creal_T z{0.0, 1.0};"
+  - id: cxx/nullptr
+    phase: cxx-lowering
+    scope: device
+    status: supported
+    description: nullptr -> 0 (OpenCL C has no nullptr)
+    pattern: '\bnullptr\b'
+    replace: '0'
+    examples:
+      - input: "if (p == nullptr) {"
+        expect: "if (p == 0) {"
+    untouched:
+      - "// nullptr"
+      - "int nullptr_count;"
+  - id: cxx/std-qualified
+    phase: report
+    scope: device
+    status: unsupported
+    description: 'std:: names in device code are reported'
+    pattern: '\bstd\s*::\s*${name}'
+    message: 'C++ standard library name in device code'
+    hint: OpenCL C has no std::; use the C math builtin of the same name
+    code: GC2CL-W224
+    examples:
+      - input: "y = std::abs(x);"
+        expect: "y = std::abs(x);"
+    untouched:
+      - "// std::abs(x)"
+  - id: cxx/reference-declaration
+    phase: report
+    scope: device
+    status: unsupported
+    description: C++ references in device code (T &x) are reported
+    pattern: '(?m)^[ \t]*${t:type}\s*&\s*${x}\s*[=;,)]'
+    where:
+      t: {not_matches: '(return|else|case|goto|sizeof)\b.*'}
+    message: 'C++ reference in device code'
+    hint: OpenCL C has no references
+    code: GC2CL-W225
+    examples:
+      - input: "  real_T &acc = y[0];"
+        expect: "  real_T &acc = y[0];"
+    untouched:
+      - "  a = b & c;"
+      - "// real_T &acc = y[0];"

@@ -1,0 +1,35 @@
+rules:
+  - id: includes/cuda-runtime
+    phase: includes
+    scope: host
+    status: supported
+    description: cuda_runtime.h / cuda.h / cuda_runtime_api.h -> opencl_helper.h (the emulation)
+    sees: [preprocessor]
+    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cuda_runtime\.h|cuda_runtime_api\.h|cuda\.h)[>"]'
+    replace: '#include "opencl_helper.h"'
+    examples:
+      - input: "#include \"cuda_runtime.h\"\nint x;\n"
+        expect: "#include \"opencl_helper.h\"\nint x;\n"
+      - input: "#include <cuda_runtime.h>\n#include <cuda.h>\n"
+        expect: "#include \"opencl_helper.h\"\n#include \"opencl_helper.h\"\n"
+    untouched:
+      - "// #include <cuda_runtime.h>\n"
+      - "#include \"my_cuda_runtime.h\"\n"
+      - "const char* s = \"#include <cuda.h>\";\n"
+  - id: includes/cuda-library-headers
+    phase: includes
+    scope: host
+    status: unsupported
+    description: cuBLAS / cuSOLVER / cuFFT / cuda_fp16 headers are reported (no OpenCL counterpart)
+    sees: [preprocessor]
+    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas(_v2)?\.h|cusolverDn\.h|cufft\.h|cuda_fp16\.h|cublas_api\.h|curand\.h)[>"]'
+    message: 'CUDA library header included: its calls are not translated'
+    hint: move this part to the host (a CPU BLAS/LAPACK/FFT) or to a hand-written OpenCL kernel
+    severity: warning
+    code: GC2CL-W210
+    examples:
+      - input: "#include \"cublas_v2.h\"\n"
+        expect: "#include \"cublas_v2.h\"\n"
+    untouched:
+      - "// #include \"cufft.h\"\n"
+      - "#include \"mycublas.h\"\n"

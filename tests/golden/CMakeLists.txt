@@ -1,0 +1,45 @@
+# Golden cases: tests/golden/<construct>/{input,expected}/, one construct each. Per case: the
+# translation must equal expected/ byte for byte (golden_driver), every expected .cl must build on
+# an OpenCL device (skipped without one) and every expected .cpp must compile against
+# helper_runtime/include. tools/update-golden is the only way expected/ changes.
+add_executable(golden_driver golden_driver.cc)
+target_link_libraries(golden_driver PRIVATE gc2cl_engine)
+gc2cl_warnings(golden_driver)
+
+add_executable(cl_build_check cl_build_check.cc)
+target_link_libraries(cl_build_check PRIVATE OpenCL::OpenCL)
+gc2cl_warnings(cl_build_check)
+
+set(golden_ruleset ${PROJECT_SOURCE_DIR}/rulesets/gpucoder)
+set(golden_targets ${PROJECT_SOURCE_DIR}/rulesets/targets)
+set(golden_device_include ${PROJECT_SOURCE_DIR}/helper_runtime/device)
+set(golden_host_include ${PROJECT_SOURCE_DIR}/helper_runtime/include)
+
+file(GLOB golden_cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT golden_cases)
+foreach(case_dir IN LISTS golden_cases)
+  if(NOT IS_DIRECTORY ${case_dir}/input)
+    continue()
+  endif()
+  get_filename_component(case ${case_dir} NAME)
+  add_test(NAME golden:${case}
+           COMMAND golden_driver check ${case_dir} ${golden_ruleset} ${golden_targets})
+  file(GLOB case_cl CONFIGURE_DEPENDS ${case_dir}/expected/*.cl)
+  if(case_cl)
+    add_test(NAME golden-cl:${case}
+             COMMAND cl_build_check ${golden_device_include} ${case_cl})
+    set_tests_properties(golden-cl:${case} PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+  endif()
+  file(GLOB case_cpp CONFIGURE_DEPENDS ${case_dir}/expected/*.cpp)
+  foreach(cpp IN LISTS case_cpp)
+    get_filename_component(cpp_name ${cpp} NAME)
+    add_test(NAME golden-cpp:${case}/${cpp_name}
+             COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall
+                     -I ${case_dir}/expected -I ${CMAKE_CURRENT_SOURCE_DIR}/common
+                     -I ${golden_host_include} ${cpp})
+    # Cases that hold unsupported library calls are expected not to compile.
+    if(EXISTS ${case_dir}/host_does_not_compile)
+      set_tests_properties(golden-cpp:${case}/${cpp_name} PROPERTIES WILL_FAIL TRUE)
+    endif()
+  endforeach()
+endforeach()
