@@ -142,6 +142,33 @@ if(frenet_have_kalray)
   frenet_diff_tests(frenet_diff_kalray translated translated_kalray)
 endif()
 
+# The export itself, run on the CPU: its launches rewritten into sequential loops over blocks and
+# threads (tests/export_emulation/), checked against the baseline like any variant. This tests the
+# export's arithmetic independently of gc2cl.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(emu_dir ${CMAKE_CURRENT_BINARY_DIR}/export_emulated)
+  set(emu_cpp "")
+  foreach(tu IN LISTS frenet_export_tus)
+    get_filename_component(stem ${tu} NAME_WE)
+    list(APPEND emu_cpp ${emu_dir}/${stem}.cpp)
+  endforeach()
+  set(emu_script ${CMAKE_CURRENT_SOURCE_DIR}/tests/export_emulation/emulate_export.py)
+  add_custom_command(
+    OUTPUT ${emu_cpp}
+    COMMAND Python3::Interpreter ${emu_script} ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export ${emu_dir}
+    DEPENDS ${emu_script} ${frenet_export_files}
+    COMMENT "Rewriting the Frenet export for CPU emulation"
+    VERBATIM)
+  add_library(frenet_export_emulated STATIC ${emu_cpp} ${CMAKE_CURRENT_SOURCE_DIR}/run/translated_planner.cc)
+  target_include_directories(frenet_export_emulated PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/tests/export_emulation ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export)
+  target_compile_definitions(frenet_export_emulated PRIVATE FRENET_TRANSLATED_KERNEL_DIR="")
+  target_link_libraries(frenet_export_emulated PUBLIC frenet_common)
+  frenet_variant_exe(frenet_diff_export_emulated tests/frenet_diff.cc frenet_export_emulated)
+  frenet_diff_tests(frenet_diff_export_emulated translated export_emulated)
+endif()
+
 # frenet_run's trace format, checked on the baseline's first cycles.
 add_test(NAME frenet_run_trace_format COMMAND frenet_run --variant baseline --cycles 2 --trace)
 set_tests_properties(frenet_run_trace_format PROPERTIES LABELS frenet PASS_REGULAR_EXPRESSION
