@@ -3,12 +3,15 @@
 //   review_render --sarif-edge-cases FILE       SARIF with every optional part present/absent
 //   review_render EXPORT OUT HTML [--sarif F] [--ruleset DIR] [--extra-rules DIR]... [--fixture-rules]
 //       load OUT's report, describe its rules (from the ruleset, or the fixture's table), write
-//       the page and optionally SARIF.
+//       the page and optionally SARIF (with --ruleset: through review_command.h, as the CLI does).
+//   review_render --annotate-diff EXPORT OUT DIFF_IN DIFF_OUT   annotate a diff's hunks
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
+#include "review/review_command.h"
 #include "review/review_html.h"
 #include "review/review_input.h"
 #include "review/ruleset_info.h"
@@ -48,6 +51,15 @@ int main(int argc, char** argv) {
     return gc2cl::testing::write_review_fixture(args[1]) ? 0 : 1;
   }
   if (args.size() == 2 && args[0] == "--sarif-edge-cases") return sarif_edge_cases(args[1]);
+  if (args.size() == 5 && args[0] == "--annotate-diff") {
+    std::ifstream in(args[3], std::ios::binary);
+    std::string diff((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<gc2cl::Diagnostic> errors;
+    std::string text = gc2cl::present_diff(diff, args[1], args[2], gc2cl::Annotate::Yes,
+                                           gc2cl::ColorMode::Plain, &errors);
+    for (const auto& e : errors) std::fprintf(stderr, "%s\n", gc2cl::format_diagnostic(e).c_str());
+    return errors.empty() && write(args[4], text) ? 0 : 1;
+  }
   if (args.size() < 3) {
     std::fprintf(stderr, "usage: review_render EXPORT OUT HTML [--sarif F] [--ruleset DIR] "
                          "[--extra-rules DIR]... [--fixture-rules]\n");
@@ -86,7 +98,16 @@ int main(int argc, char** argv) {
       }
       return 1;
     }
-    gc2cl::merge_rule_descriptions(&loaded.input, gc2cl::describe_ruleset(*ruleset.ruleset));
+    gc2cl::ReviewWriteResult page =
+        gc2cl::write_review_html(args[0], args[1], ruleset.ruleset.get(), args[2]);
+    gc2cl::ReviewWriteResult sarif{true, {}};
+    if (!sarif_path.empty()) {
+      sarif = gc2cl::write_sarif_file(loaded.input.diagnostics, ruleset.ruleset.get(),
+                                      loaded.input.tool_version, args[0], sarif_path);
+    }
+    for (const auto& e : page.errors) std::fprintf(stderr, "%s\n", gc2cl::format_diagnostic(e).c_str());
+    for (const auto& e : sarif.errors) std::fprintf(stderr, "%s\n", gc2cl::format_diagnostic(e).c_str());
+    return page.ok && sarif.ok ? 0 : 1;
   }
   if (!write(args[2], gc2cl::render_review_html(loaded.input))) return 1;
   if (!sarif_path.empty()) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "review/diff_annotate.h"
+#include "review/review_command.h"
 #include "review/review_html.h"
 #include "review/review_input.h"
 #include "review/sarif.h"
@@ -334,4 +335,48 @@ TEST_CASE("colorize_diff colours only in Ansi mode; color_mode_for a file is Pla
   REQUIRE(f != nullptr);
   CHECK(gc2cl::color_mode_for(fileno(f)) == gc2cl::ColorMode::Plain);
   std::fclose(f);
+}
+
+TEST_CASE("review_command writes the page and SARIF files, and reports what it cannot do") {
+  std::string root = temp_dir();
+  REQUIRE(gc2cl::testing::write_review_fixture(root));
+  gc2cl::ReviewWriteResult page =
+      gc2cl::write_review_html(root + "/export", root + "/out", nullptr, root + "/review.html");
+  REQUIRE(page.ok);
+  std::ifstream html(root + "/review.html");
+  std::stringstream ss;
+  ss << html.rdbuf();
+  CHECK(ss.str().find("data-path=\"mini.cu\"") != std::string::npos);
+
+  gc2cl::ReviewWriteResult bad =
+      gc2cl::write_review_html(root + "/export", root + "/out", nullptr, root + "/no/such/dir/r.html");
+  REQUIRE_FALSE(bad.ok);
+  CHECK(bad.errors.at(0).code == "GC2CL-E022");
+  gc2cl::ReviewWriteResult missing =
+      gc2cl::write_review_html(root + "/export", root + "/nowhere", nullptr, root + "/r.html");
+  REQUIRE_FALSE(missing.ok);
+  CHECK(missing.errors.at(0).code == "GC2CL-E020");
+
+  std::vector<gc2cl::Diagnostic> diags(1);
+  diags[0] = {"GC2CL-W301", gc2cl::Severity::Warning, "mini.cu", 8, 5, "leftover/threadIdx", "left", ""};
+  REQUIRE(gc2cl::write_sarif_file(diags, nullptr, "0.1.0", root + "/export", root + "/out.sarif").ok);
+  std::ifstream sarif(root + "/out.sarif");
+  nlohmann::json log = nlohmann::json::parse(sarif);
+  std::string base = log["runs"][0]["originalUriBaseIds"]["SRCROOT"]["uri"];
+  CHECK(base.rfind("file:///", 0) == 0);
+  CHECK(base.size() > 8);
+  CHECK(base.back() == '/');
+
+  std::vector<gc2cl::Diagnostic> errors;
+  const std::string diff = "--- a/mini.cu\n+++ b/mini.cl\n@@ -8 +5 @@\n-x\n+y\n";
+  CHECK(gc2cl::present_diff(diff, root + "/export", root + "/out", gc2cl::Annotate::No,
+                            gc2cl::ColorMode::Plain, &errors) == diff);
+  std::string annotated = gc2cl::present_diff(diff, root + "/export", root + "/out",
+                                              gc2cl::Annotate::Yes, gc2cl::ColorMode::Plain, &errors);
+  CHECK(errors.empty());
+  CHECK(annotated.find("@@ -8 +5 @@ [rules: gpucoder/block-index, gpucoder/static-cast, "
+                       "gpucoder/thread-index]") != std::string::npos);
+  gc2cl::present_diff(diff, root + "/export", root + "/nowhere", gc2cl::Annotate::Yes,
+                      gc2cl::ColorMode::Plain, &errors);
+  CHECK(errors.size() == 1);
 }
