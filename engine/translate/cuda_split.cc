@@ -602,7 +602,8 @@ void Splitter::emit_device() {
       items.push_back(Item{f.decl.begin,
                            {sep(f.decl.begin),
                             Piece::generated(f.decl, helper_signature(f) + ";",
-                                             "generator/device-helpers")}});
+                                             "generator/device-helpers"),
+                            sep(f.decl.end)}});
       continue;
     }
     const std::size_t doc = doc_comment_begin(f.decl.begin);

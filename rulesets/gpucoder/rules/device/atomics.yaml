@@ -40,3 +40,16 @@ rules:
         expect: "atomicInc(&c, 10U);"
     untouched:
       - "// atomicInc(&c, 10U)"
+  - id: atomics/generated-helper-names
+    phase: atomics
+    scope: device
+    status: supported
+    description: GPU Coder's generated CAS-loop helpers atomicOp<type> are renamed gc2cl_atomicOp<type> (the atomic* prefix is CUDA's namespace)
+    pattern: '\batomicOp(?P<t>\w+)\b'
+    replace: 'gc2cl_atomicOp${t}'
+    examples:
+      - input: "real_T atomicOpreal_T(__global real_T *address, real_T value);"
+        expect: "real_T gc2cl_atomicOpreal_T(__global real_T *address, real_T value);"
+    untouched:
+      - "// atomicOpreal_T(&total[0], x[i]);"
+      - "myatomicOpreal_T(x);"
