@@ -189,8 +189,9 @@ void* symbol_address(const char* symbol, size_t bytes);
 bool is_device_pointer(const void* p);
 
 // Adds a folder to the .cl search order's third place ("the directory given at build time by the
-// out-dir's CMake project"). A translation unit compiled with -DGC2CL_KERNEL_BUILD_DIR="..."
-// registers that folder automatically through this header (see the end of the file).
+// out-dir's CMake project"). A translation unit compiled with -DGC2CL_KERNEL_BUILD_DIR="..." (or
+// -DGC2CL_KERNEL_DIR="...", as gc2cl_translate() sets) registers that folder automatically
+// through this header (see the end of the file).
 void add_kernel_search_dir(const char* dir);
 
 // Profiling (GC2CL_PROFILE=1): every kernel and transfer is timed through OpenCL events.
@@ -217,10 +218,15 @@ void profile_reset();
 // Prints the summary table to stderr (also done at exit when GC2CL_PROFILE=1).
 void print_profile_summary();
 
-#ifdef GC2CL_KERNEL_BUILD_DIR
+// GC2CL_KERNEL_DIR is what cmake/gc2clTranslate.cmake defines for translated sources.
+#if defined(GC2CL_KERNEL_BUILD_DIR) || defined(GC2CL_KERNEL_DIR)
 namespace detail {
 inline bool register_build_kernel_dir() {
+#ifdef GC2CL_KERNEL_BUILD_DIR
   add_kernel_search_dir(GC2CL_KERNEL_BUILD_DIR);
+#else
+  add_kernel_search_dir(GC2CL_KERNEL_DIR);
+#endif
   return true;
 }
 inline const bool k_build_kernel_dir_registered = register_build_kernel_dir();
