@@ -83,6 +83,16 @@ SourceText::SourceText(std::string path, std::string bytes)
     const unsigned char c = static_cast<unsigned char>(b[i]);
     switch (state) {
       case State::Code: {
+        if (is_ident_char(c) && !in_pp) {
+          // The common case: part of an identifier or number. The mask is already Code.
+          if (!in_run) {
+            in_run = true;
+            run_start = i;
+          }
+          at_line_start = false;
+          ++i;
+          continue;
+        }
         if (c == '\n') {
           // An unspliced newline ends a directive; the newline itself is plain code.
           in_pp = false;
@@ -198,8 +208,14 @@ SourceText::SourceText(std::string path, std::string bytes)
         continue;
       }
       case State::BlockComment: {
+        // Jump from '*' to '*': comment bodies are long and need no per-byte decisions.
+        const void* star = std::memchr(b.data() + i, '*', n - i);
+        std::size_t s = star ? static_cast<std::size_t>(static_cast<const char*>(star) - b.data()) : n;
+        std::memset(m_mask.data() + i, static_cast<int>(ByteKind::BlockComment), s - i);
+        i = s;
+        if (i >= n) continue;
         m_mask[i] = ByteKind::BlockComment;
-        if (c == '*' && i + 1 < n && b[i + 1] == '/') {
+        if (i + 1 < n && b[i + 1] == '/') {
           m_mask[i + 1] = ByteKind::BlockComment;
           state = State::Code;
           i += 2;
@@ -260,20 +276,15 @@ SourceText::SourceText(std::string path, std::string bytes)
   // Views: literals keep their opening and closing quote characters (recorded in `keep` during
   // the pass) so a rule can still see that a literal is there; everything else that is not code,
   // encoding prefixes and raw-string delimiters included, becomes a space, newlines excepted.
-  m_code_view.assign(n, ' ');
-  m_code_pp_view.assign(n, ' ');
+  m_code_view = b;
+  m_code_pp_view = b;
   for (std::size_t j = 0; j < n; ++j) {
-    const char ch = b[j];
     const ByteKind k = m_mask[j];
-    if (k == ByteKind::Code) {
-      m_code_view[j] = ch;
-      m_code_pp_view[j] = ch;
-    } else if (ch == '\n') {
-      m_code_view[j] = '\n';
-      m_code_pp_view[j] = '\n';
-    } else if (k == ByteKind::Preprocessor) {
-      m_code_pp_view[j] = ch;
-    }
+    if (k == ByteKind::Code) continue;
+    const char ch = b[j];
+    if (ch == '\n') continue;
+    m_code_view[j] = ' ';
+    if (k != ByteKind::Preprocessor) m_code_pp_view[j] = ' ';
   }
   for (std::size_t j : keep) {
     if (m_mask[j] == ByteKind::String || m_mask[j] == ByteKind::Char) {
