@@ -4,12 +4,40 @@
 
 #include <catch2/catch.hpp>
 #include <algorithm>
-#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
 #include <string>
 
 namespace gc2cl {
 namespace {
+
+// Speed figures mean something only in an optimised, uninstrumented build; elsewhere the tests
+// print them but do not hold the build to them.
+// Thread CPU time, so that neighbours on a shared machine do not slow the measured figure.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+bool speed_is_measurable() {
+#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+  return false;
+#else
+  return true;
+#endif
+#else
+  return true;
+#endif
+}
 
 std::string at(const SourceText& s, Span span) { return s.bytes().substr(span.begin, span.size()); }
 
@@ -610,20 +638,20 @@ TEST_CASE("structure: scans fast") {
   }
   double best = 1e9;
   for (int run = 0; run < 8; ++run) {
-    auto t0 = std::chrono::steady_clock::now();
+    double t0 = cpu_seconds();
     SourceText src("big.cu", file);
     Structure s = scan_structure(src);
-    auto t1 = std::chrono::steady_clock::now();
+    double t1 = cpu_seconds();
     CHECK(s.problems.empty());
     CHECK(s.launches.size() == lines / 12);
-    best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
+    best = std::min(best, t1 - t0);
   }
   double lines_per_s = static_cast<double>(lines) / best;
   WARN("SourceText + scan_structure: " << lines_per_s << " lines/s, "
                                        << static_cast<double>(file.size()) / (1 << 20) / best
-                                       << " MB/s (256 KB file, best of 8)");
+                                       << " MB/s (256 KB file, best of 8, CPU time)");
   // The whole pipeline has 250,000 lines/s; the scan must take a small part of it.
-  CHECK(lines_per_s > 750000.0);
+  if (speed_is_measurable()) CHECK(lines_per_s > 750000.0);
 }
 
 }  // namespace
@@ -793,6 +821,57 @@ TEST_CASE("structure: random mutations keep every span inside the text") {
     REQUIRE(ok);
   }
   CHECK(launches_seen > 1000);  // most mutations leave the launch recognisable
+}
+
+}  // namespace
+}  // namespace gc2cl
+
+namespace gc2cl {
+namespace {
+
+// The GPU-Coder-style exports in the repository: whatever their authors change, every kernel
+// definition has its prototype, every launch names a kernel of its file and nothing is reported.
+TEST_CASE("structure: the repository's GPU Coder exports scan cleanly") {
+  namespace fs = std::filesystem;
+  const fs::path root = GC2CL_SOURCE_ROOT;
+  std::vector<fs::path> files;
+  for (const char* dir : {"frenet_case/gpucoder_export", "examples/cmake_project/export"}) {
+    if (!fs::exists(root / dir)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
+      const std::string ext = entry.path().extension().string();
+      if (entry.is_regular_file() && (ext == ".cu" || ext == ".h" || ext == ".hpp"))
+        files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  std::size_t kernels = 0, launches = 0;
+  for (const fs::path& path : files) {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    SourceText src(path.string(), bytes);
+    Structure s = scan_structure(src);
+    INFO("file " << path.string());
+    CHECK(problems_text(s) == "");
+    std::set<std::string> prototypes, definitions;
+    for (const Function& f : s.functions) {
+      if (f.kind != FunctionKind::Global) continue;
+      (f.is_definition ? definitions : prototypes).insert(f.name);
+      if (f.is_definition) {
+        ++kernels;
+        CHECK(f.is_static);
+        CHECK(!f.launch_bounds.empty());
+        for (const Param& p : f.params) CHECK(!p.name.empty());
+      }
+    }
+    for (const std::string& k : definitions) CHECK(prototypes.count(k) == 1);
+    for (const Launch& l : s.launches) {
+      ++launches;
+      CHECK(definitions.count(l.kernel) == 1);
+      CHECK(l.config.size() == 2);
+      CHECK(l.enclosing_function >= 0);
+    }
+  }
+  WARN(files.size() << " export files, " << kernels << " kernels, " << launches << " launches");
 }
 
 }  // namespace
