@@ -1,0 +1,295 @@
+// Phase-by-phase rule application and the leftover scan.
+#include "rules/apply.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "rules/error_codes.h"
+#include "structure.h"
+
+namespace gc2cl {
+namespace {
+
+constexpr int k_max_passes = 32;
+
+// A view keeping the byte kinds a rule sees; everything else becomes a space (newlines kept).
+std::string build_view(const SourceText& text, unsigned sees) {
+  const std::string& bytes = text.bytes();
+  std::string view(bytes.size(), ' ');
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const char c = bytes[i];
+    bool keep = false;
+    switch (text.kind(i)) {
+      case ByteKind::Code: keep = (sees & k_sees_code) != 0; break;
+      case ByteKind::LineComment:
+      case ByteKind::BlockComment: keep = (sees & k_sees_comments) != 0; break;
+      case ByteKind::String:
+      case ByteKind::Char: keep = (sees & k_sees_strings) != 0 || c == '"' || c == '\''; break;
+      case ByteKind::Preprocessor: keep = (sees & k_sees_preprocessor) != 0; break;
+    }
+    view[i] = (keep || c == '\n') ? c : ' ';
+  }
+  return view;
+}
+
+// The current text, masked, with views built on demand.
+class Subject {
+ public:
+  explicit Subject(const std::string& name, const std::string& text)
+      : m_text(name, text) {}
+  const SourceText& text() const { return m_text; }
+  MatchSubject for_rule(unsigned sees) {
+    if (sees == k_sees_code) return MatchSubject{m_text.code_view(), m_text.mask().data()};
+    if (sees == (k_sees_code | k_sees_preprocessor)) {
+      return MatchSubject{m_text.code_and_preprocessor_view(), m_text.mask().data()};
+    }
+    auto it = m_views.find(sees);
+    if (it == m_views.end()) it = m_views.emplace(sees, build_view(m_text, sees)).first;
+    return MatchSubject{it->second, m_text.mask().data()};
+  }
+  const Structure& structure() {
+    if (!m_structure) m_structure = std::make_unique<Structure>(scan_structure(m_text));
+    return *m_structure;
+  }
+
+ private:
+  SourceText m_text;
+  std::map<unsigned, std::string> m_views;
+  std::unique_ptr<Structure> m_structure;
+};
+
+bool inside_ok(Inside inside, const Structure& structure, std::size_t pos) {
+  if (inside == Inside::Any) return true;
+  for (const Function& f : structure.functions) {
+    if (!f.is_definition || f.body.empty()) continue;
+    if (pos < f.body.begin) break;
+    if (pos >= f.body.end) continue;
+    switch (inside) {
+      case Inside::Kernel: return f.kind == FunctionKind::Global;
+      case Inside::DeviceFunction:
+        return f.kind == FunctionKind::Device || f.kind == FunctionKind::HostDevice;
+      case Inside::HostFunction: return f.kind == FunctionKind::Host;
+      case Inside::Any: return true;
+    }
+  }
+  return false;
+}
+
+bool conditions_ok(const CompiledRule& rule, const PatternMatch& m, const std::string& bytes) {
+  for (const Condition& c : rule.conditions) {
+    const HoleValue* h = m.hole(c.hole);
+    const std::string value = h ? bytes.substr(h->span.begin, h->span.size()) : std::string();
+    if (c.matches && !RE2::FullMatch(value, *c.matches)) return false;
+    if (c.not_matches && RE2::FullMatch(value, *c.not_matches)) return false;
+  }
+  return true;
+}
+
+struct Candidate {
+  Span span;
+  std::string text;
+  const CompiledRule* rule = nullptr;
+  std::size_t order = 0;  // rule order, to keep sorting stable across rules
+};
+
+}  // namespace
+
+void locate(const Document& document, const SourceText& current, std::size_t offset,
+            Diagnostic* d) {
+  std::size_t source = 0;
+  if (document.source_offset(offset, &source)) {
+    const LineCol lc = document.original().line_col(source);
+    d->file = document.original().path();
+    d->line = lc.line;
+    d->col = lc.col;
+  } else {
+    const LineCol lc = current.line_col(offset);
+    d->file = document.name();
+    d->line = lc.line;
+    d->col = lc.col;
+  }
+}
+
+RuleEngine::RuleEngine(const Ruleset& ruleset, std::vector<const CompiledRule*> only)
+    : m_ruleset(ruleset), m_phases(ruleset.phases.size()) {
+  if (only.empty()) {
+    for (const CompiledRule& rule : ruleset.rules) only.push_back(&rule);
+  }
+  for (const CompiledRule* rule : only) {
+    PhaseRules& phase = m_phases[static_cast<std::size_t>(rule->phase_index)];
+    phase.rules.push_back(rule);
+    phase.any_inside = phase.any_inside || rule->inside != Inside::Any;
+    phase.any_repeat = phase.any_repeat || rule->spec.repeat;
+  }
+}
+
+void RuleEngine::register_rules(RuleHits* hits) const {
+  for (const PhaseRules& phase : m_phases) {
+    for (const CompiledRule* rule : phase.rules) hits->emplace(rule->id(), 0);
+  }
+}
+
+ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) const {
+  ApplyOutcome outcome;
+  register_rules(hits);
+  std::unique_ptr<Subject> subject;
+  for (std::size_t p = 0; p < m_phases.size(); ++p) {
+    const PhaseRules& phase = m_phases[p];
+    std::vector<const CompiledRule*> active;
+    for (const CompiledRule* rule : phase.rules) {
+      if (rule->applies_to(scope)) active.push_back(rule);
+    }
+    if (active.empty()) continue;
+    for (int pass = 1;; ++pass) {
+      if (!subject) subject = std::make_unique<Subject>(document.name(), document.text());
+      const std::string& bytes = subject->text().bytes();
+      std::vector<Candidate> candidates;
+      bool unmapped = false;
+      for (std::size_t r = 0; r < active.size(); ++r) {
+        const CompiledRule& rule = *active[r];
+        if (pass > 1 && !rule.spec.repeat) continue;
+        if (pass > 1 && rule.report_only) continue;
+        const MatchSubject view = subject->for_rule(rule.sees);
+        std::size_t from = 0;
+        PatternMatch m;
+        while (from <= view.view.size() && rule.pattern->find(view, from, &m)) {
+          if (!conditions_ok(rule, m, bytes) ||
+              (rule.inside != Inside::Any &&
+               !inside_ok(rule.inside, subject->structure(), m.span.begin))) {
+            from = m.span.begin + 1;
+            continue;
+          }
+          from = m.span.end;
+          if (rule.report_only) {
+            ++(*hits)[rule.id()];
+            Diagnostic d;
+            d.code = rule.code;
+            d.severity = rule.severity;
+            d.rule = rule.id();
+            d.message = rule.spec.message;
+            d.hint = rule.spec.hint;
+            locate(document, subject->text(), m.span.begin, &d);
+            outcome.diagnostics.push_back(std::move(d));
+            continue;
+          }
+          std::string text;
+          bool ok = true;
+          for (const Template::Part& part : rule.replacement.parts()) {
+            if (!part.is_hole) {
+              text += part.text;
+              continue;
+            }
+            const HoleValue* h = m.hole(part.text);
+            std::string value = h ? bytes.substr(h->span.begin, h->span.size()) : std::string();
+            if (!part.map.empty()) {
+              const auto& table = rule.spec.maps.at(part.map);
+              auto it = table.find(value);
+              if (it == table.end()) {
+                Diagnostic d;
+                d.code = codes::k_unmapped;
+                d.severity = Severity::Error;
+                d.rule = rule.id();
+                d.message = "'" + value + "' is not in map '" + part.map + "'";
+                d.hint = "add it under maps: " + part.map + ", or narrow the pattern";
+                locate(document, subject->text(), h ? h->span.begin : m.span.begin, &d);
+                outcome.diagnostics.push_back(std::move(d));
+                ok = false;
+                break;
+              }
+              value = it->second;
+            }
+            text += value;
+          }
+          if (!ok) {
+            unmapped = true;
+            continue;
+          }
+          candidates.push_back(Candidate{m.span, std::move(text), &rule, r});
+        }
+      }
+      if (unmapped) outcome.failed = true;
+      if (candidates.empty()) break;
+      if (pass > k_max_passes) {
+        Diagnostic d;
+        d.code = codes::k_repeat_limit;
+        d.severity = Severity::Error;
+        d.rule = candidates.front().rule->id();
+        d.message = "rule still matches after " + std::to_string(k_max_passes) + " passes";
+        d.hint = "a repeat rule's replacement must not match its own pattern again";
+        locate(document, subject->text(), candidates.front().span.begin, &d);
+        outcome.diagnostics.push_back(std::move(d));
+        outcome.failed = true;
+        break;
+      }
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const Candidate& a, const Candidate& b) {
+                         if (a.span.begin != b.span.begin) return a.span.begin < b.span.begin;
+                         return a.order < b.order;
+                       });
+      std::vector<Edit> edits;
+      edits.reserve(candidates.size());
+      const Candidate* last = nullptr;  // the kept edit reaching furthest
+      for (const Candidate& c : candidates) {
+        if (last && c.span.begin < last->span.end) {
+          if (c.rule != last->rule) {
+            Diagnostic d;
+            d.code = codes::k_overlap;
+            d.severity = Severity::Error;
+            d.rule = c.rule->id();
+            d.message = "edit overlaps one by rule " + last->rule->id() + " in phase '" +
+                        m_ruleset.phases[p] + "'";
+            d.hint = "make the patterns disjoint, or move one rule to another phase";
+            locate(document, subject->text(), c.span.begin, &d);
+            outcome.diagnostics.push_back(std::move(d));
+            outcome.failed = true;
+          }
+          continue;
+        }
+        ++(*hits)[c.rule->id()];
+        edits.push_back(Edit{c.span, c.text, c.rule->id()});
+        last = &c;
+      }
+      document = document.with_edits(edits);
+      subject.reset();
+      if (!phase.any_repeat) break;
+    }
+  }
+  outcome.document = std::move(document);
+  return outcome;
+}
+
+std::vector<Diagnostic> RuleEngine::scan_leftovers(const Document& document, Scope scope) const {
+  std::vector<Diagnostic> out;
+  std::unique_ptr<SourceText> current;
+  for (const Leftover& lo : m_ruleset.leftovers) {
+    if (lo.scope != Scope::All && lo.scope != scope) continue;
+    if (!lo.pattern->required_literal().empty() &&
+        document.text().find(lo.pattern->required_literal()) == std::string::npos) {
+      continue;  // cheap: no need to mask a text that cannot contain it
+    }
+    if (!current) current = std::make_unique<SourceText>(document.name(), document.text());
+    const MatchSubject view{current->code_view(), current->mask().data()};
+    PatternMatch m;
+    std::size_t from = 0;
+    while (lo.pattern->find(view, from, &m)) {
+      from = m.span.end;
+      Diagnostic d;
+      d.code = !lo.code.empty() ? lo.code
+               : scope == Scope::Host ? codes::k_leftover_host
+                                      : codes::k_leftover_device;
+      d.severity = lo.severity;
+      d.rule = lo.id;
+      d.message = lo.message + " in " + document.name();
+      d.hint = lo.hint;
+      locate(document, *current, m.span.begin, &d);
+      out.push_back(std::move(d));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    if (a.line != b.line) return a.line < b.line;
+    return a.col < b.col;
+  });
+  return out;
+}
+
+}  // namespace gc2cl
