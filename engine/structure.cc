@@ -75,6 +75,9 @@ class Scanner {
     return std::to_string(lc.line) + ":" + std::to_string(lc.col);
   }
 
+  // False once the cap is reached, so callers can skip building messages nobody will read.
+  bool can_report() const { return m_out.problems.size() <= k_max_problems; }
+
   void problem(const std::string& code, std::size_t offset, const std::string& message,
                const std::string& hint) {
     if (m_out.problems.size() > k_max_problems) return;
@@ -194,7 +197,8 @@ class Scanner {
       if (ch != ')' && ch != ']' && ch != '}') continue;
       int bi = bracket_index(ch);
       if (open_count[bi] == 0) {
-        problem("GC2CL-E102", m_tok[t].begin,
+        if (can_report())
+          problem("GC2CL-E102", m_tok[t].begin,
                 std::string("unbalanced '") + ch + "': no open bracket to close",
                 "a bracket is missing earlier, or this one is extra");
         continue;
@@ -210,7 +214,8 @@ class Scanner {
           m_tok[t].match = static_cast<std::int32_t>(o);
           break;
         }
-        problem("GC2CL-E101",
+        if (can_report())
+          problem("GC2CL-E101",
                 m_tok[o].begin,
                 std::string("unbalanced '") + oc + "' opened at " + where(m_tok[o].begin) +
                     " is not closed before '" + ch + "' at " + where(m_tok[t].begin),
@@ -390,11 +395,9 @@ class Scanner {
     std::size_t type_begin = 0;
     std::string type_tag;
     bool type_is_typedef = false;
-    auto in_extern_c = [&]() {
-      for (const Scope& s : scopes)
-        if (s.extern_c) return true;
-      return false;
-    };
+    std::size_t extern_c_depth = 0;  // open extern "C" scopes (a counter: scopes may nest deeply)
+    auto in_extern_c = [&]() { return extern_c_depth > 0; };
+    std::size_t eq_stmt = std::string::npos;  // the statement in which a top-level '=' was seen
     std::size_t t = 0;
     while (t < n) {
       if (m_tok[t].kind == Tok::Punct && m_tok[t].end - m_tok[t].begin == 1) {
@@ -403,6 +406,7 @@ class Scanner {
           t = after_group(t);
           continue;
         }
+        if (ch == '=') eq_stmt = stmt;
         if (ch == ';') {
           if (pending_type) {
             finish_type(type_begin, stmt, t, type_tag, type_is_typedef);
@@ -415,7 +419,10 @@ class Scanner {
           continue;
         }
         if (ch == '}') {
-          if (!scopes.empty() && scopes.back().close == t) scopes.pop_back();
+          if (!scopes.empty() && scopes.back().close == t) {
+            if (scopes.back().extern_c) --extern_c_depth;
+            scopes.pop_back();
+          }
           // A stray '}' was reported by the bracket pass; start afresh after it.
           stmt = t + 1;
           pending_type = false;
@@ -429,6 +436,7 @@ class Scanner {
             scopes.push_back(Scope{m_tok[t].match >= 0 ? static_cast<std::size_t>(m_tok[t].match)
                                                    : std::string::npos,
                                    true});
+            ++extern_c_depth;
             stmt = ++t;
             continue;
           }
@@ -443,7 +451,7 @@ class Scanner {
             t = m_tok[t].match < 0 ? n : after;
             continue;
           }
-          if (has_top_level(stmt, t, '=')) {  // initialiser: the ';' ends the declaration
+          if (eq_stmt == stmt) {  // initialiser: the ';' ends the declaration
             t = m_tok[t].match < 0 ? n : after;
             continue;
           }
@@ -609,6 +617,11 @@ class Scanner {
           type_toks.push_back(k);
         }
         ++k;
+        continue;
+      }
+      if (punct(k, '[') && k + 1 < name_tok && punct(k + 1, '[') && tk.match >= 0 &&
+          static_cast<std::size_t>(tk.match) < name_tok) {
+        k = static_cast<std::size_t>(tk.match) + 1;  // [[nodiscard]] and other C++ attributes
         continue;
       }
       if (tk.kind == Tok::Punct) {

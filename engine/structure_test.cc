@@ -588,6 +588,37 @@ TEST_CASE("structure: hostile input neither crashes nor loops") {
   }
 }
 
+TEST_CASE("structure: shapes that would be quadratic in a naive scan stay linear") {
+  struct Case {
+    const char* name;
+    std::string text;
+  };
+  std::string initialisers = "int a[] = ";
+  for (int i = 0; i < 200000; ++i) initialisers += "{}";
+  std::string namespaces;
+  for (int i = 0; i < 100000; ++i) namespaces += "namespace n {";
+  for (int i = 0; i < 100000; ++i) namespaces += "extern int x;";
+  std::string strays(1000000, ')');
+  std::string chevrons;
+  for (int i = 0; i < 100000; ++i) chevrons += "k<<<a, b, c, d, e, f, g, h ";
+  std::string casts = "void f(void) { k<<<1, 1>>>(";
+  for (int i = 0; i < 100000; ++i) casts += "static_cast<int>(x) < y, ";
+  casts += "z); }";
+  const Case cases[] = {{"initialiser braces", initialisers},
+                        {"nested namespaces", namespaces},
+                        {"stray closers", strays},
+                        {"unclosed launches", chevrons},
+                        {"long argument list", casts}};
+  for (const Case& c : cases) {
+    double t0 = cpu_seconds();
+    Structure s = scan_structure(SourceText("q.cu", c.text));
+    double secs = cpu_seconds() - t0;
+    INFO(c.name << ": " << secs << " s CPU, " << s.problems.size() << " problems");
+    CHECK(s.problems.size() <= 51);
+    if (speed_is_measurable()) CHECK(secs < 2.0);
+  }
+}
+
 TEST_CASE("structure: split_top_level") {
   struct Case {
     std::string text;
