@@ -101,6 +101,8 @@ function(gc2cl_translate target)
   add_custom_command(
     OUTPUT ${sources} "${out_dir}/gc2cl-report.json" "${kernel_dir}/gc2cl-kernels.stamp"
     COMMAND ${tool} translate "${export_dir}" -o "${out_dir}" ${options}
+    # gc2cl may leave an unchanged file untouched; the build must still see its outputs as new.
+    COMMAND ${CMAKE_COMMAND} -E touch ${sources}
     COMMAND ${CMAKE_COMMAND} "-DGC2CL_FROM=${out_dir}" "-DGC2CL_TO=${kernel_dir}"
             "-DGC2CL_DEVICE_HEADER=${GC2CL_DEVICE_INCLUDE_DIR}/gc2cl_device.h"
             -P "${GC2CL_TRANSLATE_SCRIPT}"
