@@ -185,8 +185,11 @@ __kernel void frenet_candidates(
   const double b4 = -g1 / (2.0 * T3) + g2 / (4.0 * T2);
   const double s_end = knots[N_KNOTS - 1];
 
-  double X[MAX_SAMPLES];
-  double Y[MAX_SAMPLES];
+  // Pass 1, kinematics only (cheap polynomials): speed, acceleration, off-path, jerk sums. Only a
+  // candidate that passes goes on to the transcendental Cartesian pass, so candidates that fail a
+  // kinematic limit never call atan2. Same checks, same booleans as one pass.
+  double S[MAX_SAMPLES];
+  double Dl[MAX_SAMPLES];
   double jp = 0.0;
   double js = 0.0;
   double d_last = 0.0;
@@ -204,10 +207,20 @@ __kernel void frenet_candidates(
     js += s3 * s3;
     d_last = d;
     sd_last = sd;
+    S[n] = s;
+    Dl[n] = d;
     if (sd > v_max || fabs(sdd) > a_max || s > s_end) {
       ok = 0;
       break;
     }
+  }
+
+  // Pass 2, Cartesian samples and collisions.
+  double X[MAX_SAMPLES];
+  double Y[MAX_SAMPLES];
+  for (int n = 0; n < N && ok; ++n) {
+    const double s = S[n];
+    const double d = Dl[n];
     // Bisect right, minus one, clamped to the 12 segments.
     int lo = 0;
     int hi = N_KNOTS;
@@ -238,7 +251,6 @@ __kernel void frenet_candidates(
       const double ey = y - obstacles[o + 8];
       if (ex * ex + ey * ey <= obstacles[o + 16]) ok = 0;
     }
-    if (!ok) break;
   }
 
   if (ok) {
