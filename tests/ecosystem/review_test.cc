@@ -325,7 +325,7 @@ TEST_CASE("annotate_diff_hunks names the rules behind each hunk and keeps the di
   CHECK(t == "--- a/x\n+++ b/x\n@@ -1,2 +1,1 @@ [rules: (unattributed)]\n--- a/y\n-@@ -9 +9 @@\n+z\n");
 }
 
-TEST_CASE("colorize_diff colours only in Ansi mode; color_mode_for a file is Plain") {
+TEST_CASE("colorize_diff colours only in Ansi mode and color_mode_for a file is Plain") {
   const std::string diff = "--- a/x\n+++ b/x\n@@ -1 +1 @@ [rules: r/a] f\n-old\n+new\n ctx\n";
   CHECK(gc2cl::colorize_diff(diff, gc2cl::ColorMode::Plain) == diff);
   CHECK(gc2cl::colorize_diff(diff, gc2cl::ColorMode::Ansi) ==
