@@ -3,6 +3,11 @@
 #                             API over a fake backend, launch parameters/geometry, config, profile.
 #   gc2cl_runtime_cl_tests    the whole runtime on a real OpenCL device (PoCL here); exits 77, which
 #                             CTest reports as skipped, when no OpenCL platform exists.
+# The top level finds Catch2 only when GC2CL_BUILD_TESTS is already cached: be independent of that.
+if(NOT TARGET Catch2::Catch2)
+  find_package(Catch2 2.13 REQUIRED)
+endif()
+
 add_executable(gc2cl_runtime_unit_tests
   ${PROJECT_SOURCE_DIR}/tests/catch_main.cc
   cl_errors_test.cc
