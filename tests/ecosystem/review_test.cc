@@ -380,3 +380,38 @@ TEST_CASE("review_command writes the page and SARIF files, and reports what it c
                       gc2cl::ColorMode::Plain, &errors);
   CHECK(errors.size() == 1);
 }
+
+TEST_CASE("render_review_html: nested edits show the innermost, CRLF and bad bytes survive") {
+  gc2cl::ReviewInput in;
+  gc2cl::ReviewFile f;
+  f.source_path = "k.cu";
+  f.original = "a\r\nKERNEL(threadIdx.x)\xFF\r\nz\r\n";
+  gc2cl::EmittedText t;
+  t.relative_path = "k.cl";
+  t.text = "a\r\n__kernel(get_local_id(0))\xFF\r\nz\r\n";
+  // The generator wrote "__kernel(get_local_id(0))" for KERNEL(...); a later rule rewrote the inner
+  // part, so the provenance has the outer generated run split around the inner rule's run.
+  std::size_t s0 = f.original.find("KERNEL"), s1 = f.original.find(")") + 1;
+  std::size_t o0 = t.text.find("__kernel"), oi = t.text.find("get_local"), oe = t.text.find("(0)") + 3;
+  std::size_t o1 = t.text.find("))") + 2;
+  std::size_t si = f.original.find("threadIdx"), se = si + 11;
+  t.provenance = {{"gen/kernel", {s0, s1}, {o0, oi}},
+                  {"rule/tid", {si, se}, {oi, oe}},
+                  {"gen/kernel", {s0, s1}, {oe, o1}}};
+  f.outputs.push_back(t);
+  in.files.push_back(f);
+  in.rules = {{"gen/kernel", 2, "", "", ""}, {"rule/tid", 1, "threadIdx.x", "supported", ""}};
+  std::string html = gc2cl::render_review_html(in);
+  // Original side: "threadIdx.x" belongs to the inner rule (change 1), KERNEL( to the generator.
+  CHECK(html.find("data-c=\"f0o0c1\" id=\"f0o0c1s\" title=\"rule rule/tid: threadIdx.x\">threadIdx.x</a>") !=
+        std::string::npos);
+  CHECK(html.find("title=\"rule gen/kernel\">KERNEL(</a>") != std::string::npos);
+  // Output side: the inner text is the rule's, the text around it the generator's.
+  CHECK(html.find("id=\"f0o0c1o\" title=\"rule rule/tid: threadIdx.x\">get_local_id(0)</a>") !=
+        std::string::npos);
+  // CR shown as \x0D, the stray byte as U+FFFD, lines numbered 1..3 on both sides.
+  CHECK(count(html, "<span class=\"ctl\">\\x0D</span>") == 6);
+  CHECK(count(html, "&#xFFFD;") == 2);
+  CHECK(html.find("id=\"f0o0s-L3\"") != std::string::npos);
+  CHECK(html.find("id=\"f0o0s-L4\"") == std::string::npos);
+}
