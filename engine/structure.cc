@@ -350,8 +350,6 @@ class Scanner {
     return out;
   }
 
-  std::string normalised(Span span) const { return normalise_span(span); }
-
   // Source text of a span with comments and preprocessor bytes dropped and whitespace runs
   // collapsed to one space (literals are copied as they are).
   std::string normalise_span(Span span) const {
@@ -409,7 +407,7 @@ class Scanner {
         if (ch == '=') eq_stmt = stmt;
         if (ch == ';') {
           if (pending_type) {
-            finish_type(type_begin, stmt, t, type_tag, type_is_typedef);
+            finish_type(type_begin, t, type_tag, type_is_typedef);
             pending_type = false;
           } else {
             declaration(stmt, t, in_extern_c());
@@ -478,7 +476,7 @@ class Scanner {
       }
       ++t;
     }
-    if (pending_type) finish_type(type_begin, stmt, n, type_tag, type_is_typedef);
+    if (pending_type) finish_type(type_begin, n, type_tag, type_is_typedef);
   }
 
   // `namespace {`, `namespace coder {`, `namespace a::b {`, `inline namespace` aside.
@@ -500,7 +498,7 @@ class Scanner {
     return false;
   }
 
-  void finish_type(std::size_t begin, std::size_t /*stmt*/, std::size_t semi, const std::string& tag,
+  void finish_type(std::size_t begin, std::size_t semi, const std::string& tag,
                    bool is_typedef) {
     TypeBlock tb;
     std::size_t last = semi < m_tok.size() ? semi : m_tok.size() - 1;
@@ -636,10 +634,17 @@ class Scanner {
       }
       return false;  // numbers, strings (other than after extern), chars
     }
-    if (type_toks.empty()) return false;  // FOO(x) or a call: a function needs a return type
-    if (name_tok > a && (is(name_tok - 1, "::") || is(name_tok - 1, "~"))) {
-      // qualified names (A::f) are out-of-line members; keep the simple name
+    // An out-of-line qualified name (`void coder::internal::f(...)`): the qualifier is part of
+    // the name, not of the return type; `name` stays the simple identifier.
+    for (std::size_t next = name_tok;
+         type_toks.size() >= 2 && type_toks.back() + 1 == next && is(type_toks.back(), "::") &&
+         type_toks[type_toks.size() - 2] + 2 == next &&
+         m_tok[type_toks[type_toks.size() - 2]].kind == Tok::Ident;
+         next -= 2) {
+      type_toks.pop_back();
+      type_toks.pop_back();
     }
+    if (type_toks.empty()) return false;  // FOO(x) or a call: a function needs a return type
     // Parameters that start with a literal mean a call or direct initialisation, not a function.
     for (std::size_t k = open + 1; k < close_paren; ++k) {
       if (m_tok[k].kind == Tok::Number || m_tok[k].kind == Tok::String ||
@@ -652,8 +657,8 @@ class Scanner {
                        : FunctionKind::Host;
     fn.name = name;
     fn.name_span = tok_span(name_tok, name_tok);
-    // Return type: the type tokens, stripped of a leading `extern "C"` string and of `const`?
-    // (`const real_T *` keeps its const: it is part of the type).
+    // Return type: what is left of the prefix (`const real_T *` keeps its const: it is part of
+    // the type).
     std::string rt;
     {
       std::string out, prev;

@@ -715,6 +715,7 @@ TEST_CASE("structure: rarer declaration shapes") {
       "  real_T *data;\n"
       "} emxArray_real_T;\n"
       "enum Mode { Fast = 1, Slow = 2 };\n"
+      "[[nodiscard]] static real_T coder::internal::norm(const real_T x[3]);\n"
       "void host(void)\n"
       "{\n"
       "  tk<real_T, 4><<<grid, block>>>(/* out */ gpu_x, // value\n"
@@ -736,7 +737,8 @@ TEST_CASE("structure: rarer declaration shapes") {
         "void(*)(int32_T)|fn||1||, real_T(*)|rows||1|[4]|", 6},
        {"host", "alt", true, false, false, "void", "", "int64_T|a||0||", 10},
        {"device", "slow", false, true, false, "real_T", "", "real_T|x||0||", 14},
-       {"host", "host", true, false, false, "void", "", "", 23}});
+       {"host", "norm", false, true, false, "real_T", "", "real_T|x|const|0|[3]|", 23},
+       {"host", "host", true, false, false, "void", "", "", 24}});
   REQUIRE(s.globals.size() == 2);
   CHECK(s.globals[0].qualifier == "__shared__");
   CHECK(s.globals[0].name == "dyn");
@@ -749,8 +751,8 @@ TEST_CASE("structure: rarer declaration shapes") {
   CHECK(s.types[0].name == "emxArray_real_T");
   CHECK(s.types[1].name == "Mode");
   check_launches(src, s,
-                 {{"tk", "grid | block", "gpu_x | 2.0", 25, 7},
-                  {"ab_fn_ker", "dim3(1U, 1U, 1U) | dim3(256U, 1U, 1U)", "gpu_y", 27, 7}});
+                 {{"tk", "grid | block", "gpu_x | 2.0", 26, 8},
+                  {"ab_fn_ker", "dim3(1U, 1U, 1U) | dim3(256U, 1U, 1U)", "gpu_y", 28, 8}});
   CHECK(at(src, s.launches[0].statement).substr(0, 16) == "tk<real_T, 4><<<");
 }
 
