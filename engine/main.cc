@@ -1,0 +1,149 @@
+// gc2cl: retargets GPU Coder CUDA exports to OpenCL. This file only parses arguments, calls the
+// library (pipeline/translate.h), prints what it returns and maps it to the documented exit codes;
+// it is also the one place an unexpected exception is caught.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "diagnostic.h"
+#include "pipeline/translate.h"
+
+namespace {
+
+const char* k_usage =
+    "usage:\n"
+    "  gc2cl translate EXPORT -o OUT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
+    "                  [--report FILE] [--diff FILE] [--strict] [--dry-run] [--force]\n"
+    "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
+    "  gc2cl rules list|test|lint [--ruleset DIR] [--extra-rules DIR]...\n"
+    "  gc2cl --version | --help\n"
+    "\n"
+    "exit codes: 0 ok, 1 usage, 2 invalid ruleset/target/input or refused out-dir,\n"
+    "            3 --strict and unsupported constructs or leftovers remain, 4 write failure\n"
+    "The rule language and report format: rulesets/README.md\n";
+
+int usage_error(const std::string& message) {
+  std::cerr << "gc2cl: " << message << "\n" << k_usage;
+  return gc2cl::k_exit_usage;
+}
+
+int finish(const gc2cl::CommandResult& result) {
+  for (const gc2cl::Diagnostic& d : result.diagnostics) {
+    std::cerr << gc2cl::format_diagnostic(d) << "\n";
+  }
+  std::cout << result.out << std::flush;
+  return result.exit_code;
+}
+
+struct Args {
+  std::vector<std::string> positional;
+  std::string out, ruleset, target, report, diff;
+  std::vector<std::string> extra_rules;
+  bool strict = false, dry_run = false, force = false;
+};
+
+// Parses options shared by the subcommands; `allowed` lists the ones this subcommand takes.
+bool parse(int argc, char** argv, int first, const std::vector<std::string>& allowed, Args* args,
+           std::string* error) {
+  auto allowed_option = [&](const std::string& o) {
+    for (const std::string& a : allowed) {
+      if (a == o) return true;
+    }
+    return false;
+  };
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.size() > 1 && a[0] == '-') {
+      if (!allowed_option(a)) {
+        *error = "unknown option '" + a + "'";
+        return false;
+      }
+      if (a == "--strict") { args->strict = true; continue; }
+      if (a == "--dry-run") { args->dry_run = true; continue; }
+      if (a == "--force") { args->force = true; continue; }
+      if (i + 1 >= argc) {
+        *error = "option '" + a + "' needs a value";
+        return false;
+      }
+      const std::string v = argv[++i];
+      if (a == "-o") args->out = v;
+      else if (a == "--ruleset") args->ruleset = v;
+      else if (a == "--extra-rules") args->extra_rules.push_back(v);
+      else if (a == "--target") args->target = v;
+      else if (a == "--report") args->report = v;
+      else if (a == "--diff") args->diff = v;
+      continue;
+    }
+    args->positional.push_back(a);
+  }
+  return true;
+}
+
+int run(int argc, char** argv) {
+  if (argc < 2) return usage_error("no command given");
+  const std::string command = argv[1];
+  if (command == "--version") {
+    std::cout << "gc2cl " << gc2cl::gc2cl_version() << "\n";
+    return gc2cl::k_exit_ok;
+  }
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << k_usage;
+    return gc2cl::k_exit_ok;
+  }
+  Args args;
+  std::string error;
+  if (command == "translate") {
+    if (!parse(argc, argv, 2,
+               {"-o", "--ruleset", "--extra-rules", "--target", "--report", "--diff", "--strict",
+                "--dry-run", "--force"},
+               &args, &error)) {
+      return usage_error(error);
+    }
+    if (args.positional.size() != 1) return usage_error("translate takes one EXPORT folder");
+    if (args.out.empty()) return usage_error("translate needs -o OUT");
+    gc2cl::TranslateOptions options;
+    options.export_dir = args.positional[0];
+    options.out_dir = args.out;
+    options.rules = {args.ruleset, args.extra_rules};
+    options.target = args.target;
+    options.report_path = args.report;
+    options.diff_path = args.diff;
+    options.strict = args.strict;
+    options.dry_run = args.dry_run;
+    options.force = args.force;
+    return finish(gc2cl::run_translate(options));
+  }
+  if (command == "scan") {
+    if (!parse(argc, argv, 2, {"--ruleset", "--extra-rules", "--target", "--strict"}, &args,
+               &error)) {
+      return usage_error(error);
+    }
+    if (args.positional.size() != 1) return usage_error("scan takes one EXPORT folder");
+    return finish(gc2cl::run_scan(args.positional[0], {args.ruleset, args.extra_rules},
+                                  args.target, args.strict));
+  }
+  if (command == "rules") {
+    if (!parse(argc, argv, 2, {"--ruleset", "--extra-rules"}, &args, &error)) {
+      return usage_error(error);
+    }
+    if (args.positional.size() != 1) return usage_error("rules takes one of list, test, lint");
+    const std::string& action = args.positional[0];
+    if (action != "list" && action != "test" && action != "lint") {
+      return usage_error("unknown rules action '" + action + "'");
+    }
+    return finish(gc2cl::run_rules(action, {args.ruleset, args.extra_rules}));
+  }
+  return usage_error("unknown command '" + command + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "gc2cl: internal error: " << e.what() << "\n";
+    return gc2cl::k_exit_invalid;
+  }
+}

@@ -1,0 +1,156 @@
+// Out-dir checks and the temp-folder-then-rename writer.
+#include "pipeline/out_dir.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "rules/error_codes.h"
+
+namespace gc2cl {
+namespace {
+
+namespace fs = std::filesystem;
+
+Diagnostic refuse(const std::string& out_dir, std::string message, std::string hint) {
+  Diagnostic d;
+  d.code = codes::k_out_refused;
+  d.severity = Severity::Error;
+  d.file = out_dir;
+  d.message = std::move(message);
+  d.hint = std::move(hint);
+  return d;
+}
+
+bool is_within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+fs::path normalised(const std::string& p) {
+  std::error_code ec;
+  fs::path abs = fs::absolute(p, ec);
+  fs::path canon = fs::weakly_canonical(abs, ec);
+  return (ec ? abs.lexically_normal() : canon.lexically_normal());
+}
+
+// A fresh, unique, empty folder name beside `target`.
+std::string unique_sibling(const fs::path& target, const char* tag) {
+  const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::string templ = (parent / ("." + target.filename().string() + "." + tag + "-XXXXXX")).string();
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  if (mkdtemp(buf.data()) == nullptr) return "";
+  return std::string(buf.data());
+}
+
+int fault_after() {
+  const char* v = std::getenv("GC2CL_FAULT_WRITE_AFTER");
+  return v ? std::atoi(v) : -1;
+}
+
+bool write_bytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) return false;
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  return !out.fail();
+}
+
+}  // namespace
+
+std::vector<Diagnostic> check_out_dir(const std::string& export_dir, const std::string& out_dir,
+                                      bool force) {
+  std::vector<Diagnostic> out;
+  const fs::path exp = normalised(export_dir);
+  const fs::path dst = normalised(out_dir);
+  if (dst == exp) {
+    out.push_back(refuse(out_dir, "the out-dir is the export folder",
+                         "the input is never modified: choose another -o"));
+  } else if (is_within(dst, exp)) {
+    out.push_back(refuse(out_dir, "the out-dir is inside the export folder",
+                         "the input is never modified: choose an -o outside it"));
+  } else if (is_within(exp, dst)) {
+    out.push_back(refuse(out_dir, "the export folder is inside the out-dir",
+                         "replacing the out-dir would delete the input: choose another -o"));
+  }
+  if (!out.empty()) return out;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out_dir, ec);
+  if (!fs::exists(st)) return out;
+  if (!fs::is_directory(st)) {
+    out.push_back(refuse(out_dir, "the out-dir exists and is not a folder",
+                         "remove it or choose another -o"));
+    return out;
+  }
+  const bool empty = fs::is_empty(out_dir, ec);
+  const bool made_by_gc2cl = fs::exists(fs::path(out_dir) / "gc2cl-report.json", ec);
+  if (!empty && !made_by_gc2cl && !force) {
+    out.push_back(refuse(out_dir, "the out-dir exists and was not made by gc2cl",
+                         "it holds no gc2cl-report.json; pass --force to replace it"));
+  }
+  return out;
+}
+
+std::string write_out_dir(const std::string& out_dir, const std::vector<OutputFile>& files) {
+  std::error_code ec;
+  const fs::path target = fs::path(out_dir).lexically_normal();
+  const fs::path named = target.filename().empty() ? target.parent_path() : target;
+  if (!named.parent_path().empty()) fs::create_directories(named.parent_path(), ec);
+  const std::string tmp = unique_sibling(named, "gc2cl-tmp");
+  if (tmp.empty()) return "cannot create a temporary folder beside " + out_dir;
+  const int fail_after = fault_after();
+  int written = 0;
+  for (const OutputFile& f : files) {
+    const fs::path path = fs::path(tmp) / f.relative_path;
+    fs::create_directories(path.parent_path(), ec);
+    if ((fail_after >= 0 && written >= fail_after) || !write_bytes(path, f.bytes)) {
+      fs::remove_all(tmp, ec);
+      return "cannot write " + f.relative_path + " (nothing was written to " + out_dir + ")";
+    }
+    ++written;
+  }
+  std::string old;
+  if (fs::exists(fs::symlink_status(named, ec))) {
+    old = unique_sibling(named, "gc2cl-old");
+    if (old.empty() || !fs::remove(old, ec) || (fs::rename(named, old, ec), ec)) {
+      fs::remove_all(tmp, ec);
+      return "cannot move the previous " + out_dir + " aside";
+    }
+  }
+  fs::rename(tmp, named, ec);
+  if (ec) {
+    const std::string message = "cannot rename the new output into place: " + ec.message();
+    std::error_code ignored;
+    if (!old.empty()) fs::rename(old, named, ignored);
+    fs::remove_all(tmp, ignored);
+    return message;
+  }
+  if (!old.empty()) fs::remove_all(old, ec);
+  return "";
+}
+
+std::string write_file_atomically(const std::string& path, const std::string& bytes) {
+  std::error_code ec;
+  const fs::path p(path);
+  if (!p.parent_path().empty()) fs::create_directories(p.parent_path(), ec);
+  const std::string tmp = path + ".gc2cl-tmp-" + std::to_string(::getpid());
+  if (!write_bytes(tmp, bytes)) {
+    fs::remove(tmp, ec);
+    return "cannot write " + path;
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return "cannot write " + path;
+  }
+  return "";
+}
+
+}  // namespace gc2cl

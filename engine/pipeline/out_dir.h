@@ -1,0 +1,25 @@
+// Writing an out-dir safely: every file goes into a temp folder beside OUT, which is renamed into
+// place at the end, so a failure never leaves a half-written OUT; a previous OUT made by gc2cl is
+// replaced only after the new one is complete. Also the checks that refuse a dangerous OUT.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "diagnostic.h"
+#include "translate/build_files.h"
+
+namespace gc2cl {
+
+// Refuses OUT equal to EXPORT, inside it, containing it, an existing non-folder, or an existing
+// non-empty folder without gc2cl-report.json (unless `force`). Empty vector = fine.
+std::vector<Diagnostic> check_out_dir(const std::string& export_dir, const std::string& out_dir,
+                                      bool force);
+
+// Writes `files` as the new content of `out_dir`. Returns "" or an error message.
+// Testing aid: GC2CL_FAULT_WRITE_AFTER=N makes the (N+1)-th file write fail.
+std::string write_out_dir(const std::string& out_dir, const std::vector<OutputFile>& files);
+
+// Writes one file through a temp file in the same folder renamed into place. "" or an error.
+std::string write_file_atomically(const std::string& path, const std::string& bytes);
+
+}  // namespace gc2cl

@@ -1,0 +1,612 @@
+// The gc2cl commands: translate, scan and rules, as library calls returning exit codes.
+#include "pipeline/translate.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "pipeline/inventory.h"
+#include "pipeline/json_writer.h"
+#include "pipeline/out_dir.h"
+#include "pipeline/unified_diff.h"
+#include "rules/apply.h"
+#include "rules/error_codes.h"
+#include "rules/examples.h"
+#include "structure.h"
+#include "target_profile.h"
+#include "translate/kernel_status.h"
+
+#ifndef GC2CL_VERSION
+#define GC2CL_VERSION "0.0.0"
+#endif
+#ifndef GC2CL_SOURCE_ROOT
+#define GC2CL_SOURCE_ROOT "."
+#endif
+
+namespace gc2cl {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool read_file(const fs::path& path, std::string* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  *out = ss.str();
+  return !in.bad();
+}
+
+Diagnostic error_diag(const char* code, std::string file, std::string message,
+                      std::string hint = {}) {
+  Diagnostic d;
+  d.code = code;
+  d.severity = Severity::Error;
+  d.file = std::move(file);
+  d.message = std::move(message);
+  d.hint = std::move(hint);
+  return d;
+}
+
+std::string replace_suffix(const std::string& path, const std::string& from, const std::string& to) {
+  return path.substr(0, path.size() - from.size()) + to;
+}
+
+// Generated runs of one output document, for the report.
+struct ProvenanceRecord {
+  std::string rule;
+  bool has_source = false;
+  Span source;
+  int source_line = 0;
+  Span output;
+  int output_line = 0;
+};
+
+struct EmittedDocument {
+  std::string path;
+  std::string source_file;
+  std::vector<ProvenanceRecord> provenance;
+};
+
+std::vector<ProvenanceRecord> provenance_of(const Document& doc) {
+  std::vector<ProvenanceRecord> out;
+  const std::string& text = doc.text();
+  std::size_t scanned = 0;
+  int line = 1;
+  for (const Segment& s : doc.segments()) {
+    if (!s.generated) continue;
+    for (; scanned < s.out_begin && scanned < text.size(); ++scanned) {
+      if (text[scanned] == '\n') ++line;
+    }
+    ProvenanceRecord r;
+    r.rule = s.rule;
+    r.has_source = s.has_source;
+    r.source = s.source;
+    if (s.has_source) r.source_line = doc.original().line_col(std::min(s.source.begin, doc.original().size())).line;
+    r.output = Span{s.out_begin, s.out_end};
+    r.output_line = line;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// Re-expresses a text change made after the phases (kernel downgrade) as one edit, so the
+// provenance of the rest of the document stays exact.
+Document with_final_text(const Document& doc, const std::string& final_text, const char* rule) {
+  const std::string& t = doc.text();
+  if (t == final_text) return doc;
+  std::size_t p = 0;
+  while (p < t.size() && p < final_text.size() && t[p] == final_text[p]) ++p;
+  std::size_t s = 0;
+  while (s < t.size() - p && s < final_text.size() - p &&
+         t[t.size() - 1 - s] == final_text[final_text.size() - 1 - s]) {
+    ++s;
+  }
+  Edit e{Span{p, t.size() - s}, final_text.substr(p, final_text.size() - s - p), rule};
+  return doc.with_edits({e});
+}
+
+void sort_diagnostics(std::vector<Diagnostic>* diags) {
+  std::stable_sort(diags->begin(), diags->end(), [](const Diagnostic& a, const Diagnostic& b) {
+    if (a.file != b.file) return a.file < b.file;
+    if (a.line != b.line) return a.line < b.line;
+    return a.col < b.col;
+  });
+}
+
+bool counts_as_untranslated(const Diagnostic& d) {
+  return means_untranslated(d) || d.code == codes::k_ptx_blob;
+}
+
+void write_span(JsonWriter* w, const Span& span, int line) {
+  w->begin_object();
+  w->field("begin", span.begin);
+  w->field("end", span.end);
+  w->field("line", line);
+  w->end_object();
+}
+
+struct FileRecord {
+  std::string source;
+  FileKind kind;
+  std::vector<std::string> outputs;
+};
+
+std::string build_report(const std::string& export_name, const Ruleset& ruleset,
+                         const TargetProfile& target, const std::vector<FileRecord>& files,
+                         const std::vector<KernelRecord>& kernels,
+                         const std::vector<Diagnostic>& diagnostics, const RuleHits& hits,
+                         const std::vector<EmittedDocument>& docs, int translation_units) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("diagnostics");
+  w.begin_array();
+  int errors = 0, warnings = 0, notes = 0;
+  for (const Diagnostic& d : diagnostics) {
+    (d.severity == Severity::Error ? errors : d.severity == Severity::Warning ? warnings : notes)++;
+    w.begin_object();
+    w.field("code", d.code);
+    w.field("col", d.col);
+    w.field("file", d.file);
+    w.field("hint", d.hint);
+    w.field("line", d.line);
+    w.field("message", d.message);
+    w.field("rule", d.rule);
+    w.field("severity", severity_name(d.severity));
+    w.end_object();
+  }
+  w.end_array();
+  w.field("export_name", export_name);
+  w.key("files");
+  w.begin_array();
+  for (const FileRecord& f : files) {
+    w.begin_object();
+    w.field("kind", file_kind_name(f.kind));
+    w.key("outputs");
+    w.begin_array();
+    for (const std::string& o : f.outputs) w.value(o);
+    w.end_array();
+    w.field("source", f.source);
+    w.end_object();
+  }
+  w.end_array();
+  w.field("gc2cl_version", gc2cl_version());
+  w.key("kernels");
+  w.begin_array();
+  int unsupported = 0;
+  for (const KernelRecord& k : kernels) {
+    if (k.status != "translated") ++unsupported;
+    w.begin_object();
+    w.field("cl_file", k.cl_file);
+    w.field("cuda_name", k.cuda_name);
+    w.field("exceeds_target_limits", k.exceeds_target_limits);
+    w.field("file", k.file);
+    w.field("line", k.line);
+    w.field("name", k.name);
+    w.field("original_param_count", k.original_param_count);
+    w.field("packed", k.packed);
+    w.field("param_bytes", k.param_bytes);
+    w.field("param_count", k.param_count);
+    w.field("reason", k.reason);
+    w.field("status", k.status);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("provenance");
+  w.begin_object();
+  std::vector<const EmittedDocument*> sorted;
+  for (const EmittedDocument& d : docs) sorted.push_back(&d);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const EmittedDocument* a, const EmittedDocument* b) { return a->path < b->path; });
+  for (const EmittedDocument* d : sorted) {
+    w.key(d->path);
+    w.begin_array();
+    for (const ProvenanceRecord& r : d->provenance) {
+      w.begin_object();
+      w.key("output");
+      write_span(&w, r.output, r.output_line);
+      w.field("rule", r.rule);
+      if (r.has_source) {
+        w.key("source");
+        write_span(&w, r.source, r.source_line);
+      }
+      w.field("source_file", d->source_file);
+      w.end_object();
+    }
+    w.end_array();
+  }
+  w.end_object();
+  w.field("report_version", 1);
+  w.key("rules");
+  w.begin_object();
+  for (const auto& [id, n] : hits) w.field(id, n);
+  w.end_object();
+  w.key("rules_never_fired");
+  w.begin_array();
+  for (const auto& [id, n] : hits) {
+    if (n == 0) w.value(id);
+  }
+  w.end_array();
+  w.field("ruleset", ruleset.name);
+  w.key("summary");
+  w.begin_object();
+  w.field("errors", errors);
+  w.field("files", files.size());
+  w.field("kernels", kernels.size());
+  w.field("kernels_unsupported", unsupported);
+  w.field("notes", notes);
+  w.field("translation_units", translation_units);
+  w.field("warnings", warnings);
+  w.end_object();
+  w.field("target", target.name);
+  w.end_object();
+  return w.take();
+}
+
+struct Loaded {
+  std::unique_ptr<Ruleset> ruleset;
+  TargetProfile target;
+  std::vector<Diagnostic> errors;
+};
+
+Loaded load_rules(const RulesetChoice& choice) {
+  Loaded loaded;
+  const std::string dir = choice.ruleset_dir.empty() ? builtin_ruleset_dir() : choice.ruleset_dir;
+  RulesetLoadResult r = load_ruleset(dir, choice.extra_rules);
+  loaded.errors = std::move(r.errors);
+  if (loaded.errors.empty()) loaded.ruleset = std::move(r.ruleset);
+  return loaded;
+}
+
+void load_target(const std::string& target, Loaded* loaded) {
+  std::string name = target.empty() ? loaded->ruleset->default_target : target;
+  if (name.empty()) name = "pocl-cpu";
+  std::string path;
+  const bool is_file = name.find('/') != std::string::npos ||
+                       (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0);
+  path = is_file ? name
+                 : (fs::path(loaded->ruleset->dir) / ".." / "targets" / (name + ".yaml"))
+                       .lexically_normal()
+                       .string();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    loaded->errors.push_back(error_diag(codes::k_target, path,
+                                        "target profile '" + name + "' not found",
+                                        "--target takes a NAME from rulesets/targets or a FILE"));
+    return;
+  }
+  TargetLoadResult t = load_target_profile(path);
+  if (!t.ok) {
+    loaded->errors.insert(loaded->errors.end(), t.errors.begin(), t.errors.end());
+    return;
+  }
+  loaded->target = t.profile;
+}
+
+std::string export_name_of(const std::string& export_dir) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(export_dir, ec), ec);
+  std::string name = p.filename().string();
+  if (name.empty()) name = p.parent_path().filename().string();
+  return name;
+}
+
+std::string summary_line(const Translation& t, const std::string& verb) {
+  int errors = 0, warnings = 0, unsupported = 0;
+  for (const Diagnostic& d : t.diagnostics) {
+    if (d.severity == Severity::Error) ++errors;
+    if (d.severity == Severity::Warning) ++warnings;
+  }
+  for (const KernelRecord& k : t.kernels) {
+    if (k.status != "translated") ++unsupported;
+  }
+  std::ostringstream o;
+  o << "gc2cl: " << verb << " " << t.translation_units << " translation unit"
+    << (t.translation_units == 1 ? "" : "s") << ", " << t.kernels.size() << " kernel"
+    << (t.kernels.size() == 1 ? "" : "s") << " (" << (t.kernels.size() - unsupported)
+    << " translated, " << unsupported << " unsupported); " << errors << " error"
+    << (errors == 1 ? "" : "s") << ", " << warnings << " warning" << (warnings == 1 ? "" : "s");
+  return o.str();
+}
+
+}  // namespace
+
+std::string gc2cl_version() { return GC2CL_VERSION; }
+
+std::string builtin_ruleset_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path() / ".." / "share" / "gc2cl" / "rulesets" / "gpucoder";
+    if (fs::exists(installed / "ruleset.yaml", ec)) return installed.lexically_normal().string();
+  }
+  return std::string(GC2CL_SOURCE_ROOT) + "/rulesets/gpucoder";
+}
+
+Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
+                             const TargetProfile& target, bool with_diff) {
+  Translation t;
+  Inventory inv = take_inventory(export_dir);
+  t.diagnostics = inv.diagnostics;
+  const fs::path root(export_dir);
+  // Headers first: the split inlines the struct types kernels use.
+  std::map<std::string, std::shared_ptr<const SourceText>> sources;
+  std::vector<HeaderSource> headers;
+  for (const InventoryEntry& e : inv.files) {
+    if (e.kind == FileKind::Symlink) continue;
+    std::string bytes;
+    if (!read_file(root / e.relative_path, &bytes)) {
+      t.diagnostics.push_back(error_diag(codes::k_input, e.relative_path, "cannot read file"));
+      t.failed = true;
+      continue;
+    }
+    auto src = std::make_shared<const SourceText>(e.relative_path, std::move(bytes));
+    if (e.kind == FileKind::Header) headers.push_back(HeaderSource{e.relative_path, src.get()});
+    sources.emplace(e.relative_path, std::move(src));
+  }
+  RuleEngine engine(ruleset);
+  RuleHits hits;
+  engine.register_rules(&hits);
+  std::vector<FileRecord> records;
+  std::vector<EmittedDocument> docs;
+  std::vector<TranslatedTu> tus;
+  std::vector<std::string> other_sources;
+  auto emit = [&](const std::string& source_rel, const Document& doc) {
+    t.files.push_back(OutputFile{doc.name(), doc.text()});
+    docs.push_back(EmittedDocument{doc.name(), source_rel, provenance_of(doc)});
+    if (with_diff) {
+      t.diff += unified_diff(doc.original().bytes(), doc.text(), "a/" + source_rel,
+                             "b/" + doc.name());
+    }
+  };
+  auto note_unterminated = [&](const SourceText& src) {
+    if (!src.has_unterminated_literal()) return;
+    Diagnostic d;
+    d.code = codes::k_unterminated;
+    d.severity = Severity::Warning;
+    d.file = src.path();
+    const LineCol lc = src.line_col(src.unterminated_offset());
+    d.line = lc.line;
+    d.col = lc.col;
+    d.message = "unterminated comment or literal: the rest of the file is not seen as code";
+    t.diagnostics.push_back(std::move(d));
+  };
+  for (const InventoryEntry& e : inv.files) {
+    FileRecord rec{e.relative_path, e.kind, {}};
+    auto found = sources.find(e.relative_path);
+    if (e.kind == FileKind::Symlink || found == sources.end()) {
+      records.push_back(std::move(rec));
+      continue;
+    }
+    const std::shared_ptr<const SourceText>& src = found->second;
+    if (e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain) {
+      ++t.translation_units;
+      note_unterminated(*src);
+      const Structure structure = scan_structure(*src);
+      t.diagnostics.insert(t.diagnostics.end(), structure.problems.begin(),
+                           structure.problems.end());
+      const std::string cpp = replace_suffix(e.relative_path, ".cu", ".cpp");
+      const std::string cl = replace_suffix(e.relative_path, ".cu", ".cl");
+      SplitOptions options;
+      options.relative_path = e.relative_path;
+      options.cl_file = fs::path(cl).filename().string();
+      options.target = target;
+      options.headers = headers;
+      SplitResult split = split_cuda_tu(*src, structure, options);
+      t.diagnostics.insert(t.diagnostics.end(), split.diagnostics.begin(), split.diagnostics.end());
+      ApplyOutcome host = engine.apply(Document::from_pieces(cpp, src, split.host), Scope::Host, &hits);
+      t.failed = t.failed || host.failed;
+      t.diagnostics.insert(t.diagnostics.end(), host.diagnostics.begin(), host.diagnostics.end());
+      for (Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) {
+        t.diagnostics.push_back(std::move(d));
+      }
+      emit(e.relative_path, host.document);
+      rec.outputs.push_back(cpp);
+      TranslatedTu tu{e.relative_path, cpp, "", e.kind == FileKind::ExampleMain};
+      if (!split.device.empty()) {
+        ApplyOutcome dev =
+            engine.apply(Document::from_pieces(cl, src, split.device), Scope::Device, &hits);
+        t.failed = t.failed || dev.failed;
+        std::vector<Diagnostic> dev_diags = std::move(dev.diagnostics);
+        for (Diagnostic& d : engine.scan_leftovers(dev.document, Scope::Device)) {
+          dev_diags.push_back(std::move(d));
+        }
+        DowngradeResult down = downgrade_kernels(dev_diags, e.relative_path, cl, dev.document.text(),
+                                                 split.device_functions, &split.kernels);
+        t.diagnostics.insert(t.diagnostics.end(), dev_diags.begin(), dev_diags.end());
+        emit(e.relative_path, with_final_text(dev.document, down.cl_text, "generator/kernel-downgrade"));
+        rec.outputs.push_back(cl);
+        tu.cl_path = cl;
+      }
+      t.kernels.insert(t.kernels.end(), split.kernels.begin(), split.kernels.end());
+      tus.push_back(tu);
+    } else if (e.kind == FileKind::Header) {
+      note_unterminated(*src);
+      ApplyOutcome host = engine.apply(Document::from_source(e.relative_path, src), Scope::Host, &hits);
+      t.failed = t.failed || host.failed;
+      t.diagnostics.insert(t.diagnostics.end(), host.diagnostics.begin(), host.diagnostics.end());
+      for (Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) {
+        t.diagnostics.push_back(std::move(d));
+      }
+      if (host.document.text() != src->bytes()) {
+        emit(e.relative_path, host.document);
+      } else {
+        t.files.push_back(OutputFile{e.relative_path, src->bytes()});
+      }
+      rec.outputs.push_back(e.relative_path);
+    } else {
+      t.files.push_back(OutputFile{e.relative_path, src->bytes()});
+      rec.outputs.push_back(e.relative_path);
+      const std::string ext = fs::path(e.relative_path).extension().string();
+      if (e.kind == FileKind::Copied && (ext == ".c" || ext == ".cpp")) {
+        other_sources.push_back(e.relative_path);
+      }
+    }
+    records.push_back(std::move(rec));
+  }
+  // Build files: generated ones replace an export file of the same name.
+  std::set<std::string> generated;
+  for (OutputFile& f : generate_build_files(tus, other_sources, target, export_name_of(export_dir))) {
+    generated.insert(f.relative_path);
+    t.files.push_back(std::move(f));
+  }
+  std::stable_partition(t.files.begin(), t.files.end(), [&](const OutputFile& f) {
+    return generated.count(f.relative_path) != 0;
+  });
+  std::vector<OutputFile> unique;
+  std::set<std::string> seen;
+  for (OutputFile& f : t.files) {
+    if (seen.insert(f.relative_path).second) unique.push_back(std::move(f));
+  }
+  t.files = std::move(unique);
+  sort_diagnostics(&t.diagnostics);
+  t.report_json = build_report(export_name_of(export_dir), ruleset, target, records, t.kernels,
+                               t.diagnostics, hits, docs, t.translation_units);
+  t.files.push_back(OutputFile{"gc2cl-report.json", t.report_json});
+  std::sort(t.files.begin(), t.files.end(),
+            [](const OutputFile& a, const OutputFile& b) { return a.relative_path < b.relative_path; });
+  return t;
+}
+
+CommandResult run_translate(const TranslateOptions& options) {
+  CommandResult result;
+  // 1. The ruleset and target, before any input is read.
+  Loaded loaded = load_rules(options.rules);
+  if (loaded.ruleset) load_target(options.target, &loaded);
+  if (!loaded.errors.empty()) {
+    result.diagnostics = std::move(loaded.errors);
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
+  // 2. The export and the out-dir.
+  Inventory inv = take_inventory(options.export_dir);
+  if (!inv.ok) {
+    result.diagnostics = std::move(inv.errors);
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
+  std::vector<Diagnostic> refusals = check_out_dir(options.export_dir, options.out_dir, options.force);
+  if (!refusals.empty()) {
+    result.diagnostics = std::move(refusals);
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
+  // 3. Translate in memory.
+  Translation t = translate_export(options.export_dir, *loaded.ruleset, loaded.target,
+                                   !options.diff_path.empty());
+  result.diagnostics = t.diagnostics;
+  if (t.failed) {
+    result.out = "gc2cl: rule application failed; nothing was written\n";
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
+  // 4. Write.
+  if (options.dry_run) {
+    result.out = summary_line(t, "would translate") + "\ngc2cl: --dry-run: nothing written (" +
+                 std::to_string(t.files.size()) + " files)\n";
+  } else {
+    std::string error = write_out_dir(options.out_dir, t.files);
+    if (error.empty() && !options.report_path.empty()) {
+      error = write_file_atomically(options.report_path, t.report_json);
+    }
+    if (error.empty() && !options.diff_path.empty()) {
+      error = write_file_atomically(options.diff_path, t.diff);
+    }
+    if (!error.empty()) {
+      result.diagnostics.push_back(error_diag(codes::k_write_failed, options.out_dir, error));
+      result.exit_code = k_exit_write;
+      return result;
+    }
+    result.out = summary_line(t, "translated") + "\ngc2cl: wrote " + std::to_string(t.files.size()) +
+                 " files to " + options.out_dir + " (report: gc2cl-report.json)\n";
+  }
+  if (options.strict &&
+      std::any_of(t.diagnostics.begin(), t.diagnostics.end(), counts_as_untranslated)) {
+    result.out += "gc2cl: --strict: unsupported constructs or leftovers remain\n";
+    result.exit_code = k_exit_strict;
+  }
+  return result;
+}
+
+CommandResult run_scan(const std::string& export_dir, const RulesetChoice& rules,
+                       const std::string& target, bool strict) {
+  CommandResult result;
+  Loaded loaded = load_rules(rules);
+  if (loaded.ruleset) load_target(target, &loaded);
+  if (!loaded.errors.empty()) {
+    result.diagnostics = std::move(loaded.errors);
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
+  Inventory inv = take_inventory(export_dir);
+  if (!inv.ok) {
+    result.diagnostics = std::move(inv.errors);
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
+  Translation t = translate_export(export_dir, *loaded.ruleset, loaded.target, false);
+  std::ostringstream o;
+  for (const InventoryEntry& e : inv.files) {
+    o << file_kind_name(e.kind) << "\t" << e.relative_path << "\n";
+  }
+  for (const KernelRecord& k : t.kernels) {
+    o << "kernel\t" << k.file << ":" << k.line << "\t" << k.cuda_name << "\t" << k.status;
+    if (!k.reason.empty()) o << " (" << k.reason << ")";
+    o << "\n";
+  }
+  o << summary_line(t, "would translate") << "\n";
+  result.out = o.str();
+  result.diagnostics = t.diagnostics;
+  if (t.failed) result.exit_code = k_exit_invalid;
+  else if (strict && std::any_of(t.diagnostics.begin(), t.diagnostics.end(), counts_as_untranslated))
+    result.exit_code = k_exit_strict;
+  return result;
+}
+
+CommandResult run_rules(const std::string& action, const RulesetChoice& rules) {
+  CommandResult result;
+  Loaded loaded = load_rules(rules);
+  if (!loaded.errors.empty()) {
+    result.diagnostics = std::move(loaded.errors);
+    result.out = "gc2cl rules " + action + ": the ruleset has " +
+                 std::to_string(result.diagnostics.size()) + " error" +
+                 (result.diagnostics.size() == 1 ? "" : "s") + "\n";
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
+  const Ruleset& rs = *loaded.ruleset;
+  std::ostringstream o;
+  if (action == "list") {
+    for (const std::string& phase : rs.phases) {
+      for (const CompiledRule& r : rs.rules) {
+        if (rs.phases[static_cast<std::size_t>(r.phase_index)] != phase) continue;
+        o << r.id() << "\t" << phase << "\t" << scope_name(r.scope) << "\t" << r.spec.status
+          << "\t" << r.spec.description << "\n";
+      }
+    }
+    for (const Leftover& lo : rs.leftovers) {
+      o << lo.id << "\tleftovers\t" << scope_name(lo.scope) << "\tcheck\t" << lo.message << "\n";
+    }
+  } else if (action == "lint") {
+    o << "gc2cl rules lint: " << rs.name << ": " << rs.rules.size() << " rules in "
+      << rs.phases.size() << " phases, " << rs.leftovers.size() << " leftover checks: OK\n";
+  } else if (action == "test") {
+    ExampleRun run = run_rule_examples(rs);
+    result.diagnostics = run.failures;
+    o << "gc2cl rules test: " << rs.name << ": " << run.ran << " examples ran, " << run.failed
+      << " failed\n";
+    if (!run.ok()) result.exit_code = k_exit_invalid;
+  } else {
+    result.out = "gc2cl rules: unknown action '" + action + "' (list, test, lint)\n";
+    result.exit_code = k_exit_usage;
+    return result;
+  }
+  result.out = o.str();
+  return result;
+}
+
+}  // namespace gc2cl

@@ -1,0 +1,69 @@
+// The `gc2cl` commands as library calls: translate (inventory -> split -> rule phases -> leftover
+// scan -> emit), scan (the same without writing), rules list|test|lint. engine/main.cc only parses
+// arguments, prints what these return and exits with `exit_code`.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cuda_split.h"
+#include "diagnostic.h"
+#include "rules/ruleset.h"
+#include "translate/build_files.h"
+
+namespace gc2cl {
+
+// Exit codes (rulesets/README.md, "Exit codes of gc2cl").
+inline constexpr int k_exit_ok = 0;
+inline constexpr int k_exit_usage = 1;
+inline constexpr int k_exit_invalid = 2;
+inline constexpr int k_exit_strict = 3;
+inline constexpr int k_exit_write = 4;
+
+struct RulesetChoice {
+  std::string ruleset_dir;               // "" = the built-in GPU Coder ruleset
+  std::vector<std::string> extra_rules;
+};
+
+struct TranslateOptions {
+  std::string export_dir;
+  std::string out_dir;
+  RulesetChoice rules;
+  std::string target;        // NAME (rulesets/targets/NAME.yaml beside the ruleset) or FILE; "" = default
+  std::string report_path;   // extra copy of the report; "" = none
+  std::string diff_path;     // "" = none
+  bool strict = false;
+  bool dry_run = false;
+  bool force = false;
+};
+
+struct CommandResult {
+  int exit_code = k_exit_ok;
+  std::string out;                       // for stdout
+  std::vector<Diagnostic> diagnostics;   // for stderr, in order
+};
+
+// One translated export, in memory (what `translate` writes and `scan` prints).
+struct Translation {
+  bool failed = false;                   // a rule application error: nothing may be written
+  std::vector<OutputFile> files;         // sorted by path, report included
+  std::string report_json;
+  std::string diff;                      // unified diff of every translated file
+  std::vector<Diagnostic> diagnostics;   // sorted by file, line, col
+  std::vector<KernelRecord> kernels;
+  int translation_units = 0;
+};
+
+// Translates `export_dir` (already inventoried and checked) with a loaded ruleset and target.
+// `with_diff` builds the diff text too.
+Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
+                             const TargetProfile& target, bool with_diff);
+
+CommandResult run_translate(const TranslateOptions& options);
+CommandResult run_scan(const std::string& export_dir, const RulesetChoice& rules,
+                       const std::string& target, bool strict);
+CommandResult run_rules(const std::string& action, const RulesetChoice& rules);  // list|test|lint
+
+std::string builtin_ruleset_dir();   // rulesets/gpucoder of the source tree or the install
+std::string gc2cl_version();
+
+}  // namespace gc2cl
