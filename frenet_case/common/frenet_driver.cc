@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <sys/resource.h>
+
 namespace frenet {
 namespace {
 
@@ -43,6 +45,14 @@ bool warm_up(Planner& planner, int n_d, int warmup, RunResult& result)
   return true;
 }
 
+double process_cpu_seconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 void drop_arrays(CycleOutput& out)
 {
   std::vector<double>().swap(out.cost);
@@ -57,6 +67,7 @@ RunResult run_closed_loop(Planner& planner, int n_d, int cycles, int warmup, Kee
   if (!warm_up(planner, n_d, warmup, result)) return result;
   State state = k_initial_state;
   result.cycles.reserve(static_cast<size_t>(cycles));
+  const double cpu_start = process_cpu_seconds();
   for (int i = 0; i < cycles; ++i) {
     result.cycles.emplace_back();
     CycleRecord& record = result.cycles.back();
@@ -67,6 +78,7 @@ RunResult run_closed_loop(Planner& planner, int n_d, int cycles, int warmup, Kee
     state = record.output.next;
     if (keep == KeepArrays::no) drop_arrays(record.output);
   }
+  result.cpu_seconds = process_cpu_seconds() - cpu_start;
   return result;
 }
 
@@ -76,6 +88,7 @@ RunResult run_open_loop(Planner& planner, int n_d, const std::vector<State>& inp
   RunResult result;
   if (!warm_up(planner, n_d, warmup, result)) return result;
   result.cycles.reserve(inputs.size());
+  const double cpu_start = process_cpu_seconds();
   for (size_t i = 0; i < inputs.size(); ++i) {
     result.cycles.emplace_back();
     CycleRecord& record = result.cycles.back();
@@ -85,6 +98,7 @@ RunResult run_open_loop(Planner& planner, int n_d, const std::vector<State>& inp
     }
     if (keep == KeepArrays::no) drop_arrays(record.output);
   }
+  result.cpu_seconds = process_cpu_seconds() - cpu_start;
   return result;
 }
 
@@ -108,6 +122,7 @@ TimingSummary summarize_times(const RunResult& run)
   summary.median_ms = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
   summary.max_ms = ms.back();
   summary.min_ms = ms.front();
+  summary.cpu_ms_per_cycle = run.cpu_seconds * 1e3 / static_cast<double>(n);
   return summary;
 }
 

@@ -36,6 +36,7 @@ struct CycleRecord {
 struct RunResult {
   std::vector<CycleRecord> cycles;
   bool ok = true;     // false: a cycle failed to run or had no feasible candidate
+  double cpu_seconds = 0.0;  // process CPU time (all threads) over the timed cycles
   std::string error;  // why, when !ok
 };
 
@@ -58,6 +59,7 @@ struct TimingSummary {
   double median_ms = 0.0;
   double max_ms = 0.0;
   double min_ms = 0.0;
+  double cpu_ms_per_cycle = 0.0;  // load-robust: CPU time of the process per cycle, all threads
 };
 TimingSummary summarize_times(const RunResult& run);
 

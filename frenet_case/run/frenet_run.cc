@@ -153,9 +153,9 @@ int main(int argc, char** argv)
       }
       const frenet::State& f = run.cycles.back().output.next;
       std::printf("variant=%s candidates=%lld cycles=%zu median_ms=%.3f max_ms=%.3f min_ms=%.3f "
-                  "feasible=%d..%d final_s=%.6f final_v=%.6f final_d=%.6f\n",
+                  "cpu_ms=%.3f feasible=%d..%d final_s=%.6f final_v=%.6f final_d=%.6f\n",
                   opt.variant.c_str(), opt.candidates, run.cycles.size(), t.median_ms, t.max_ms,
-                  t.min_ms, fmin, fmax, f.s, f.v, f.d);
+                  t.min_ms, t.cpu_ms_per_cycle, fmin, fmax, f.s, f.v, f.d);
     }
     if (!run.ok) {
       std::fprintf(stderr, "frenet_run: %s\n", run.error.c_str());
