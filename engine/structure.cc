@@ -505,13 +505,14 @@ class Scanner {
     tb.decl = Span{m_tok[begin].begin, m_tok[last].end};
     tb.name = tag;
     if (is_typedef && semi < m_tok.size()) {
-      // typedef struct {..} NAME; (or `*PNAME`): the last identifier before ';'
-      for (std::size_t k = semi; k > begin; --k) {
-        if (m_tok[k - 1].kind == Tok::Ident) {
-          tb.name = text(k - 1);
+      // typedef struct {..} NAME; / NAME, *PNAME; / NAME[2]; : the first identifier after '}'.
+      std::size_t close = semi;
+      while (close > begin && !punct(close - 1, '}')) --close;
+      for (std::size_t k = close; k < semi; ++k) {
+        if (m_tok[k].kind == Tok::Ident) {
+          tb.name = text(k);
           break;
         }
-        if (punct(k - 1, '}')) break;
       }
     }
     m_out.types.push_back(std::move(tb));

@@ -714,7 +714,7 @@ TEST_CASE("structure: rarer declaration shapes") {
       "typedef struct emxArray_real_T {\n"
       "  real_T *data;\n"
       "} emxArray_real_T;\n"
-      "enum Mode { Fast = 1, Slow = 2 };\n"
+      "typedef enum { Fast = 1, Slow = 2 } Mode, *PMode;\n"
       "[[nodiscard]] static real_T coder::internal::norm(const real_T x[3]);\n"
       "void host(void)\n"
       "{\n"
