@@ -42,10 +42,11 @@ std::vector<RuleInfo> described(const Ruleset* ruleset) {
 
 }  // namespace
 
-ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& out_dir,
-                                    const Ruleset* ruleset, const std::string& html_path) {
+namespace {
+
+ReviewWriteResult write_loaded(ReviewLoadResult loaded, const Ruleset* ruleset,
+                               const std::string& html_path) {
   ReviewWriteResult result;
-  ReviewLoadResult loaded = load_review_input(export_dir, out_dir);
   result.errors = loaded.errors;
   if (!loaded.ok) return result;
   merge_rule_descriptions(&loaded.input, described(ruleset));
@@ -56,6 +57,19 @@ ReviewWriteResult write_review_html(const std::string& export_dir, const std::st
   }
   result.ok = true;
   return result;
+}
+
+}  // namespace
+
+ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& out_dir,
+                                    const Ruleset* ruleset, const std::string& html_path) {
+  return write_loaded(load_review_input(export_dir, out_dir), ruleset, html_path);
+}
+
+ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& report_json,
+                                    const std::vector<OutputFile>& outputs, const Ruleset* ruleset,
+                                    const std::string& html_path) {
+  return write_loaded(parse_review_report(report_json, export_dir, outputs), ruleset, html_path);
 }
 
 ReviewWriteResult write_sarif_file(const std::vector<Diagnostic>& diagnostics, const Ruleset* ruleset,

@@ -23,6 +23,12 @@ struct ReviewWriteResult {
 ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& out_dir,
                                     const Ruleset* ruleset, const std::string& html_path);
 
+// Same for a translation held in memory (`gc2cl review EXPORT -o F` translating on the fly):
+// `report_json` and `outputs` as the pipeline produced them.
+ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& report_json,
+                                    const std::vector<OutputFile>& outputs, const Ruleset* ruleset,
+                                    const std::string& html_path);
+
 // `--sarif F`: the diagnostics of a run, rules described from `ruleset` (may be null).
 // `source_root` is the export folder (absolute or relative to the working directory); "" = none.
 ReviewWriteResult write_sarif_file(const std::vector<Diagnostic>& diagnostics, const Ruleset* ruleset,

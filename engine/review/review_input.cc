@@ -128,12 +128,26 @@ bool parse_provenance(const json& record, ProvenanceEntry* entry, std::string* o
 struct Loader {
   std::string export_dir;
   std::string out_dir;
+  const std::vector<OutputFile>* in_memory = nullptr;  // outputs not on disk
   ReviewLoadResult result;
 
   void fail(std::string message, std::string hint = "") {
     result.ok = false;
     result.errors.push_back(error(k_bad_report, "gc2cl-report.json", std::move(message),
                                   std::move(hint)));
+  }
+
+  bool load_output(const std::string& rel, std::string* text) {
+    if (in_memory == nullptr) return load_text(out_dir, rel, text);
+    for (const OutputFile& f : *in_memory) {
+      if (f.relative_path == rel) {
+        *text = f.bytes;
+        return true;
+      }
+    }
+    result.errors.push_back(error(k_input_code, rel, "output named by the report is not in the translation"));
+    result.ok = false;
+    return false;
   }
 
   bool load_text(const std::string& dir, const std::string& rel, std::string* text) {
@@ -205,7 +219,7 @@ struct Loader {
         }
       }
       for (EmittedText& text : file.outputs) {
-        load_text(out_dir, text.relative_path, &text.text);
+        load_output(text.relative_path, &text.text);
       }
       result.input.files.push_back(std::move(file));
     }
@@ -347,13 +361,7 @@ struct Loader {
   }
 };
 
-}  // namespace
-
-ReviewLoadResult parse_review_report(const std::string& report_json, const std::string& export_dir,
-                                     const std::string& out_dir) {
-  Loader loader;
-  loader.export_dir = export_dir;
-  loader.out_dir = out_dir;
+ReviewLoadResult parse_with(Loader loader, const std::string& report_json) {
   loader.result.ok = true;
   json report;
   try {
@@ -393,6 +401,24 @@ ReviewLoadResult parse_review_report(const std::string& report_json, const std::
     }
   }
   return loader.result;
+}
+
+}  // namespace
+
+ReviewLoadResult parse_review_report(const std::string& report_json, const std::string& export_dir,
+                                     const std::string& out_dir) {
+  Loader loader;
+  loader.export_dir = export_dir;
+  loader.out_dir = out_dir;
+  return parse_with(std::move(loader), report_json);
+}
+
+ReviewLoadResult parse_review_report(const std::string& report_json, const std::string& export_dir,
+                                     const std::vector<OutputFile>& outputs) {
+  Loader loader;
+  loader.export_dir = export_dir;
+  loader.in_memory = &outputs;
+  return parse_with(std::move(loader), report_json);
 }
 
 void merge_rule_descriptions(ReviewInput* input, const std::vector<RuleInfo>& described) {

@@ -8,6 +8,7 @@
 #include "cuda_split.h"
 #include "diagnostic.h"
 #include "span.h"
+#include "translate/build_files.h"
 
 namespace gc2cl {
 
@@ -65,6 +66,11 @@ ReviewLoadResult load_review_input(const std::string& export_dir, const std::str
 // Same, from the report text already in memory (tests; `gc2cl translate` before it writes files).
 ReviewLoadResult parse_review_report(const std::string& report_json, const std::string& export_dir,
                                      const std::string& out_dir);
+
+// From a translation held in memory (`gc2cl review EXPORT` needs no out-dir on disk): the emitted
+// texts are looked up in `outputs` by relative path instead of being read.
+ReviewLoadResult parse_review_report(const std::string& report_json, const std::string& export_dir,
+                                     const std::vector<OutputFile>& outputs);
 
 // Fills description/status/message of `input->rules` from `described` (matched by id). A described
 // id the report does not list (a leftover check) is added when a diagnostic names it, with the

@@ -415,3 +415,27 @@ TEST_CASE("render_review_html: nested edits show the innermost, CRLF and bad byt
   CHECK(html.find("id=\"f0o0s-L3\"") != std::string::npos);
   CHECK(html.find("id=\"f0o0s-L4\"") == std::string::npos);
 }
+
+TEST_CASE("parse_review_report reads outputs from memory when given the translation's files") {
+  std::string root = temp_dir();
+  REQUIRE(gc2cl::testing::write_review_fixture(root));
+  auto read = [&](const std::string& rel) {
+    std::ifstream in(root + "/out/" + rel, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  std::vector<gc2cl::OutputFile> outputs = {{"mini.cpp", read("mini.cpp")},
+                                            {"mini.cl", read("mini.cl")},
+                                            {"mini.h", read("mini.h")}};
+  std::string report = read("gc2cl-report.json");
+  gc2cl::ReviewLoadResult from_disk = gc2cl::load_review_input(root + "/export", root + "/out");
+  gc2cl::ReviewLoadResult from_memory = gc2cl::parse_review_report(report, root + "/export", outputs);
+  REQUIRE(from_memory.ok);
+  CHECK(gc2cl::render_review_html(from_memory.input) == gc2cl::render_review_html(from_disk.input));
+  REQUIRE(gc2cl::write_review_html(root + "/export", report, outputs, nullptr, root + "/mem.html").ok);
+  outputs.pop_back();
+  gc2cl::ReviewLoadResult missing = gc2cl::parse_review_report(report, root + "/export", outputs);
+  REQUIRE_FALSE(missing.ok);
+  CHECK(missing.errors.at(0).file == "mini.h");
+}
