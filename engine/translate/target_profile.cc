@@ -9,7 +9,7 @@
 namespace gc2cl {
 namespace {
 
-constexpr const char* k_code = "GC2CL-E020";
+constexpr const char* k_code = "GC2CL-E030";
 constexpr const char* k_rule = "target-profile";
 
 Diagnostic error_at(const std::string& path, const YAML::Mark& mark, const std::string& message,

@@ -43,3 +43,30 @@ foreach(case_dir IN LISTS golden_cases)
     endif()
   endforeach()
 endforeach()
+
+# Host/device layout identity of the packed-argument structs (argument-packing generator).
+add_executable(packing_layout_gen packing_layout/packing_layout_gen.cc)
+target_link_libraries(packing_layout_gen PRIVATE gc2cl_engine)
+set(packing_layout_dir ${CMAKE_CURRENT_BINARY_DIR}/packing_layout)
+add_custom_command(
+  OUTPUT ${packing_layout_dir}/packing_layout.h ${packing_layout_dir}/packing_layout.cl
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${packing_layout_dir}
+  COMMAND packing_layout_gen ${packing_layout_dir}
+  DEPENDS packing_layout_gen
+  COMMENT "Generating the packed-argument layout cases")
+add_executable(packing_layout_test packing_layout/packing_layout_test.cc
+                                   ${packing_layout_dir}/packing_layout.h)
+target_include_directories(packing_layout_test PRIVATE ${packing_layout_dir})
+target_link_libraries(packing_layout_test PRIVATE OpenCL::OpenCL)
+add_test(NAME packing-layout-host-vs-device
+         COMMAND packing_layout_test ${packing_layout_dir}/packing_layout.cl)
+set_tests_properties(packing-layout-host-vs-device PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+
+# docs/supported-constructs.md is generated from the rules' status fields: it must be current.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME supported-constructs-table-fresh
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/gen-supported-table --check)
+  set_tests_properties(supported-constructs-table-fresh PROPERTIES
+                       SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+endif()

@@ -1,0 +1,100 @@
+# Constructs handled by the translator's generators (engine/translate), not by rules: the data the
+# supported-constructs table (docs/supported-constructs.md) takes beside the rules' status fields.
+# Not a rule file (it lives outside rule_dirs); tools/gen-supported-table reads it.
+constructs:
+  - id: generator/kernel-definitions
+    area: kernels
+    status: supported
+    description: 'static __global__ __launch_bounds__(B, 1) void K(params) definitions -> __kernel void K(params); prototypes dropped'
+  - id: generator/reqd-work-group-size
+    area: kernels
+    status: supported
+    description: '__attribute__((reqd_work_group_size(bx, by, bz))) only when every launch of the kernel in the TU uses the same literal block'
+  - id: generator/kernel-parameters
+    area: kernels
+    status: supported
+    description: 'pointer, sized (T x[N]) and unsized (T x[]) array parameters -> __global [const] T *x; scalars by value; boolean_T/bool -> uchar; long long/size_t -> long/ulong'
+  - id: generator/multi-dim-array-parameters
+    area: kernels
+    status: unsupported
+    description: 'multi-dimensional array parameters (T x[A][B]) are reported'
+  - id: generator/reference-parameters
+    area: kernels
+    status: unsupported
+    description: 'C++ reference parameters of kernels and helpers are reported'
+  - id: generator/kernel-overloads
+    area: kernels
+    status: supported
+    description: 'overloaded kernels renamed K, K_1, K_2 ...; each launch resolved by its argument count (ambiguous ones reported)'
+  - id: generator/device-helpers
+    area: device functions
+    status: supported
+    description: 'static [__inline__] __device__ helpers: qualifiers removed, prototypes kept, pointer parameters __global; overloads kept with __attribute__((overloadable))'
+  - id: generator/host-device-functions
+    area: device functions
+    status: supported
+    description: '__host__ __device__ functions copied into the .cl and kept on the host'
+  - id: generator/shared-hoist
+    area: memory
+    status: supported
+    description: '__shared__ arrays declared in nested blocks hoisted to kernel scope (OpenCL requires __local at kernel scope); __shared__ inside helpers reported'
+  - id: generator/constant-memory
+    area: memory
+    status: supported
+    description: '__constant__ tables with an initialiser -> program-scope __constant; tables filled by cudaMemcpyToSymbol -> extra __constant T * kernel argument bound to the named symbol buffer'
+  - id: generator/device-globals
+    area: memory
+    status: unsupported
+    description: 'file-scope __device__ variables (mutable program-scope globals) are reported with the kernels using them'
+  - id: generator/emx-flatten
+    area: structs
+    status: supported
+    description: 'emxArray structs passed by value (R2021b+): only NAME.data crosses, as __global T *NAME_data; any other member use reported'
+  - id: generator/emx-device-pointer
+    area: structs
+    status: unsupported
+    description: 'pointers to device-resident emxArray structs (R2019b) are reported'
+  - id: generator/struct-by-value
+    area: structs
+    status: supported
+    description: 'structs without pointers passed by value (struct0_T, creal_T): type inlined into the .cl from the TU or its headers'
+  - id: generator/device-types
+    area: structs
+    status: supported
+    description: 'struct types device code uses, found in the TU or the export headers it includes (*_types.h), emitted into the .cl'
+  - id: generator/launch
+    area: launches
+    status: supported
+    description: 'K<<<grid, block>>>(args); -> gc2cl::launch(...) in place (guards, loops, branches kept; line count kept where it fits): literal dim3, grid/block variables, bare integers, 2-D configs'
+  - id: generator/launch-arguments
+    area: launches
+    status: supported
+    description: 'launch arguments *gpu_x, gpu_s, &(*gpu_y)[k], *(T(*)[N]) &(*gpu_y)[off], *chartInstance->c_gpu_x, SD->f0.gpu_x, expressions'
+  - id: generator/launch-shared-stream
+    area: launches
+    status: unsupported
+    description: 'a dynamic shared-memory size or a stream in the launch configuration is reported'
+  - id: generator/dynamic-parallelism
+    area: launches
+    status: unsupported
+    description: 'launches from device code are reported'
+  - id: generator/arg-packing
+    area: packing
+    status: supported
+    description: 'scalar parameters packed into one struct (same layout in .cl and .cpp, sorted by alignment, explicit padding, size checks both sides) per the target policy never | over_limit | always'
+  - id: generator/target-capabilities
+    area: targets
+    status: supported
+    description: 'doubles and 64-bit integers in kernels flagged on targets without fp64 / int64 (GC2CL-W401/W402)'
+  - id: generator/host-document
+    area: host
+    status: supported
+    description: 'kernels, helpers, prototypes and device globals removed from the host .cpp; #include "opencl_helper.h" added (nvcc includes cuda_runtime.h implicitly); the program reference gc2cl_program placed after the includes'
+  - id: generator/runtime-api
+    area: host
+    status: supported
+    description: 'cudaMalloc/cudaMemcpy/cudaFree, mwCudaMalloc, cudaGetLastError, checkCudaError, CUDACHECK, raiseCudaError, dirty/outdated flags, mwGetLaunchParameters* unchanged (helper_runtime emulation)'
+  - id: generator/kernel-downgrade
+    area: reporting
+    status: supported
+    description: 'a kernel whose device code (or a helper it calls) still holds an unsupported construct after the rule phases is reported unsupported and cut from the .cl'
