@@ -323,6 +323,7 @@ a.c.sel,a.c:target{outline:2px solid #0366d6}
 tr:target{background:var(--hl)}
 .muted{color:var(--mut)}
 .ctl{color:var(--mut)}
+details summary{cursor:pointer;color:var(--mut);margin:4px 0}
 nav a{margin-right:10px;font-family:ui-monospace,monospace;font-size:12px}
 )CSS";
 
@@ -486,17 +487,31 @@ std::string render_review_html(const ReviewInput& input) {
 
   out += "<section id=\"rules\"><h2>Rules (" + std::to_string(fired) + " of " +
          std::to_string(input.rules.size()) + " fired)</h2>";
-  out += "<table><tr><th>rule</th><th>status</th><th class=\"num\">hits</th><th>description</th></tr>\n";
-  for (std::size_t i = 0; i < input.rules.size(); ++i) {
-    const RuleInfo& r = input.rules[i];
-    std::string desc = r.description;
-    if (!r.message.empty()) desc += (desc.empty() ? "" : " — ") + r.message;
-    out += "<tr class=\"rule" + std::string(r.hits == 0 ? " muted" : "") + "\" id=\"r" +
-           std::to_string(i) + "\"><td class=\"rule-id\"><span class=\"c " + rules.colour_class(r.id) +
-           "\">" + esc(r.id) + "</span></td><td>" + esc(r.status) + "</td><td class=\"num\">" +
-           std::to_string(r.hits) + "</td><td>" + esc(desc) + "</td></tr>\n";
+  // Fired rules first; the ones that never fired (often most of a ruleset) folded away below.
+  auto rule_rows = [&](bool fired_rows) {
+    out += "<table><tr><th>rule</th><th>status</th><th class=\"num\">hits</th><th>description</th>"
+           "</tr>\n";
+    for (std::size_t i = 0; i < input.rules.size(); ++i) {
+      const RuleInfo& r = input.rules[i];
+      if ((r.hits > 0) != fired_rows) continue;
+      std::string desc = r.description;
+      if (!r.message.empty()) desc += (desc.empty() ? "" : " — ") + r.message;
+      out += "<tr class=\"rule" + std::string(r.hits == 0 ? " muted" : "") + "\" id=\"r" +
+             std::to_string(i) + "\"><td class=\"rule-id\"><span class=\"c " +
+             rules.colour_class(r.id) + "\">" + esc(r.id) + "</span></td><td>" + esc(r.status) +
+             "</td><td class=\"num\">" + std::to_string(r.hits) + "</td><td>" + esc(desc) +
+             "</td></tr>\n";
+    }
+    out += "</table>";
+  };
+  rule_rows(true);
+  if (fired < input.rules.size()) {
+    out += "<details id=\"rules-never-fired\"><summary>" + std::to_string(input.rules.size() - fired) +
+           " rules never fired</summary>";
+    rule_rows(false);
+    out += "</details>";
   }
-  out += "</table></section>\n";
+  out += "</section>\n";
 
   for (std::size_t f = 0; f < input.files.size(); ++f) {
     const ReviewFile& file = input.files[f];

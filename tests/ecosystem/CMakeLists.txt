@@ -50,5 +50,5 @@ eco_script_test(first_rule ${eco_gc2cl} ${PROJECT_SOURCE_DIR}/docs/write-your-fi
                 ${PROJECT_SOURCE_DIR}/examples/cmake_project/export/scale/rtwtypes.h
                 ${eco_work}/first_rule)
 eco_script_test(review_e2e ${eco_gc2cl} $<TARGET_FILE:review_render>
-                ${PROJECT_SOURCE_DIR}/examples/cmake_project/export/scale
+                ${CMAKE_CURRENT_SOURCE_DIR}/data/review_export
                 ${PROJECT_SOURCE_DIR}/rulesets/gpucoder ${eco_work}/review_e2e)

@@ -13,19 +13,17 @@ fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$work" && mkdir -p "$work"
 out=$work/out
 
-# --diff/--sarif are optional until the CLI has them: exit 1 is "unknown option".
+"$gc2cl" translate "$export_dir" -o "$out" --diff "$work/plain.diff" >"$work/translate.log" 2>&1 ||
+  { cat "$work/translate.log"; fail "translate --diff failed"; }
+# --sarif is optional until the CLI has it: exit 1 is "unknown option", and the library writes it.
 set +e
-"$gc2cl" translate "$export_dir" -o "$out" --diff "$work/plain.diff" --sarif "$work/run.sarif" \
-  >"$work/translate.log" 2>&1
+"$gc2cl" translate "$export_dir" -o "$work/out-sarif" --sarif "$work/run.sarif" >"$work/sarif.log" 2>&1
 rc=$?
 set -e
 if [ $rc -eq 1 ]; then
-  echo "note: translate has no --diff/--sarif yet; using the library for both"
-  rm -rf "$out"
-  "$gc2cl" translate "$export_dir" -o "$out" >"$work/translate.log" 2>&1 ||
-    { cat "$work/translate.log"; fail "translate failed"; }
-elif [ $rc -ne 0 ] && [ $rc -ne 3 ]; then
-  cat "$work/translate.log"; fail "translate exited $rc"
+  echo "note: translate has no --sarif yet; SARIF written by the review library"
+elif [ $rc -ne 0 ]; then
+  cat "$work/sarif.log"; fail "translate --sarif exited $rc"
 fi
 [ -f "$out/gc2cl-report.json" ] || fail "no report in $out"
 
