@@ -30,7 +30,10 @@ ls "$prefix"/lib*/libgc2cl_runtime.a >/dev/null 2>&1 || fail "installed tree lac
 if grep -rq "$(cd "$build" && pwd)\|/helper_runtime/include" "$prefix"/lib*/cmake/gc2cl/gc2clTargets*.cmake; then
   fail "exported targets name build or source folders"
 fi
+# The installed binary uses the installed rulesets (share/gc2cl/rulesets beside bin/): all there.
 "$prefix/bin/gc2cl" rules list >"$work/rules-list.txt" || fail "installed gc2cl cannot list its rules"
+"$prefix/bin/gc2cl" rules test >"$work/rules-test.log" 2>&1 ||
+  { cat "$work/rules-test.log"; fail "the installed rulesets' examples fail"; }
 
 cp -r "$example" "$work/src"
 rm -rf "$work/src/build"
