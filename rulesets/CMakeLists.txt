@@ -1,1 +1,25 @@
-# Filled in by the component's owner.
+# Rule examples under CTest: `gc2cl rules test` runs every rule's examples and untouched inputs
+# through that rule alone; it fails when any fails and when zero examples ran (proved by the
+# WILL_FAIL test on a ruleset without examples).
+if(NOT TARGET gc2cl)
+  return()
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder/ruleset.yaml)
+  add_test(NAME rules:gpucoder:examples
+           COMMAND gc2cl rules test --ruleset ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder)
+  add_test(NAME rules:gpucoder:lint
+           COMMAND gc2cl rules lint --ruleset ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder)
+  # The built-in ruleset is found without --ruleset from any working directory.
+  add_test(NAME rules:gpucoder:builtin-found
+           COMMAND gc2cl rules lint WORKING_DIRECTORY /)
+  set_tests_properties(rules:gpucoder:builtin-found PROPERTIES
+                       PASS_REGULAR_EXPRESSION "gpucoder: [0-9]+ rules")
+endif()
+
+set(engine_testdata ${PROJECT_SOURCE_DIR}/engine/rules/testdata)
+add_test(NAME rules:fixture:examples
+         COMMAND gc2cl rules test --ruleset ${engine_testdata}/mini)
+add_test(NAME rules:no-examples-fails
+         COMMAND gc2cl rules test --ruleset ${engine_testdata}/no-examples)
+set_tests_properties(rules:no-examples-fails PROPERTIES WILL_FAIL TRUE)

@@ -89,19 +89,24 @@ Inventory take_inventory(const std::string& export_dir) {
                               "cannot read export folder: " + ec.message()));
     return inv;
   }
+  std::string last_folder = ".";
   for (; it != end; it.increment(ec)) {
-    if (ec) {
-      inv.errors.push_back(diag(codes::k_input, Severity::Error, export_dir,
-                                "cannot read export folder: " + ec.message()));
-      return inv;
-    }
     const fs::file_status st = it->symlink_status(ec);
-    const std::string rel = fs::relative(it->path(), root, ec).generic_string();
+    const std::string rel = it->path().lexically_relative(root).generic_string();
     if (fs::is_symlink(st)) {
       inv.files.push_back({rel, FileKind::Symlink});
       continue;  // recursive_directory_iterator does not follow it with these options
     }
-    if (!fs::is_regular_file(st)) continue;
+    if (fs::is_directory(st)) {
+      last_folder = rel;
+      continue;
+    }
+    if (!fs::is_regular_file(st)) {
+      inv.errors.push_back(diag(codes::k_input, Severity::Error, rel,
+                                "not a regular file (a FIFO, socket or device): never opened",
+                                "remove it from the export"));
+      return inv;
+    }
     FileKind kind = classify_path(rel);
     const std::string ext = it->path().extension().string();
     if ((ext == ".cl" || ext == ".cpp" || rel == "CMakeLists.txt") && has_gc2cl_banner(it->path())) {
@@ -111,6 +116,17 @@ Inventory take_inventory(const std::string& export_dir) {
       return inv;
     }
     inv.files.push_back({rel, kind});
+  }
+  if (ec) {
+    inv.errors.push_back(diag(codes::k_input, Severity::Error, last_folder,
+                              "cannot read folder of the export: " + ec.message()));
+    return inv;
+  }
+  if (inv.files.empty()) {
+    inv.errors.push_back(diag(codes::k_input, Severity::Error, export_dir,
+                              "the export folder holds no files",
+                              "point gc2cl at the folder GPU Coder wrote (codegen/lib/NAME)"));
+    return inv;
   }
   std::sort(inv.files.begin(), inv.files.end(),
             [](const InventoryEntry& a, const InventoryEntry& b) {

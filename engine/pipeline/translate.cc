@@ -273,6 +273,12 @@ void load_target(const std::string& target, Loaded* loaded) {
                        .lexically_normal()
                        .string();
   std::error_code ec;
+  if (!is_file && !fs::is_regular_file(path, ec)) {
+    // A custom ruleset without its own targets/ uses the built-in profiles.
+    const std::string builtin =
+        (fs::path(builtin_ruleset_dir()) / ".." / "targets" / (name + ".yaml")).lexically_normal().string();
+    if (fs::is_regular_file(builtin, ec)) path = builtin;
+  }
   if (!fs::is_regular_file(path, ec)) {
     loaded->errors.push_back(error_diag(codes::k_target, path,
                                         "target profile '" + name + "' not found",
@@ -341,6 +347,15 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     std::string bytes;
     if (!read_file(root / e.relative_path, &bytes)) {
       t.diagnostics.push_back(error_diag(codes::k_input, e.relative_path, "cannot read file"));
+      t.failed = true;
+      continue;
+    }
+    if ((e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain ||
+         e.kind == FileKind::Header) &&
+        bytes.find('\0') != std::string::npos) {
+      t.diagnostics.push_back(error_diag(codes::k_input, e.relative_path,
+                                         "binary file (NUL bytes) where CUDA source was expected",
+                                         "remove it from the export or rename it"));
       t.failed = true;
       continue;
     }
@@ -464,6 +479,12 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
   }
   t.files = std::move(unique);
   sort_diagnostics(&t.diagnostics);
+  // The split and the structure scan may both report one problem: keep one copy.
+  t.diagnostics.erase(std::unique(t.diagnostics.begin(), t.diagnostics.end(),
+                                  [](const Diagnostic& a, const Diagnostic& b) {
+                                    return format_diagnostic(a) == format_diagnostic(b);
+                                  }),
+                      t.diagnostics.end());
   t.report_json = build_report(export_name_of(export_dir), ruleset, target, records, t.kernels,
                                t.diagnostics, hits, docs, t.translation_units);
   t.files.push_back(OutputFile{"gc2cl-report.json", t.report_json});
@@ -500,7 +521,7 @@ CommandResult run_translate(const TranslateOptions& options) {
                                    !options.diff_path.empty());
   result.diagnostics = t.diagnostics;
   if (t.failed) {
-    result.out = "gc2cl: rule application failed; nothing was written\n";
+    result.out = "gc2cl: translation failed; nothing was written\n";
     result.exit_code = k_exit_invalid;
     return result;
   }

@@ -308,6 +308,25 @@ void read_leftover(const std::string& file, const YAML::Node& node, RulesetSpec*
   spec->leftovers.push_back(std::move(lo));
 }
 
+bool is_inside_relative(const std::string& dir) {
+  const fs::path p(dir);
+  if (dir.empty() || p.is_absolute()) return false;
+  for (const fs::path& part : p) {
+    if (part == "..") return false;
+  }
+  return true;
+}
+
+bool is_profile_name(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return name.find("..") == std::string::npos;
+}
+
 bool parse_yaml(const std::string& file, const std::string& text, YAML::Node* root,
                 std::vector<Diagnostic>* errors) {
   try {
@@ -341,7 +360,7 @@ std::vector<std::string> yaml_files_below(const fs::path& root) {
   fs::recursive_directory_iterator it(root, fs::directory_options::none, ec), end;
   for (; !ec && it != end; it.increment(ec)) {
     if (it->is_regular_file(ec) && it->path().extension() == ".yaml") {
-      out.push_back(fs::relative(it->path(), root, ec).generic_string());
+      out.push_back(it->path().lexically_relative(root).generic_string());
     }
   }
   std::sort(out.begin(), out.end());
@@ -419,8 +438,21 @@ void read_ruleset_file(const std::string& file_label, const std::string& yaml_te
       read_string_list(file_label, "", key, value, &spec->phases, errors);
     } else if (key == "rule_dirs") {
       has_rule_dirs = read_string_list(file_label, "", key, value, &spec->rule_dirs, errors);
+      for (const std::string& dir : spec->rule_dirs) {
+        if (!is_inside_relative(dir)) {
+          errors->push_back(error_at(location_of(file_label, it->first), codes::k_bad_value, "",
+                                     "rule_dirs entry '" + dir + "' leaves the ruleset folder",
+                                     "rule_dirs are relative paths inside the ruleset folder"));
+        }
+      }
     } else if (key == "default_target") {
-      read_string(file_label, "", key, value, &spec->default_target, errors);
+      if (read_string(file_label, "", key, value, &spec->default_target, errors) &&
+          !is_profile_name(spec->default_target)) {
+        errors->push_back(error_at(location_of(file_label, it->first), codes::k_bad_value, "",
+                                   "default_target '" + spec->default_target +
+                                       "' is not a profile name",
+                                   "a NAME of ../targets/NAME.yaml: letters, digits, '.', '_', '-'"));
+      }
     } else if (key == "leftovers") {
       if (!value.IsSequence()) {
         errors->push_back(error_at(location_of(file_label, value), codes::k_bad_shape, "",
@@ -456,10 +488,11 @@ RulesetReadResult read_ruleset_spec(const std::string& ruleset_dir,
   }
   read_ruleset_file(ruleset_file, text, &result.spec, &result.errors);
   for (const std::string& rel : result.spec.rule_dirs) {
+    if (!is_inside_relative(rel)) continue;  // reported above
     const std::string dir = join_path(ruleset_dir, rel);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
-      result.errors.push_back(error_at(SpecLocation{ruleset_file, result.spec.where_phases.line, 0},
+      result.errors.push_back(error_at(SpecLocation{ruleset_file, 0, 0},
                                        codes::k_ruleset_io, "",
                                        "rule_dirs entry '" + rel + "' is not a folder"));
       continue;

@@ -1,0 +1,16 @@
+# CLI tests: the built `gc2cl` binary end to end (exit codes, input untouched, no partial output,
+# out-dir refusals, --dry-run, determinism, --diff accepted by patch and git apply), and the
+# bad-input suite of tests/cli/bad_input.
+if(NOT TARGET gc2cl)
+  message(STATUS "tests/cli: no gc2cl target, CLI tests not added")
+  return()
+endif()
+
+add_test(NAME cli:end-to-end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:end-to-end PROPERTIES LABELS "cli" TIMEOUT 300)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
+  add_subdirectory(bad_input)
+endif()

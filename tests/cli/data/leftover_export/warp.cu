@@ -1,0 +1,4 @@
+static __global__ __launch_bounds__(32, 1) void warp_kernel1(int *out)
+{
+  out[0] = warpSize;
+}
