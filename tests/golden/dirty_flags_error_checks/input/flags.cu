@@ -6,7 +6,6 @@
 
 // Include Files
 #include "MWCudaDimUtility.hpp"
-#include "MWErrorCodeUtils.hpp"
 #include "MWCudaMemoryFunctions.hpp"
 #include "rtwtypes.h"
 #include <cstdio>
