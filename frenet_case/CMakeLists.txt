@@ -30,8 +30,9 @@ gc2cl_warnings(frenet_handwritten)
 
 # frenet_translate(<lib> <out-subdir> <gc2cl target>): translates gpucoder_export/ with the
 # just-built gc2cl at build time and compiles the translated host .cpp files (not the example
-# main) into <lib>, linked with gc2cl_runtime. The translated .cl stays in the out dir; the
-# adapter points GC2CL_KERNEL_DIR there unless the user set it.
+# main) into <lib>, linked with gc2cl_runtime. The translated .cl stays in the out dir, which the
+# translated sources register with the runtime (GC2CL_KERNEL_BUILD_DIR, the third place of the
+# .cl search order in docs/contracts.md; $GC2CL_KERNEL_DIR still wins).
 file(GLOB frenet_export_files CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export/*.cu
      ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export/*.h
@@ -53,8 +54,9 @@ function(frenet_translate lib out_subdir target)
     VERBATIM)
   add_library(${lib} STATIC ${cpp_files} ${CMAKE_CURRENT_SOURCE_DIR}/run/translated_planner.cc)
   target_include_directories(${lib} PUBLIC ${out_dir})
-  target_compile_definitions(${lib} PRIVATE FRENET_TRANSLATED_KERNEL_DIR="${out_dir}")
-  target_link_libraries(${lib} PUBLIC gc2cl_runtime frenet_common)
+  target_compile_definitions(${lib} PRIVATE GC2CL_KERNEL_BUILD_DIR="${out_dir}"
+                                            FRENET_TRANSLATED_OPENCL=1)
+  target_link_libraries(${lib} PUBLIC gc2cl_runtime frenet_common OpenCL::OpenCL)
 endfunction()
 
 set(frenet_have_translated OFF)
@@ -163,7 +165,6 @@ if(Python3_Interpreter_FOUND)
   add_library(frenet_export_emulated STATIC ${emu_cpp} ${CMAKE_CURRENT_SOURCE_DIR}/run/translated_planner.cc)
   target_include_directories(frenet_export_emulated PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/tests/export_emulation ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export)
-  target_compile_definitions(frenet_export_emulated PRIVATE FRENET_TRANSLATED_KERNEL_DIR="")
   target_link_libraries(frenet_export_emulated PUBLIC frenet_common)
   frenet_variant_exe(frenet_diff_export_emulated tests/frenet_diff.cc frenet_export_emulated)
   frenet_diff_tests(frenet_diff_export_emulated translated export_emulated)

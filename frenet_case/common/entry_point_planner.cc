@@ -6,7 +6,10 @@ namespace {
 
 class EntryPointPlanner final : public Planner {
  public:
-  EntryPointPlanner(EntryPoint entry, void (*finish)()) : m_entry(entry), m_finish(finish) {}
+  EntryPointPlanner(EntryPoint entry, void (*finish)(), CallCheck check)
+      : m_entry(entry), m_finish(finish), m_check(check)
+  {
+  }
   ~EntryPointPlanner() override
   {
     if (m_finish) m_finish();
@@ -34,6 +37,7 @@ class EntryPointPlanner final : public Planner {
             sc.obstacles, sc.r_robot, sc.v_max, sc.a_max, sc.k_max, sc.k_j, sc.k_t, sc.k_d,
             sc.k_lat, sc.k_lon, sc.v_ref, out.cost.data(), &cost_size, m_feasible.get(),
             &feasible_size, &winner, &n_feasible, next);
+    if (m_check && !m_check(error)) return false;
     if (cost_size != n_cand || feasible_size != n_cand) {
       error = "entry point returned " + std::to_string(cost_size) + " costs and " +
               std::to_string(feasible_size) + " flags for " + std::to_string(n_cand) +
@@ -51,15 +55,17 @@ class EntryPointPlanner final : public Planner {
  private:
   EntryPoint m_entry;
   void (*m_finish)();
+  CallCheck m_check;
   std::unique_ptr<bool[]> m_feasible;  // boolean_T scratch the entry point writes
   size_t m_capacity = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<Planner> make_entry_point_planner(EntryPoint entry, void (*finish)())
+std::unique_ptr<Planner> make_entry_point_planner(EntryPoint entry, void (*finish)(),
+                                                  CallCheck check)
 {
-  return std::make_unique<EntryPointPlanner>(entry, finish);
+  return std::make_unique<EntryPointPlanner>(entry, finish, check);
 }
 
 }  // namespace frenet

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "frenet_driver.h"
 
@@ -18,7 +19,11 @@ using EntryPoint = void (*)(double s0, double v0, double a0, double d0, double d
                             bool* feasible_data, int* feasible_size, double* winner,
                             double* nFeasible, double* nextState);
 
-// `finish`, when given, runs when the planner is destroyed (the export's _terminate).
-std::unique_ptr<Planner> make_entry_point_planner(EntryPoint entry, void (*finish)() = nullptr);
+// After each call, `check` (when given) reports a failure the entry point cannot return itself
+// (the CUDA/OpenCL runtime's last error): false with a message fails the cycle. `finish`, when
+// given, runs when the planner is destroyed (the export's _terminate).
+using CallCheck = bool (*)(std::string& error);
+std::unique_ptr<Planner> make_entry_point_planner(EntryPoint entry, void (*finish)() = nullptr,
+                                                  CallCheck check = nullptr);
 
 }  // namespace frenet

@@ -23,7 +23,9 @@ std::unique_ptr<Planner> make_variant(const std::string& name, std::string& erro
   }
   if (name == "translated") {
 #if FRENET_HAVE_TRANSLATED
-    return make_translated_planner(error);
+    auto planner = make_translated_planner(error);
+    unavailable = planner == nullptr && error.rfind("no OpenCL", 0) == 0;
+    return planner;
 #else
     error = "translated variant not built";
     unavailable = true;
