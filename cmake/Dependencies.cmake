@@ -7,6 +7,8 @@ find_package(Threads REQUIRED)
 find_package(OpenCL REQUIRED)
 if(GC2CL_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)
+  # Debian's Catch2 keeps Catch.cmake (catch_discover_tests) beside its package config.
+  list(APPEND CMAKE_MODULE_PATH ${Catch2_DIR})
 endif()
 # yaml-cpp 0.7 on Debian exports a plain "yaml-cpp" target; give it one stable name.
 if(NOT TARGET gc2cl_yaml)
