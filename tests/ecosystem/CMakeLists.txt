@@ -16,8 +16,9 @@ add_library(ecosystem_fixture STATIC review_fixture.cc)
 target_link_libraries(ecosystem_fixture PUBLIC gc2cl_review PRIVATE nlohmann_json::nlohmann_json)
 gc2cl_warnings(ecosystem_fixture)
 
-add_executable(ecosystem_tests review_test.cc ${PROJECT_SOURCE_DIR}/tests/catch_main.cc)
+add_executable(ecosystem_tests review_test.cc review_cli_test.cc ${PROJECT_SOURCE_DIR}/tests/catch_main.cc)
 target_link_libraries(ecosystem_tests PRIVATE gc2cl_review ecosystem_fixture Catch2::Catch2)
+target_compile_definitions(ecosystem_tests PRIVATE ECO_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gc2cl_warnings(ecosystem_tests)
 catch_discover_tests(ecosystem_tests TEST_PREFIX "ecosystem:")
 
