@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -82,7 +84,17 @@ class HandwrittenPlanner final : public Planner {
       error = cl_error("clCreateContext", rc);
       return false;
     }
-    const char* source = k_frenet_candidates_cl;
+    std::string source_text = k_frenet_candidates_cl;
+    const std::string source_file = env_or("FRENET_CL_SOURCE", "");
+    if (!source_file.empty()) {
+      std::ifstream in(source_file);
+      if (!in) {
+        error = "cannot read FRENET_CL_SOURCE " + source_file;
+        return false;
+      }
+      source_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const char* source = source_text.c_str();
     m_program = clCreateProgramWithSource(m_context, 1, &source, nullptr, &rc);
     if (rc != CL_SUCCESS) {
       error = cl_error("clCreateProgramWithSource", rc);

@@ -18,6 +18,7 @@ namespace frenet {
 //   FRENET_CL_LOCAL_SIZE  work-group size (default 0: the runtime chooses)
 //   FRENET_CL_FP_CONTRACT off|on  (default off: #pragma OPENCL FP_CONTRACT OFF)
 //   FRENET_CL_BUILD_OPTIONS  extra clBuildProgram options (for experiments)
+//   FRENET_CL_SOURCE  a .cl file to build instead of the embedded frenet_candidates.cl
 // Returns nullptr and sets `error` when no OpenCL device or fp64 is available or the program does
 // not build.
 std::unique_ptr<Planner> make_handwritten_planner(std::string& error);
