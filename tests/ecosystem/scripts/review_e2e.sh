@@ -60,5 +60,31 @@ if [ -f "$work/plain.diff" ]; then
   echo "diff: $hunks hunks, all annotated; git apply --stat and lsdiff accept it"
   grep '^@@ ' "$work/annotated.diff" | head -5
 fi
+# The CLI subcommands, once engine/main.cc has them (exit 1 = unknown command/option), must give
+# exactly what the library gives.
+set +e
+"$gc2cl" diff "$export_dir" --annotate >"$work/cli-annotated.diff" 2>"$work/cli-diff.log"
+rc=$?
+set -e
+if [ $rc -eq 1 ]; then
+  echo "note: gc2cl has no 'diff --annotate' yet"
+elif [ -f "$work/annotated.diff" ]; then
+  [ $rc -eq 0 ] || { cat "$work/cli-diff.log"; fail "gc2cl diff exited $rc"; }
+  cmp -s "$work/cli-annotated.diff" "$work/annotated.diff" || fail "gc2cl diff --annotate differs from the library"
+  grep -q $'\x1b' "$work/cli-annotated.diff" && fail "gc2cl diff coloured a pipe"
+  echo "cli: gc2cl diff --annotate matches"
+fi
+set +e
+"$gc2cl" review "$export_dir" -o "$work/cli-review.html" >"$work/cli-review.log" 2>&1
+rc=$?
+set -e
+if [ $rc -eq 1 ]; then
+  echo "note: gc2cl has no 'review' yet"
+else
+  [ $rc -eq 0 ] || { cat "$work/cli-review.log"; fail "gc2cl review exited $rc"; }
+  "$render" "$export_dir" "$out" "$work/lib-review.html" --ruleset "$ruleset"
+  cmp -s "$work/cli-review.html" "$work/lib-review.html" || fail "gc2cl review's page differs from the library's"
+  echo "cli: gc2cl review matches"
+fi
 [ $status -eq 77 ] && { echo "SKIP: no browser for the page check"; exit 77; }
 echo "review end to end: ok"
