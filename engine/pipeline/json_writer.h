@@ -3,29 +3,39 @@
 // Callers write object keys in sorted order, so the output is canonical.
 #pragma once
 #include <string>
+#include <string_view>
 
 namespace gc2cl {
 
 class JsonWriter {
  public:
+  void reserve(std::size_t n) { m_out.reserve(n); }
   void begin_object() { value_prefix(); m_out += '{'; m_first = true; ++m_depth; }
   void end_object() { --m_depth; close('}'); }
   void begin_array() { value_prefix(); m_out += '['; m_first = true; ++m_depth; }
   void end_array() { --m_depth; close(']'); }
-  void key(const std::string& k) {
+  void key(std::string_view k) {
     separator();
     string_literal(k);
     m_out += ": ";
     m_after_key = true;
   }
-  void value(const std::string& s) { value_prefix(); string_literal(s); }
-  void value(const char* s) { value(std::string(s)); }
+  void value(std::string_view s) { value_prefix(); string_literal(s); }
+  void value(const std::string& s) { value(std::string_view(s)); }
+  void value(const char* s) { value(std::string_view(s)); }
   void value(long long n) { value_prefix(); m_out += std::to_string(n); }
   void value(int n) { value(static_cast<long long>(n)); }
   void value(std::size_t n) { value_prefix(); m_out += std::to_string(n); }
   void value(bool b) { value_prefix(); m_out += b ? "true" : "false"; }
   template <typename T>
-  void field(const std::string& k, const T& v) { key(k); value(v); }
+  void field(std::string_view k, const T& v) { key(k); value(v); }
+  // Appends an already-formatted compact JSON value (one provenance record per line).
+  void raw(std::string_view json) { value_prefix(); m_out.append(json.data(), json.size()); }
+  static void append_string(std::string* out, std::string_view s) {
+    JsonWriter w;
+    w.string_literal(s);
+    out->append(w.m_out);
+  }
 
   std::string take() { m_out += '\n'; return std::move(m_out); }
 
@@ -48,7 +58,7 @@ class JsonWriter {
     m_out += c;
     m_first = false;
   }
-  void string_literal(const std::string& s) {
+  void string_literal(std::string_view s) {
     m_out += '"';
     for (unsigned char c : s) {
       switch (c) {

@@ -142,6 +142,9 @@ std::string build_report(const std::string& export_name, const Ruleset& ruleset,
                          const std::vector<Diagnostic>& diagnostics, const RuleHits& hits,
                          const std::vector<EmittedDocument>& docs, int translation_units) {
   JsonWriter w;
+  std::size_t records = 0;
+  for (const EmittedDocument& d : docs) records += d.provenance.size();
+  w.reserve(4096 + 400 * kernels.size() + 300 * diagnostics.size() + 200 * records);
   w.begin_object();
   w.key("diagnostics");
   w.begin_array();
@@ -202,20 +205,26 @@ std::string build_report(const std::string& export_name, const Ruleset& ruleset,
   for (const EmittedDocument& d : docs) sorted.push_back(&d);
   std::sort(sorted.begin(), sorted.end(),
             [](const EmittedDocument* a, const EmittedDocument* b) { return a->path < b->path; });
+  std::string record;
   for (const EmittedDocument* d : sorted) {
     w.key(d->path);
     w.begin_array();
+    std::string source_file;
+    JsonWriter::append_string(&source_file, d->source_file);
     for (const ProvenanceRecord& r : d->provenance) {
-      w.begin_object();
-      w.key("output");
-      write_span(&w, r.output, r.output_line);
-      w.field("rule", r.rule);
+      // Compact, one record per line: a large export has hundreds of thousands of them.
+      record.clear();
+      record += "{\"output\": {\"begin\": " + std::to_string(r.output.begin) +
+                ", \"end\": " + std::to_string(r.output.end) +
+                ", \"line\": " + std::to_string(r.output_line) + "}, \"rule\": ";
+      JsonWriter::append_string(&record, r.rule);
       if (r.has_source) {
-        w.key("source");
-        write_span(&w, r.source, r.source_line);
+        record += ", \"source\": {\"begin\": " + std::to_string(r.source.begin) +
+                  ", \"end\": " + std::to_string(r.source.end) +
+                  ", \"line\": " + std::to_string(r.source_line) + "}";
       }
-      w.field("source_file", d->source_file);
-      w.end_object();
+      record += ", \"source_file\": " + source_file + "}";
+      w.raw(record);
     }
     w.end_array();
   }
@@ -370,13 +379,14 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
   std::vector<EmittedDocument> docs;
   std::vector<TranslatedTu> tus;
   std::vector<std::string> other_sources;
-  auto emit = [&](const std::string& source_rel, const Document& doc) {
-    t.files.push_back(OutputFile{doc.name(), doc.text()});
+  auto emit = [&](const std::string& source_rel, Document doc) {
     docs.push_back(EmittedDocument{doc.name(), source_rel, provenance_of(doc)});
     if (with_diff) {
       t.diff += unified_diff(doc.original().bytes(), doc.text(), "a/" + source_rel,
                              "b/" + doc.name());
     }
+    std::string name = doc.name();
+    t.files.push_back(OutputFile{std::move(name), std::move(doc).take_text()});
   };
   auto note_unterminated = [&](const SourceText& src) {
     if (!src.has_unterminated_literal()) return;
@@ -419,7 +429,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       for (Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) {
         t.diagnostics.push_back(std::move(d));
       }
-      emit(e.relative_path, host.document);
+      emit(e.relative_path, std::move(host.document));
       rec.outputs.push_back(cpp);
       TranslatedTu tu{e.relative_path, cpp, "", e.kind == FileKind::ExampleMain};
       if (!split.device.empty()) {
@@ -448,7 +458,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
         t.diagnostics.push_back(std::move(d));
       }
       if (host.document.text() != src->bytes()) {
-        emit(e.relative_path, host.document);
+        emit(e.relative_path, std::move(host.document));
       } else {
         t.files.push_back(OutputFile{e.relative_path, src->bytes()});
       }

@@ -1,6 +1,8 @@
 // Phase-by-phase rule application and the leftover scan.
 #include "rules/apply.h"
 
+#include <string.h>
+
 #include <algorithm>
 #include <memory>
 
@@ -140,6 +142,20 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
       if (rule->applies_to(scope)) active.push_back(rule);
     }
     if (active.empty()) continue;
+    // A rule whose required literal is absent from the raw text cannot match its (narrower)
+    // view either: skip such rules, and the phase, before paying for a re-mask.
+    {
+      std::vector<const CompiledRule*> possible;
+      for (const CompiledRule* rule : active) {
+        const std::string& lit = rule->pattern->required_literal();
+        if (lit.empty() || memmem(document.text().data(), document.text().size(), lit.data(),
+                                  lit.size()) != nullptr) {
+          possible.push_back(rule);
+        }
+      }
+      active.swap(possible);
+    }
+    if (active.empty()) continue;
     for (int pass = 1;; ++pass) {
       if (!subject) subject = std::make_unique<Subject>(document.name(), document.text());
       const std::string& bytes = subject->text().bytes();
@@ -263,8 +279,9 @@ std::vector<Diagnostic> RuleEngine::scan_leftovers(const Document& document, Sco
   std::unique_ptr<SourceText> current;
   for (const Leftover& lo : m_ruleset.leftovers) {
     if (lo.scope != Scope::All && lo.scope != scope) continue;
-    if (!lo.pattern->required_literal().empty() &&
-        document.text().find(lo.pattern->required_literal()) == std::string::npos) {
+    const std::string& lit = lo.pattern->required_literal();
+    if (!lit.empty() &&
+        memmem(document.text().data(), document.text().size(), lit.data(), lit.size()) == nullptr) {
       continue;  // cheap: no need to mask a text that cannot contain it
     }
     if (!current) current = std::make_unique<SourceText>(document.name(), document.text());

@@ -81,6 +81,7 @@ Document Document::with_edits(const std::vector<Edit>& edits) const {
   doc.m_name = m_name;
   doc.m_original = m_original;
   doc.m_text.reserve(m_text.size() + m_text.size() / 8);
+  doc.m_segments.reserve(m_segments.size() + 2 * edits.size() + 1);
   std::size_t seg_index = 0;  // first segment that may overlap the current position
   // Copies old text [b, e) with its provenance.
   auto copy_range = [&](std::size_t b, std::size_t e) {

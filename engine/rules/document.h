@@ -39,6 +39,7 @@ class Document {
 
   const std::string& name() const { return m_name; }   // output path, e.g. "a.cl"
   const std::string& text() const { return m_text; }
+  std::string take_text() && { return std::move(m_text); }
   const SourceText& original() const { return *m_original; }
   const std::shared_ptr<const SourceText>& original_ptr() const { return m_original; }
   const std::vector<Segment>& segments() const { return m_segments; }

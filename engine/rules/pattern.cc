@@ -6,6 +6,14 @@
 namespace gc2cl {
 namespace {
 
+// memmem is much faster than std::string_view::find for literals whose first byte is common.
+std::size_t find_literal(std::string_view haystack, const std::string& needle, std::size_t from) {
+  if (from > haystack.size()) return std::string_view::npos;
+  const void* hit = memmem(haystack.data() + from, haystack.size() - from, needle.data(), needle.size());
+  return hit ? static_cast<std::size_t>(static_cast<const char*>(hit) - haystack.data())
+             : std::string_view::npos;
+}
+
 bool is_ident_start(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
 }
@@ -413,7 +421,8 @@ bool Pattern::match_steps(const MatchSubject& subject, std::size_t step_index, s
 
 bool Pattern::find(const MatchSubject& subject, std::size_t from, PatternMatch* out) const {
   const std::string_view v = subject.view;
-  if (!m_required_literal.empty() && v.find(m_required_literal, from) == std::string_view::npos) {
+  if (!m_required_literal.empty() &&
+      find_literal(v, m_required_literal, from) == std::string_view::npos) {
     return false;
   }
   re2::StringPiece text(v.data(), v.size());
@@ -436,7 +445,7 @@ bool Pattern::find(const MatchSubject& subject, std::size_t from, PatternMatch* 
       continue;
     }
     if (!m_first_literal_prefix.empty()) {
-      start = v.find(m_first_literal_prefix, pos);
+      start = find_literal(v, m_first_literal_prefix, pos);
       if (start == std::string_view::npos) return false;
       if (!first.regex->Match(text, start, text.size(), RE2::ANCHOR_START, groups.data(),
                               first.group_count + 1)) {
