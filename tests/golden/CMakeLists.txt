@@ -24,6 +24,11 @@ foreach(case_dir IN LISTS golden_cases)
   get_filename_component(case ${case_dir} NAME)
   add_test(NAME golden:${case}
            COMMAND golden_driver check ${case_dir} ${golden_ruleset} ${golden_targets})
+  if(TARGET gc2cl)
+    add_test(NAME golden-cli:${case}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh $<TARGET_FILE:gc2cl> ${case_dir}
+                     ${CMAKE_CURRENT_BINARY_DIR}/cli/${case})
+  endif()
   file(GLOB case_cl CONFIGURE_DEPENDS ${case_dir}/expected/*.cl)
   if(case_cl)
     add_test(NAME golden-cl:${case}
