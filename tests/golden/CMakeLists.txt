@@ -75,3 +75,23 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(supported-constructs-table-fresh PROPERTIES
                        SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
 endif()
+
+# Cases with a run_main.cc also run: the expected .cpp linked with the helper runtime, the expected
+# .cl loaded from expected/ (GC2CL_KERNEL_DIR), results checked against the CUDA semantics.
+if(TARGET gc2cl_runtime)
+  foreach(case_dir IN LISTS golden_cases)
+    if(NOT EXISTS ${case_dir}/run_main.cc)
+      continue()
+    endif()
+    get_filename_component(case ${case_dir} NAME)
+    file(GLOB run_cpp CONFIGURE_DEPENDS ${case_dir}/expected/*.cpp)
+    add_executable(golden_run_${case} ${case_dir}/run_main.cc ${run_cpp})
+    target_include_directories(golden_run_${case} PRIVATE ${case_dir}/expected
+                               ${CMAKE_CURRENT_SOURCE_DIR}/common)
+    target_link_libraries(golden_run_${case} PRIVATE gc2cl_runtime)
+    add_test(NAME golden-run:${case} COMMAND golden_run_${case})
+    set_tests_properties(golden-run:${case} PROPERTIES
+                         ENVIRONMENT "GC2CL_KERNEL_DIR=${case_dir}/expected"
+                         SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+  endforeach()
+endif()
