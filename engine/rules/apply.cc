@@ -37,8 +37,7 @@ std::string build_view(const SourceText& text, unsigned sees) {
 // The current text, masked, with views built on demand.
 class Subject {
  public:
-  explicit Subject(const std::string& name, const std::string& text)
-      : m_text(name, text) {}
+  explicit Subject(const SourceText& text) : m_text(text) {}
   const SourceText& text() const { return m_text; }
   MatchSubject for_rule(unsigned sees) {
     if (sees == k_sees_code) return MatchSubject{m_text.code_view(), m_text.mask().data()};
@@ -55,7 +54,7 @@ class Subject {
   }
 
  private:
-  SourceText m_text;
+  const SourceText& m_text;
   std::map<unsigned, std::string> m_views;
   std::unique_ptr<Structure> m_structure;
 };
@@ -157,7 +156,7 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
     }
     if (active.empty()) continue;
     for (int pass = 1;; ++pass) {
-      if (!subject) subject = std::make_unique<Subject>(document.name(), document.text());
+      if (!subject) subject = std::make_unique<Subject>(document.current());
       const std::string& bytes = subject->text().bytes();
       std::vector<Candidate> candidates;
       bool unmapped = false;
@@ -265,8 +264,8 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
         edits.push_back(Edit{c.span, c.text, c.rule->id()});
         last = &c;
       }
-      document = document.with_edits(edits);
       subject.reset();
+      document = document.with_edits(edits);
       if (!phase.any_repeat) break;
     }
   }
@@ -276,7 +275,7 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
 
 std::vector<Diagnostic> RuleEngine::scan_leftovers(const Document& document, Scope scope) const {
   std::vector<Diagnostic> out;
-  std::unique_ptr<SourceText> current;
+  const SourceText* current = nullptr;
   for (const Leftover& lo : m_ruleset.leftovers) {
     if (lo.scope != Scope::All && lo.scope != scope) continue;
     const std::string& lit = lo.pattern->required_literal();
@@ -284,7 +283,7 @@ std::vector<Diagnostic> RuleEngine::scan_leftovers(const Document& document, Sco
         memmem(document.text().data(), document.text().size(), lit.data(), lit.size()) == nullptr) {
       continue;  // cheap: no need to mask a text that cannot contain it
     }
-    if (!current) current = std::make_unique<SourceText>(document.name(), document.text());
+    if (!current) current = &document.current();
     const MatchSubject view{current->code_view(), current->mask().data()};
     PatternMatch m;
     std::size_t from = 0;

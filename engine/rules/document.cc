@@ -23,13 +23,17 @@ void push_segment(std::vector<Segment>* out, Segment seg) {
 
 }  // namespace
 
+const std::string& Document::text() const {
+  static const std::string k_empty;
+  return m_current ? m_current->bytes() : k_empty;
+}
+
 Document Document::from_source(std::string name, std::shared_ptr<const SourceText> original) {
   Document doc;
   doc.m_name = std::move(name);
-  doc.m_text = original->bytes();
-  if (!doc.m_text.empty()) {
-    doc.m_segments.push_back(Segment{0, doc.m_text.size(), false, true, Span{0, doc.m_text.size()}, {}});
-  }
+  const std::size_t n = original->size();
+  if (n > 0) doc.m_segments.push_back(Segment{0, n, false, true, Span{0, n}, {}});
+  doc.m_current = original;
   doc.m_original = std::move(original);
   return doc;
 }
@@ -38,25 +42,27 @@ Document Document::from_pieces(std::string name, std::shared_ptr<const SourceTex
                                const std::vector<Piece>& pieces) {
   Document doc;
   doc.m_name = std::move(name);
+  std::string text;
   const std::string& bytes = original->bytes();
   for (const Piece& piece : pieces) {
     Segment seg;
-    seg.out_begin = doc.m_text.size();
+    seg.out_begin = text.size();
     if (piece.kind == Piece::Kind::Copy) {
       const std::size_t b = std::min(piece.source.begin, bytes.size());
       const std::size_t e = std::min(std::max(piece.source.end, b), bytes.size());
-      doc.m_text.append(bytes, b, e - b);
+      text.append(bytes, b, e - b);
       seg.source = Span{b, e};
     } else {
-      doc.m_text += piece.text;
+      text += piece.text;
       seg.generated = true;
       seg.source = piece.source;
       seg.has_source = !(piece.source.empty() && piece.source.begin == 0);
       seg.rule = piece.rule;
     }
-    seg.out_end = doc.m_text.size();
+    seg.out_end = text.size();
     push_segment(&doc.m_segments, std::move(seg));
   }
+  doc.m_current = std::make_shared<const SourceText>(doc.m_name, std::move(text));
   doc.m_original = std::move(original);
   return doc;
 }
@@ -80,7 +86,9 @@ Document Document::with_edits(const std::vector<Edit>& edits) const {
   Document doc;
   doc.m_name = m_name;
   doc.m_original = m_original;
-  doc.m_text.reserve(m_text.size() + m_text.size() / 8);
+  const std::string& m_text = text();
+  std::string out_text;
+  out_text.reserve(m_text.size() + m_text.size() / 8);
   doc.m_segments.reserve(m_segments.size() + 2 * edits.size() + 1);
   std::size_t seg_index = 0;  // first segment that may overlap the current position
   // Copies old text [b, e) with its provenance.
@@ -92,12 +100,12 @@ Document Document::with_edits(const std::vector<Edit>& edits) const {
       const std::size_t ob = std::max(b, s.out_begin);
       const std::size_t oe = std::min(e, s.out_end);
       Segment n = s;
-      n.out_begin = doc.m_text.size() + (ob - b);
+      n.out_begin = out_text.size() + (ob - b);
       n.out_end = n.out_begin + (oe - ob);
       if (!s.generated) n.source = Span{s.source.begin + (ob - s.out_begin), s.source.begin + (oe - s.out_begin)};
       push_segment(&doc.m_segments, std::move(n));
     }
-    doc.m_text.append(m_text, b, e - b);
+    out_text.append(m_text, b, e - b);
   };
   // The original span that old text [b, e) stands for (hull of its segments' sources).
   auto source_hull = [&](std::size_t b, std::size_t e, bool* has) -> Span {
@@ -135,9 +143,9 @@ Document Document::with_edits(const std::vector<Edit>& edits) const {
     bool has = false;
     Span src = source_hull(edit.span.begin, edit.span.end, &has);
     Segment seg;
-    seg.out_begin = doc.m_text.size();
-    doc.m_text += edit.text;
-    seg.out_end = doc.m_text.size();
+    seg.out_begin = out_text.size();
+    out_text += edit.text;
+    seg.out_end = out_text.size();
     seg.generated = true;
     seg.has_source = has;
     seg.source = src;
@@ -146,6 +154,7 @@ Document Document::with_edits(const std::vector<Edit>& edits) const {
     pos = edit.span.end;
   }
   copy_range(pos, m_text.size());
+  doc.m_current = std::make_shared<const SourceText>(doc.m_name, std::move(out_text));
   return doc;
 }
 

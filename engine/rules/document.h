@@ -38,8 +38,11 @@ class Document {
                               const std::vector<Piece>& pieces);
 
   const std::string& name() const { return m_name; }   // output path, e.g. "a.cl"
-  const std::string& text() const { return m_text; }
-  std::string take_text() && { return std::move(m_text); }
+  const std::string& text() const;
+  // The current text masked (comments, strings, preprocessor lines): made once per text version,
+  // shared by the rule phases and the leftover scan. For an unchanged file it is the original.
+  const SourceText& current() const { return *m_current; }
+  std::string take_text() && { return text(); }
   const SourceText& original() const { return *m_original; }
   const std::shared_ptr<const SourceText>& original_ptr() const { return m_original; }
   const std::vector<Segment>& segments() const { return m_segments; }
@@ -53,7 +56,7 @@ class Document {
  private:
   std::string m_name;
   std::shared_ptr<const SourceText> m_original;
-  std::string m_text;
+  std::shared_ptr<const SourceText> m_current;  // the text lives here
   std::vector<Segment> m_segments;
 };
 

@@ -356,9 +356,27 @@ std::unique_ptr<Pattern> Pattern::compile(const std::string& source, std::string
       }
     }
   }
-  const Step& first = p->m_steps.front();
+  Step& first = p->m_steps.front();
   if (first.is_regex) {
     p->m_first_literal_prefix = literal_prefix(first.regex->pattern());
+    // A one- or two-byte prefix ("(") hits too often for memmem + anchored matching to pay off.
+    if (p->m_first_literal_prefix.size() < 3) p->m_first_literal_prefix.clear();
+    if (p->m_steps.size() > 1 && !p->m_steps[1].is_regex) {
+      const HoleKind next = p->m_steps[1].kind;
+      const char* opener = next == HoleKind::Parens     ? "\\("
+                           : next == HoleKind::Brackets ? "\\["
+                           : next == HoleKind::Braces   ? "\\{"
+                           : next == HoleKind::Angles   ? "<"
+                                                        : nullptr;
+      if (opener != nullptr) {
+        RE2::Options options;
+        options.set_log_errors(false);
+        auto search = std::make_unique<RE2>("(?:" + first.regex->pattern() + ")\\s*" + opener, options);
+        if (search->ok() && search->NumberOfCapturingGroups() == first.group_count) {
+          first.search_regex = std::move(search);
+        }
+      }
+    }
   } else {
     p->m_first_is_bracket = true;
   }
@@ -453,13 +471,16 @@ bool Pattern::find(const MatchSubject& subject, std::size_t from, PatternMatch* 
         continue;
       }
     } else {
-      if (!first.regex->Match(text, pos, text.size(), RE2::UNANCHORED, groups.data(),
-                              first.group_count + 1)) {
+      const RE2& search = first.search_regex ? *first.search_regex : *first.regex;
+      if (!search.Match(text, pos, text.size(), RE2::UNANCHORED, groups.data(),
+                        first.group_count + 1)) {
         return false;
       }
     }
     start = static_cast<std::size_t>(groups[0].data() - text.data());
-    const std::size_t first_end = start + groups[0].size();
+    std::size_t first_end = start + groups[0].size();
+    // The search regex ends on the structural hole's opening bracket: the hole starts there.
+    if (first.search_regex && m_first_literal_prefix.empty()) --first_end;
     out->span.begin = start;
     record_groups(first, subject, groups.data(), out);
     if (match_steps(subject, 1, first_end, out) && !out->span.empty()) return true;

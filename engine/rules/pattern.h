@@ -52,6 +52,9 @@ class Pattern {
   struct Step {
     bool is_regex = false;
     std::unique_ptr<RE2> regex;             // is_regex
+    // The regex followed by `\s*` and the opening bracket of the structural hole after it, used to
+    // search for the first step: far fewer candidates than the regex alone (same capture groups).
+    std::unique_ptr<RE2> search_regex;
     std::vector<std::string> group_names;   // index i = capture group i+1 ("" = unnamed)
     int group_count = 0;
     HoleKind kind = HoleKind::Parens;       // !is_regex
