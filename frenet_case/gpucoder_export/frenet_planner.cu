@@ -34,8 +34,9 @@ static __global__ void frenet_planner_kernel2(const real_T s0, const real_T v0,
 //                real_T obsR2[8]
 // Return Type  : void
 //
-static __global__ __launch_bounds__(32, 1) void frenet_planner_kernel1(const
-  real_T R_ROBOT, const real_T obstacles[24], real_T obsR2[8])
+static __global__ __launch_bounds__(32, 1) void
+    frenet_planner_kernel1(const real_T R_ROBOT, const real_T obstacles[24],
+                           real_T obsR2[8])
 {
   int32_T o;
   o = static_cast<int32_T>(mwGetGlobalThreadIndex());
@@ -76,13 +77,18 @@ static __global__ __launch_bounds__(32, 1) void frenet_planner_kernel1(const
 //                boolean_T feasible_data[400000]
 // Return Type  : void
 //
-static __global__ __launch_bounds__(1024, 1) void frenet_planner_kernel2(const
-  real_T s0, const real_T v0, const real_T a0, const real_T d0, const real_T dd0,
-  const real_T ddd0, const real_T dMin, const real_T V_REF, const real_T V_MAX,
-  const real_T A_MAX, const real_T K_MAX, const real_T K_J, const real_T K_T,
-  const real_T K_D, const real_T K_LAT, const real_T K_LON, const real_T knots
-  [13], const real_T coef[96], const real_T obstacles[24], const real_T obsR2[8],
-  const int32_T nCand, real_T cost_data[400000], boolean_T feasible_data[400000])
+static __global__ __launch_bounds__(1024, 1) void
+    frenet_planner_kernel2(const real_T s0, const real_T v0, const real_T a0,
+                           const real_T d0, const real_T dd0, const real_T ddd0,
+                           const real_T dMin, const real_T V_REF,
+                           const real_T V_MAX, const real_T A_MAX,
+                           const real_T K_MAX, const real_T K_J,
+                           const real_T K_T, const real_T K_D,
+                           const real_T K_LAT, const real_T K_LON,
+                           const real_T knots[13], const real_T coef[96],
+                           const real_T obstacles[24], const real_T obsR2[8],
+                           const int32_T nCand, real_T cost_data[400000],
+                           boolean_T feasible_data[400000])
 {
   uint64_T gStride;
   uint64_T gThreadId;
