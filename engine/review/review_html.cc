@@ -305,7 +305,8 @@ th{background:#f6f8fa}
 .card b{display:block;font-size:20px}
 .card span{color:var(--mut);font-size:12px}
 .sev-error{color:#b31d28;font-weight:600}.sev-warning{color:#b08800;font-weight:600}.sev-note{color:#0366d6}
-.pair{display:grid;grid-template-columns:1fr 1fr;gap:8px}
+.pair{display:grid;grid-template-columns:minmax(0,1fr) minmax(0,1fr);gap:8px}
+.pair>div{min-width:0}
 .pair .head{font:12px ui-monospace,monospace;color:var(--mut);padding:2px 4px}
 .pane{border:1px solid var(--line);max-height:70vh;overflow:auto;font:12px/1.5 ui-monospace,SFMono-Regular,Menlo,monospace;background:#fafbfc}
 .l{display:flex;white-space:pre}
@@ -324,7 +325,8 @@ tr:target{background:var(--hl)}
 .muted{color:var(--mut)}
 .ctl{color:var(--mut)}
 details summary{cursor:pointer;color:var(--mut);margin:4px 0}
-nav a{margin-right:10px;font-family:ui-monospace,monospace;font-size:12px}
+nav{display:flex;flex-wrap:wrap;gap:2px 10px}
+nav a{font-family:ui-monospace,monospace;font-size:12px}
 )CSS";
 
 // Clicking a change selects every piece of it on both sides; nothing else needs script. The
@@ -333,7 +335,8 @@ const char k_script[] = R"JS(
 (function(){var d=document.documentElement.dataset;
   d.files=document.querySelectorAll('section.file').length;
   d.changes=document.querySelectorAll('tr.change').length;
-  d.diagnostics=document.querySelectorAll('tr.diag').length;})();
+  d.diagnostics=document.querySelectorAll('tr.diag').length;
+  d.overflow=document.documentElement.scrollWidth>window.innerWidth?'yes':'no';})();
 document.addEventListener('click',function(e){
   var a=e.target.closest('a.c'); if(!a) return;
   document.querySelectorAll('a.c.sel').forEach(function(x){x.classList.remove('sel');});

@@ -38,6 +38,7 @@ void mini(const real_T x[256], real_T y[256])
   cudaFree(*gpu_x);
   cudaFree(*gpu_y);
 }
+// a long line, so the page's layout is tested with code wider than its pane: xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx
 )";
 
 const char k_cpp[] = R"(// mini.cu: GPU Coder style export <one kernel> & "quotes"
@@ -59,6 +60,7 @@ void mini(const real_T x[256], real_T y[256])
   cudaFree(*gpu_x);
   cudaFree(*gpu_y);
 }
+// a long line, so the page's layout is tested with code wider than its pane: xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx
 )";
 
 const char k_cl[] = R"(#include "gc2cl_device.h"

@@ -30,7 +30,7 @@ browse() {
     --disable-background-networking --disable-component-update --disable-sync \
     --user-data-dir="$profile" "$@" 2>"$work/chromium.log"
 }
-browse --dump-dom "file://$work/review.html" >"$work/dom.html"
+browse --dump-dom --window-size=1400,900 "file://$work/review.html" >"$work/dom.html"
 browse --screenshot="$work/review.png" --window-size=1400,900 "file://$work/review.html" >/dev/null
 
 python3 - "$work" "$out_dir/gc2cl-report.json" <<'PY'
@@ -45,7 +45,8 @@ def check(ok, what):
 
 root = re.search(r"<html([^>]*)>", dom)
 check(root is not None, "no <html> element in the DOM")
-attrs = dict(re.findall(r'data-(\w+)="(\d+)"', root.group(1) if root else ""))
+attrs = dict(re.findall(r'data-(\w+)="(\w+)"', root.group(1) if root else ""))
+check(attrs.get("overflow") == "no", "the page is wider than a 1400 px window (a pane does not scroll)")
 files = [f["source"] if "source" in f else f.get("path") for f in report["files"]]
 check(attrs.get("files") == str(len(files)), f"script saw {attrs.get('files')} files, report has {len(files)}")
 check(attrs.get("diagnostics") == str(len(report.get("diagnostics", []))), "diagnostic count differs")
