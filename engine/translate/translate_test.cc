@@ -310,3 +310,55 @@ TEST_CASE("build files: CMake project and, for kalray-make, a Makefile", "[build
   pocl.build_system = "cmake";
   CHECK(generate_build_files(tus, {}, pocl, "x").size() == 1);
 }
+
+TEST_CASE("split: file-scope macros device code uses travel into the .cl", "[split]") {
+  const Split s = split(R"(#include "rtwtypes.h"
+#define N_ELEMS 64
+#define CUDACHECK(call) checkCudaError(call, __FILE__, __LINE__)
+static __global__ __launch_bounds__(64, 1) void k(real_T y[64])
+{
+  y[0] = static_cast<real_T>(N_ELEMS);
+}
+void host(real_T (*gpu_y)[64])
+{
+  k<<<1U, 64U>>>(*gpu_y);
+}
+)");
+  CHECK(s.device.find("#define N_ELEMS 64\n") != std::string::npos);
+  CHECK(s.device.find("CUDACHECK") == std::string::npos);
+  CHECK(s.host.find("#define N_ELEMS 64\n") != std::string::npos);
+}
+
+TEST_CASE("split: __shared__ in a helper and device globals are reported", "[split]") {
+  const Split s = split(R"(__device__ real_T g_acc;
+static __device__ real_T h(real_T v)
+{
+  __shared__ real_T part[32];
+  part[0] = v;
+  return part[0];
+}
+static __global__ __launch_bounds__(32, 1) void k1(real_T y[1])
+{
+  y[0] = h(1.0);
+}
+static __global__ __launch_bounds__(32, 1) void k2(real_T y[1])
+{
+  y[0] = g_acc;
+}
+void host(real_T (*gpu_y)[1])
+{
+  k1<<<1U, 32U>>>(*gpu_y);
+  k2<<<1U, 32U>>>(*gpu_y);
+}
+)");
+  REQUIRE(s.result.kernels.size() == 2);
+  CHECK(s.result.kernels[0].status == "unsupported");
+  CHECK(s.result.kernels[0].reason.find("calls __device__ helper 'h'") == 0);
+  CHECK(s.result.kernels[1].status == "unsupported");
+  CHECK(s.result.kernels[1].reason == "uses file-scope __device__ variable 'g_acc'");
+  std::vector<std::string> codes;
+  for (const Diagnostic& d : s.result.diagnostics) codes.push_back(d.code + "@" + std::to_string(d.line));
+  CHECK(codes == std::vector<std::string>{"GC2CL-W204@1", "GC2CL-W207@2", "GC2CL-W201@8",
+                                          "GC2CL-W201@12"});
+  CHECK(s.device.find("__kernel") == std::string::npos);
+}
