@@ -118,6 +118,8 @@ std::string make_file(const Parts& p, const TargetProfile& target, const std::st
   s += "# runtime loads when GC2CL_PROGRAM_BINARY=1 (docs/contracts.md).\n";
   s += "#   make GC2CL_ROOT=<gc2cl checkout>\n";
   s += "GC2CL_ROOT ?= ../gc2cl\n";
+  s += "# Where the board finds gc2cl_device.h when it builds a .cl from source (not needed with .pocl)\n";
+  s += "GC2CL_DEVICE_DIR ?= $(GC2CL_ROOT)/helper_runtime/device\n";
   s += "CXX := kvx-linux-g++\nPOCLCC := kvx-poclcc\n";
   s += "CXXFLAGS ?= -O2\nCXXFLAGS += -std=c++17\n";
   s += "CPPFLAGS += -I. -I$(GC2CL_ROOT)/helper_runtime/include -I$(GC2CL_ROOT)/helper_runtime/src "
@@ -146,7 +148,8 @@ std::string make_file(const Parts& p, const TargetProfile& target, const std::st
   s += "%.o: %.cpp\n\t$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c -o $@ $<\n\n";
   s += "%.o: %.c\n\t$(CXX) -x c++ $(CPPFLAGS) $(CXXFLAGS) -c -o $@ $<\n\n";
   s += "gc2cl_runtime/%.o: $(GC2CL_ROOT)/helper_runtime/src/%.cc\n";
-  s += "\t@mkdir -p gc2cl_runtime\n\t$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c -o $@ $<\n\n";
+  s += "\t@mkdir -p gc2cl_runtime\n\t$(CXX) $(CPPFLAGS) "
+       "-DGC2CL_DEVICE_INCLUDE_DIR=\\\"$(GC2CL_DEVICE_DIR)\\\" $(CXXFLAGS) -c -o $@ $<\n\n";
   s += "%.pocl: %.cl\n\t$(POCLCC) -b \"$(POCLCC_BUILD_OPTIONS)\" -o $@ $<\n\n";
   s += "clean:\n\trm -f $(PROGRAMS) $(KERNELS) $(LIB_OBJS) $(addsuffix .o,$(PROGRAMS)) "
        "examples/*.o\n\trm -rf gc2cl_runtime\n\n";

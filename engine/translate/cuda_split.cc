@@ -4,6 +4,7 @@
 #include "cuda_split.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -430,6 +431,28 @@ void Splitter::resolve_launches() {
 
 void Splitter::capability_warnings() {
   const TargetProfile& t = m_opt.target;
+  if (t.max_work_group_size > 0) {
+    for (std::size_t k = 0; k < m_plans.size(); ++k) {
+      for (int li : m_plan_launches[k]) {
+        const std::string b = literal_block(m_st.launches[static_cast<std::size_t>(li)].config[1]);
+        if (b.empty()) continue;
+        long product = 1;
+        std::size_t start = 0;
+        for (int d = 0; d < 3; ++d) {
+          product *= std::atol(b.c_str() + start);
+          start = b.find(',', start) == std::string::npos ? b.size() : b.find(',', start) + 2;
+        }
+        if (product > t.max_work_group_size)
+          diag("GC2CL-W403", Severity::Warning,
+               m_st.launches[static_cast<std::size_t>(li)].config_spans[1].begin,
+               "generator/target-capabilities",
+               "launch of '" + m_plans[k].cl_name + "' uses " + std::to_string(product) +
+                   " work-items per group; the " + t.name + " target allows " +
+                   std::to_string(t.max_work_group_size),
+               "the launch fails at run time with cudaErrorInvalidConfiguration");
+      }
+    }
+  }
   if (t.fp64 && t.int64) return;
   static const char* k_fp64[] = {"double", "real_T", "real64_T", "creal_T", "creal64_T"};
   static const char* k_int64[] = {"int64_T", "uint64_T", "long", "size_t", "int64_t", "uint64_t",
