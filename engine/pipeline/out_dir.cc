@@ -98,42 +98,74 @@ std::vector<Diagnostic> check_out_dir(const std::string& export_dir, const std::
   return out;
 }
 
-std::string write_out_dir(const std::string& out_dir, const std::vector<OutputFile>& files) {
+std::string OutDirWriter::begin(const std::string& out_dir) {
   std::error_code ec;
+  m_out_dir = out_dir;
   const fs::path target = fs::path(out_dir).lexically_normal();
   const fs::path named = target.filename().empty() ? target.parent_path() : target;
+  m_named = named.string();
   if (!named.parent_path().empty()) fs::create_directories(named.parent_path(), ec);
-  const std::string tmp = unique_sibling(named, "gc2cl-tmp");
-  if (tmp.empty()) return "cannot create a temporary folder beside " + out_dir;
-  const int fail_after = fault_after();
-  int written = 0;
-  for (const OutputFile& f : files) {
-    const fs::path path = fs::path(tmp) / f.relative_path;
-    fs::create_directories(path.parent_path(), ec);
-    if ((fail_after >= 0 && written >= fail_after) || !write_bytes(path, f.bytes)) {
-      fs::remove_all(tmp, ec);
-      return "cannot write " + f.relative_path + " (nothing was written to " + out_dir + ")";
-    }
-    ++written;
+  m_tmp = unique_sibling(named, "gc2cl-tmp");
+  m_fail_after = fault_after();
+  m_written = 0;
+  if (m_tmp.empty()) return "cannot create a temporary folder beside " + out_dir;
+  return "";
+}
+
+std::string OutDirWriter::write(const OutputFile& f) {
+  if (m_tmp.empty()) return "the output folder was not started";
+  std::error_code ec;
+  const fs::path path = fs::path(m_tmp) / f.relative_path;
+  fs::create_directories(path.parent_path(), ec);
+  if ((m_fail_after >= 0 && m_written >= m_fail_after) || !write_bytes(path, f.bytes)) {
+    abort();
+    return "cannot write " + f.relative_path + " (nothing was written to " + m_out_dir + ")";
   }
+  ++m_written;
+  return "";
+}
+
+std::string OutDirWriter::commit() {
+  if (m_tmp.empty()) return "the output folder was not started";
+  std::error_code ec;
+  const fs::path named(m_named);
   std::string old;
   if (fs::exists(fs::symlink_status(named, ec))) {
     old = unique_sibling(named, "gc2cl-old");
     if (old.empty() || !fs::remove(old, ec) || (fs::rename(named, old, ec), ec)) {
-      fs::remove_all(tmp, ec);
-      return "cannot move the previous " + out_dir + " aside";
+      abort();
+      return "cannot move the previous " + m_out_dir + " aside";
     }
   }
-  fs::rename(tmp, named, ec);
+  fs::rename(m_tmp, named, ec);
   if (ec) {
     const std::string message = "cannot rename the new output into place: " + ec.message();
     std::error_code ignored;
     if (!old.empty()) fs::rename(old, named, ignored);
-    fs::remove_all(tmp, ignored);
+    abort();
     return message;
   }
+  m_tmp.clear();
   if (!old.empty()) fs::remove_all(old, ec);
   return "";
+}
+
+void OutDirWriter::abort() {
+  if (m_tmp.empty()) return;
+  std::error_code ec;
+  fs::remove_all(m_tmp, ec);
+  m_tmp.clear();
+}
+
+std::string write_out_dir(const std::string& out_dir, const std::vector<OutputFile>& files) {
+  OutDirWriter writer;
+  std::string error = writer.begin(out_dir);
+  for (const OutputFile& f : files) {
+    if (!error.empty()) break;
+    error = writer.write(f);
+  }
+  if (error.empty()) error = writer.commit();
+  return error;
 }
 
 std::string write_file_atomically(const std::string& path, const std::string& bytes) {

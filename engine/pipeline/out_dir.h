@@ -15,7 +15,29 @@ namespace gc2cl {
 std::vector<Diagnostic> check_out_dir(const std::string& export_dir, const std::string& out_dir,
                                       bool force);
 
-// Writes `files` as the new content of `out_dir`. Returns "" or an error message.
+// Streams files into a temporary folder beside OUT; commit() renames it into place (replacing a
+// previous OUT only then), abort() removes it. Every call returns "" or an error message.
+// Testing aid: GC2CL_FAULT_WRITE_AFTER=N makes the (N+1)-th file write fail.
+class OutDirWriter {
+ public:
+  OutDirWriter() = default;
+  OutDirWriter(const OutDirWriter&) = delete;
+  OutDirWriter& operator=(const OutDirWriter&) = delete;
+  ~OutDirWriter() { abort(); }
+  std::string begin(const std::string& out_dir);
+  std::string write(const OutputFile& file);
+  std::string commit();
+  void abort();
+
+ private:
+  std::string m_out_dir;
+  std::string m_named;  // OUT without a trailing separator
+  std::string m_tmp;    // "" when not started or finished
+  int m_written = 0;
+  int m_fail_after = -1;
+};
+
+// Writes `files` as the new content of `out_dir` (OutDirWriter in one go). "" or an error.
 // Testing aid: GC2CL_FAULT_WRITE_AFTER=N makes the (N+1)-th file write fail.
 std::string write_out_dir(const std::string& out_dir, const std::vector<OutputFile>& files);
 

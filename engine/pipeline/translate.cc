@@ -343,21 +343,28 @@ std::string builtin_ruleset_dir() {
 }
 
 Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
-                             const TargetProfile& target, bool with_diff) {
+                             const TargetProfile& target, bool with_diff, const OutputSink& sink) {
   Translation t;
   Inventory inv = take_inventory(export_dir);
   t.diagnostics = inv.diagnostics;
   const fs::path root(export_dir);
-  // Headers first: the split inlines the struct types kernels use.
-  std::map<std::string, std::shared_ptr<const SourceText>> sources;
-  std::vector<HeaderSource> headers;
-  for (const InventoryEntry& e : inv.files) {
-    if (e.kind == FileKind::Symlink) continue;
+  // Outputs go to the sink as they are made (nothing but headers is held), or into t.files.
+  std::size_t emitted = 0;
+  auto put = [&](OutputFile f) {
+    ++emitted;
+    if (t.write_failed) return;
+    if (sink) {
+      if (!sink(f)) t.write_failed = true;
+    } else {
+      t.files.push_back(std::move(f));
+    }
+  };
+  auto load = [&](const InventoryEntry& e) -> std::shared_ptr<const SourceText> {
     std::string bytes;
     if (!read_file(root / e.relative_path, &bytes)) {
       t.diagnostics.push_back(error_diag(codes::k_input, e.relative_path, "cannot read file"));
       t.failed = true;
-      continue;
+      return nullptr;
     }
     if ((e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain ||
          e.kind == FileKind::Header) &&
@@ -366,11 +373,19 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
                                          "binary file (NUL bytes) where CUDA source was expected",
                                          "remove it from the export or rename it"));
       t.failed = true;
-      continue;
+      return nullptr;
     }
-    auto src = std::make_shared<const SourceText>(e.relative_path, std::move(bytes));
-    if (e.kind == FileKind::Header) headers.push_back(HeaderSource{e.relative_path, src.get()});
-    sources.emplace(e.relative_path, std::move(src));
+    return std::make_shared<const SourceText>(e.relative_path, std::move(bytes));
+  };
+  // Headers first: the split inlines the struct types kernels use.
+  std::map<std::string, std::shared_ptr<const SourceText>> header_sources;
+  std::vector<HeaderSource> headers;
+  for (const InventoryEntry& e : inv.files) {
+    if (e.kind != FileKind::Header) continue;
+    if (auto src = load(e)) {
+      headers.push_back(HeaderSource{e.relative_path, src.get()});
+      header_sources.emplace(e.relative_path, std::move(src));
+    }
   }
   RuleEngine engine(ruleset);
   RuleHits hits;
@@ -386,7 +401,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
                              "b/" + doc.name());
     }
     std::string name = doc.name();
-    t.files.push_back(OutputFile{std::move(name), std::move(doc).take_text()});
+    put(OutputFile{std::move(name), std::move(doc).take_text()});
   };
   auto note_unterminated = [&](const SourceText& src) {
     if (!src.has_unterminated_literal()) return;
@@ -401,13 +416,19 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     t.diagnostics.push_back(std::move(d));
   };
   for (const InventoryEntry& e : inv.files) {
+    if (t.failed || t.write_failed) break;
     FileRecord rec{e.relative_path, e.kind, {}};
-    auto found = sources.find(e.relative_path);
-    if (e.kind == FileKind::Symlink || found == sources.end()) {
+    std::shared_ptr<const SourceText> src;
+    if (e.kind == FileKind::Header) {
+      auto found = header_sources.find(e.relative_path);
+      if (found != header_sources.end()) src = found->second;
+    } else if (e.kind != FileKind::Symlink) {
+      src = load(e);
+    }
+    if (!src) {
       records.push_back(std::move(rec));
       continue;
     }
-    const std::shared_ptr<const SourceText>& src = found->second;
     if (e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain) {
       ++t.translation_units;
       note_unterminated(*src);
@@ -460,11 +481,11 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       if (host.document.text() != src->bytes()) {
         emit(e.relative_path, std::move(host.document));
       } else {
-        t.files.push_back(OutputFile{e.relative_path, src->bytes()});
+        put(OutputFile{e.relative_path, src->bytes()});
       }
       rec.outputs.push_back(e.relative_path);
     } else {
-      t.files.push_back(OutputFile{e.relative_path, src->bytes()});
+      put(OutputFile{e.relative_path, src->bytes()});
       rec.outputs.push_back(e.relative_path);
       const std::string ext = fs::path(e.relative_path).extension().string();
       if (e.kind == FileKind::Copied && (ext == ".c" || ext == ".cpp")) {
@@ -473,21 +494,10 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     }
     records.push_back(std::move(rec));
   }
-  // Build files: generated ones replace an export file of the same name.
-  std::set<std::string> generated;
+  // Build files, after the copies: a generated file replaces an export file of the same name.
   for (OutputFile& f : generate_build_files(tus, other_sources, target, export_name_of(export_dir))) {
-    generated.insert(f.relative_path);
-    t.files.push_back(std::move(f));
+    put(std::move(f));
   }
-  std::stable_partition(t.files.begin(), t.files.end(), [&](const OutputFile& f) {
-    return generated.count(f.relative_path) != 0;
-  });
-  std::vector<OutputFile> unique;
-  std::set<std::string> seen;
-  for (OutputFile& f : t.files) {
-    if (seen.insert(f.relative_path).second) unique.push_back(std::move(f));
-  }
-  t.files = std::move(unique);
   sort_diagnostics(&t.diagnostics);
   // The split and the structure scan may both report one problem: keep one copy.
   t.diagnostics.erase(std::unique(t.diagnostics.begin(), t.diagnostics.end(),
@@ -497,9 +507,17 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
                       t.diagnostics.end());
   t.report_json = build_report(export_name_of(export_dir), ruleset, target, records, t.kernels,
                                t.diagnostics, hits, docs, t.translation_units);
-  t.files.push_back(OutputFile{"gc2cl-report.json", t.report_json});
-  std::sort(t.files.begin(), t.files.end(),
+  put(OutputFile{"gc2cl-report.json", t.report_json});
+  t.file_count = emitted;
+  std::stable_sort(t.files.begin(), t.files.end(),
             [](const OutputFile& a, const OutputFile& b) { return a.relative_path < b.relative_path; });
+  // A generated build file may have replaced a copied one: keep the last of each path.
+  std::vector<OutputFile> unique;
+  for (OutputFile& f : t.files) {
+    if (!unique.empty() && unique.back().relative_path == f.relative_path) unique.back() = std::move(f);
+    else unique.push_back(std::move(f));
+  }
+  t.files = std::move(unique);
   return t;
 }
 
@@ -526,33 +544,47 @@ CommandResult run_translate(const TranslateOptions& options) {
     result.exit_code = k_exit_invalid;
     return result;
   }
-  // 3. Translate in memory.
-  Translation t = translate_export(options.export_dir, *loaded.ruleset, loaded.target,
-                                   !options.diff_path.empty());
+  // 3. Translate, streaming every output into a temporary folder beside OUT (renamed into place
+  //    only when everything succeeded), or nowhere for --dry-run.
+  OutDirWriter writer;
+  std::string write_error;
+  OutputSink sink = [&](const OutputFile&) { return true; };
+  if (!options.dry_run) {
+    write_error = writer.begin(options.out_dir);
+    sink = [&](const OutputFile& f) {
+      write_error = writer.write(f);
+      return write_error.empty();
+    };
+  }
+  Translation t = write_error.empty()
+                      ? translate_export(options.export_dir, *loaded.ruleset, loaded.target,
+                                         !options.diff_path.empty(), sink)
+                      : Translation{};
   result.diagnostics = t.diagnostics;
   if (t.failed) {
+    writer.abort();
     result.out = "gc2cl: translation failed; nothing was written\n";
     result.exit_code = k_exit_invalid;
     return result;
   }
-  // 4. Write.
   if (options.dry_run) {
     result.out = summary_line(t, "would translate") + "\ngc2cl: --dry-run: nothing written (" +
-                 std::to_string(t.files.size()) + " files)\n";
+                 std::to_string(t.file_count) + " files)\n";
   } else {
-    std::string error = write_out_dir(options.out_dir, t.files);
-    if (error.empty() && !options.report_path.empty()) {
-      error = write_file_atomically(options.report_path, t.report_json);
+    if (write_error.empty()) write_error = writer.commit();
+    if (write_error.empty() && !options.report_path.empty()) {
+      write_error = write_file_atomically(options.report_path, t.report_json);
     }
-    if (error.empty() && !options.diff_path.empty()) {
-      error = write_file_atomically(options.diff_path, t.diff);
+    if (write_error.empty() && !options.diff_path.empty()) {
+      write_error = write_file_atomically(options.diff_path, t.diff);
     }
-    if (!error.empty()) {
-      result.diagnostics.push_back(error_diag(codes::k_write_failed, options.out_dir, error));
+    if (!write_error.empty()) {
+      writer.abort();
+      result.diagnostics.push_back(error_diag(codes::k_write_failed, options.out_dir, write_error));
       result.exit_code = k_exit_write;
       return result;
     }
-    result.out = summary_line(t, "translated") + "\ngc2cl: wrote " + std::to_string(t.files.size()) +
+    result.out = summary_line(t, "translated") + "\ngc2cl: wrote " + std::to_string(t.file_count) +
                  " files to " + options.out_dir + " (report: gc2cl-report.json)\n";
   }
   if (options.strict &&
@@ -579,7 +611,8 @@ CommandResult run_scan(const std::string& export_dir, const RulesetChoice& rules
     result.exit_code = k_exit_invalid;
     return result;
   }
-  Translation t = translate_export(export_dir, *loaded.ruleset, loaded.target, false);
+  Translation t = translate_export(export_dir, *loaded.ruleset, loaded.target, false,
+                                   [](const OutputFile&) { return true; });
   std::ostringstream o;
   for (const InventoryEntry& e : inv.files) {
     o << file_kind_name(e.kind) << "\t" << e.relative_path << "\n";

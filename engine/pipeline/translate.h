@@ -2,6 +2,7 @@
 // scan -> emit), scan (the same without writing), rules list|test|lint. engine/main.cc only parses
 // arguments, prints what these return and exits with `exit_code`.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,10 @@ struct CommandResult {
 
 // One translated export, in memory (what `translate` writes and `scan` prints).
 struct Translation {
-  bool failed = false;                   // a rule application error: nothing may be written
-  std::vector<OutputFile> files;         // sorted by path, report included
+  bool failed = false;                   // a rule application or input error: nothing may be written
+  bool write_failed = false;             // the sink refused a file (translation stopped)
+  std::vector<OutputFile> files;         // without a sink: sorted by path, report included
+  std::size_t file_count = 0;            // outputs made (sent to the sink or kept in files)
   std::string report_json;
   std::string diff;                      // unified diff of every translated file
   std::vector<Diagnostic> diagnostics;   // sorted by file, line, col
@@ -53,10 +56,16 @@ struct Translation {
   int translation_units = 0;
 };
 
+// Receives each output file as soon as it is made; returns false to stop (a write failed).
+using OutputSink = std::function<bool(const OutputFile&)>;
+
 // Translates `export_dir` (already inventoried and checked) with a loaded ruleset and target.
-// `with_diff` builds the diff text too.
+// `with_diff` builds the diff text too. With a `sink`, outputs are streamed to it (a generated
+// build file may follow a copied file of the same path: the later one wins) and `files` stays
+// empty, so memory does not grow with the export; without one they are collected in `files`.
 Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
-                             const TargetProfile& target, bool with_diff);
+                             const TargetProfile& target, bool with_diff,
+                             const OutputSink& sink = {});
 
 CommandResult run_translate(const TranslateOptions& options);
 CommandResult run_scan(const std::string& export_dir, const RulesetChoice& rules,
