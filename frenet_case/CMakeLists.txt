@@ -170,6 +170,13 @@ if(Python3_Interpreter_FOUND)
   frenet_diff_tests(frenet_diff_export_emulated translated export_emulated)
 endif()
 
+# frenet_run end to end: --dump-states from the baseline, --open-loop into the hand port, traces equal.
+add_test(NAME frenet_run_open_loop_trace_handwritten
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/trace_open_loop.sh $<TARGET_FILE:frenet_run>
+                 handwritten 4000 ${CMAKE_CURRENT_BINARY_DIR}/trace_open_loop)
+set_tests_properties(frenet_run_open_loop_trace_handwritten PROPERTIES
+                     SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE} LABELS frenet)
+
 # frenet_run's trace format, checked on the baseline's first cycles.
 add_test(NAME frenet_run_trace_format COMMAND frenet_run --variant baseline --cycles 2 --trace)
 set_tests_properties(frenet_run_trace_format PROPERTIES LABELS frenet PASS_REGULAR_EXPRESSION
