@@ -1,8 +1,11 @@
 // Overhead benchmark: the helper runtime's launch + copy path against the same raw OpenCL calls on
 // the same device, interleaved (helper, raw, helper, raw, ...) so drift affects both alike; prints
 // the median of each and the ratio. Not a test.
-//   gc2cl_runtime_overhead_bench [repetitions=2000] [elements=256] [launches_per_sync=50]
-// Environment switches of the runtime apply to the helper side (GC2CL_WAIT=poll, ...).
+//   gc2cl_runtime_overhead_bench [repetitions=2000] [elements=256] [launches_per_sync=50] [aa|rawfirst]
+// Environment switches of the runtime apply to the helper side (GC2CL_WAIT=poll, ...). With "aa"
+// the helper side is replaced by a second raw context: the A/A ratio shows the bench's own bias
+// (PoCL runs a context created later slightly faster); "rawfirst" creates the raw context before the
+// helper's, reversing that bias. Report both orders.
 #include <CL/cl.h>
 
 #include <algorithm>
@@ -79,6 +82,7 @@ struct Raw {
     CHECK_CL(clEnqueueNDRangeKernel(queue, kernel, 1, nullptr, &global, &local, 0, nullptr, nullptr));
   }
   ~Raw() {
+    if (!context) return;
     clReleaseMemObject(x);
     clReleaseMemObject(y);
     clReleaseKernel(kernel);
@@ -96,10 +100,14 @@ int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 2000;
   const int n = argc > 2 ? std::atoi(argv[2]) : 256;
   const int burst = argc > 3 ? std::atoi(argv[3]) : 50;
+  const bool aa = argc > 4 && std::string(argv[4]) == "aa";
+  const bool raw_first = argc > 4 && std::string(argv[4]) == "rawfirst";
   const size_t bytes = static_cast<size_t>(n) * sizeof(double);
   const unsigned block = 128U;
   const unsigned grid = static_cast<unsigned>((n + block - 1) / block);
   gc2cl::add_kernel_search_dir(GC2CL_BENCH_KERNEL_DIR);
+  Raw raw, raw_b;
+  if (raw_first) raw.init(bytes);
   if (gc2cl::initialize() != cudaSuccess) {
     std::fprintf(stderr, "no OpenCL device: %s\n", gc2cl::last_error_detail());
     return 77;
@@ -114,11 +122,27 @@ int main(int argc, char** argv) {
   cudaMalloc(&gx, bytes);
   cudaMalloc(&gy, bytes);
   cudaMemset(gy, 0, bytes);
-  Raw raw;
-  raw.init(bytes);
+  if (!raw_first) raw.init(bytes);
   CHECK_CL(clEnqueueWriteBuffer(raw.queue, raw.y, CL_TRUE, 0, bytes, hy.data(), 0, nullptr, nullptr));
+  if (aa) {
+    raw_b.init(bytes);
+    CHECK_CL(clEnqueueWriteBuffer(raw_b.queue, raw_b.y, CL_TRUE, 0, bytes, hy.data(), 0, nullptr, nullptr));
+  }
 
-  auto helper_cycle = [&] {
+  auto raw_b_cycle = [&] {
+    CHECK_CL(clEnqueueWriteBuffer(raw_b.queue, raw_b.x, CL_FALSE, 0, bytes, hx.data(), 0, nullptr, nullptr));
+    raw_b.set_args(0.5, n);
+    raw_b.launch(static_cast<size_t>(grid) * block, block);
+    CHECK_CL(clEnqueueReadBuffer(raw_b.queue, raw_b.y, CL_TRUE, 0, bytes, hy.data(), 0, nullptr, nullptr));
+  };
+  auto raw_b_burst = [&] {
+    for (int k = 0; k < burst; ++k) {
+      raw_b.set_args(0.5, n);
+      raw_b.launch(static_cast<size_t>(grid) * block, block);
+    }
+    CHECK_CL(clFinish(raw_b.queue));
+  };
+  auto helper_cycle_impl = [&] {
     cudaMemcpy(gx, hx.data(), bytes, cudaMemcpyHostToDevice);
     gc2cl::launch(k_program, "axpy", dim3(grid), dim3(block),
                   {gc2cl::global_arg(gy), gc2cl::global_arg(gx), gc2cl::scalar_arg<double>(0.5),
@@ -131,7 +155,7 @@ int main(int argc, char** argv) {
     raw.launch(static_cast<size_t>(grid) * block, block);
     CHECK_CL(clEnqueueReadBuffer(raw.queue, raw.y, CL_TRUE, 0, bytes, hy.data(), 0, nullptr, nullptr));
   };
-  auto helper_burst = [&] {
+  auto helper_burst_impl = [&] {
     for (int k = 0; k < burst; ++k) {
       gc2cl::launch(k_program, "axpy", dim3(grid), dim3(block),
                     {gc2cl::global_arg(gy), gc2cl::global_arg(gx), gc2cl::scalar_arg<double>(0.5),
@@ -146,6 +170,8 @@ int main(int argc, char** argv) {
     }
     CHECK_CL(clFinish(raw.queue));
   };
+  auto helper_cycle = [&] { aa ? raw_b_cycle() : helper_cycle_impl(); };
+  auto helper_burst = [&] { aa ? raw_b_burst() : helper_burst_impl(); };
   auto time_us = [](auto&& f) {
     const auto t0 = Clock::now();
     f();
@@ -181,8 +207,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double hc = median(h_cycle), rc = median(r_cycle), hb = median(h_burst), rb = median(r_burst);
-  std::printf("device: %s (%s), wait=%s\n", info.device_name.c_str(), info.platform_name.c_str(),
-              info.wait == gc2cl::WaitStrategy::poll ? "poll" : "block");
+  std::printf("device: %s (%s), wait=%s%s\n", info.device_name.c_str(), info.platform_name.c_str(),
+              info.wait == gc2cl::WaitStrategy::poll ? "poll" : "block",
+              aa ? "  [A/A: raw context vs a second raw context]" : raw_first ? "  [raw context created first]" : "");
   std::printf("cycle = H2D %zu B + launch + D2H %zu B, %d interleaved repetitions\n", bytes, bytes, reps);
   std::printf("  %-28s %10s %10s %8s\n", "", "helper us", "raw us", "ratio");
   std::printf("  %-28s %10.2f %10.2f %8.3f\n", "cycle (median)", hc, rc, hc / rc);

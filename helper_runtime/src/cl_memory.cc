@@ -16,7 +16,7 @@ constexpr size_t k_staging_cap = 64 * 1024 * 1024;  // synchronise rather than s
 }  // namespace
 
 ClStream::ClStream(cl_context context, std::vector<cl_command_queue> queues, WaitStrategy wait,
-                   bool profiling, size_t base_address_align)
+                   bool profiling, size_t base_address_align, bool flush_launches)
     : m_context(context),
       m_queues(std::move(queues)),
       m_q0(m_queues.front()),
@@ -24,6 +24,7 @@ ClStream::ClStream(cl_context context, std::vector<cl_command_queue> queues, Wai
       m_profiling(profiling),
       m_multi(m_queues.size() > 1),
       m_align(base_address_align ? base_address_align : 1),
+      m_flush_launches(flush_launches),
       m_chunks(m_queues.size()) {}
 
 ClStream::~ClStream() {
@@ -164,19 +165,30 @@ cudaError_t ClStream::write_args(cl_mem dst, const void* src, size_t bytes) {
 
 cudaError_t ClStream::read(BufferHandle src, size_t offset, void* dst, size_t bytes) {
   cl_event ev = nullptr;
-  cl_int err = clEnqueueReadBuffer(m_q0, static_cast<cl_mem>(src), CL_FALSE, offset, bytes, dst, wait_count(),
-                                   wait_list(), &ev);
-  if (err != CL_SUCCESS) return cl_fail("cudaMemcpy DeviceToHost: clEnqueueReadBuffer", err);
-  clFlush(m_q0);
-  const cudaError_t e = wait_for_events(m_wait, 1, &ev, "cudaMemcpy DeviceToHost");
-  if (m_profiling) {
-    if (e == cudaSuccess) {
+  // `block` lets the implementation wait inside a blocking read (its cheapest path); `poll`
+  // enqueues without blocking and spins on the event.
+  const bool blocking = m_wait == WaitStrategy::block;
+  const bool want_event = !blocking || m_profiling;
+  cl_int err = clEnqueueReadBuffer(m_q0, static_cast<cl_mem>(src), blocking ? CL_TRUE : CL_FALSE, offset, bytes, dst,
+                                   wait_count(), wait_list(), want_event ? &ev : nullptr);
+  if (err != CL_SUCCESS) {
+    if (ev) clReleaseEvent(ev);
+    if (blocking && err == CL_EXEC_STATUS_ERROR_FOR_EVENTS_IN_WAIT_LIST) {
+      return fail(cudaErrorLaunchFailure, cl_failure("cudaMemcpy DeviceToHost: an earlier command failed", err));
+    }
+    return cl_fail("cudaMemcpy DeviceToHost: clEnqueueReadBuffer", err);
+  }
+  cudaError_t e = cudaSuccess;
+  if (!blocking) {
+    clFlush(m_q0);
+    e = wait_for_events(m_wait, 1, &ev, "cudaMemcpy DeviceToHost");
+  }
+  if (ev) {
+    if (m_profiling && e == cudaSuccess) {
       m_timed.push_back(Timed{{ev}, ProfileKind::transfer, "DtoH", bytes});
     } else {
       clReleaseEvent(ev);
     }
-  } else {
-    clReleaseEvent(ev);
   }
   // The read was the newest command and the queue is in order (or every command was chained to
   // its predecessor): everything before it is complete as well.
@@ -211,7 +223,7 @@ cudaError_t ClStream::enqueue_kernel(cl_kernel kernel, const NdRange& range, con
                                               nullptr, m_profiling ? &ev : nullptr);
     if (err != CL_SUCCESS) return cl_fail(std::string("launch of kernel '") + name + "': clEnqueueNDRangeKernel", err);
     if (m_profiling) command_done({ev}, ProfileKind::kernel, name, 0);
-    clFlush(m_q0);
+    if (m_flush_launches) clFlush(m_q0);
     return cudaSuccess;
   }
   split_dim0(range, static_cast<unsigned>(m_queues.size()), m_chunks.data());

@@ -25,8 +25,11 @@ class ClStream : public MemoryBackend {
   // Copies up to this size are staged (copied into runtime memory, enqueued without waiting).
   static constexpr size_t k_stage_limit = 256 * 1024;
 
+  // flush_launches: clFlush after each single-queue launch so the device starts at once (CUDA
+  // semantics). PoCL starts commands on enqueue, so the runtime passes false there: the flush
+  // measurably cost ~1.5 us per cycle in bench/ and bought nothing.
   ClStream(cl_context context, std::vector<cl_command_queue> queues, WaitStrategy wait, bool profiling,
-           size_t base_address_align);
+           size_t base_address_align, bool flush_launches);
   ~ClStream() override;
   ClStream(const ClStream&) = delete;
   ClStream& operator=(const ClStream&) = delete;
@@ -90,6 +93,7 @@ class ClStream : public MemoryBackend {
   bool m_profiling;
   bool m_multi;
   size_t m_align;
+  bool m_flush_launches;
   std::vector<cl_event> m_deps;
   std::vector<Timed> m_timed;
   ProfileStats m_profile;

@@ -40,8 +40,11 @@ cudaError_t Runtime::initialize() {
     return e;
   }
   m_config = config;
+  // PoCL (the CPU device here, and the Kalray's runtime) starts each command when it is enqueued;
+  // other implementations may hold commands until a flush.
+  const bool pocl = m_setup.platform_name.find("Portable Computing Language") != std::string::npos;
   m_stream = std::make_unique<ClStream>(m_setup.context, m_setup.queues, config.wait, m_setup.profiling,
-                                        m_setup.base_address_align);
+                                        m_setup.base_address_align, !pocl);
   m_memory = std::make_unique<DeviceMemory>(*m_stream, m_space);
   m_programs = std::make_unique<ProgramCache>(m_setup.context, m_setup.devices, config, m_setup.platform_name);
   m_ready = true;
