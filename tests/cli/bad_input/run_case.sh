@@ -2,7 +2,8 @@
 # Runs one bad-input case (a folder under tests/cli/bad_input/cases/) against a built gc2cl and
 # checks everything the reliability contract promises for it:
 #   - the exit code (`rc:`);
-#   - the exact stderr (`stderr.txt`, compared byte for byte) and, independently of it, the lines
+#   - the exact stderr (`stderr.txt`, compared byte for byte; `stdout.txt` too when present, the
+#     summary line) and, independently of it, the lines
 #     that must appear (`must:`: file:line:col, code, rule id) and must not (`must_not:`);
 #   - the work folder (export, rulesets, anything outside OUT) is byte-identical afterwards:
 #     types, modes, symlink targets and SHA-256 of every file, checksummed before and after;
@@ -150,7 +151,8 @@ fi
 
 if [ "$accept" = 1 ]; then
   cp "$stderr_file" "$case_dir/stderr.txt"
-  echo "$name: accepted stderr ($(wc -l < "$stderr_file") lines) into $case_dir/stderr.txt"
+  cp "$stdout_file" "$case_dir/stdout.txt"
+  echo "$name: accepted stderr ($(wc -l < "$stderr_file") lines) and stdout ($(wc -l < "$stdout_file") lines)"
 elif [ -f "$case_dir/stderr.txt" ]; then
   if ! cmp -s "$case_dir/stderr.txt" "$stderr_file"; then
     fail "stderr differs from stderr.txt:
@@ -158,6 +160,10 @@ $(diff -u --label expected --label actual "$case_dir/stderr.txt" "$stderr_file" 
   fi
 else
   fail "no stderr.txt yet: review the output below and accept it with --accept"
+fi
+if [ "$accept" != 1 ] && [ -f "$case_dir/stdout.txt" ] && ! cmp -s "$case_dir/stdout.txt" "$stdout_file"; then
+  fail "stdout differs from stdout.txt:
+$(diff -u --label expected --label actual "$case_dir/stdout.txt" "$stdout_file" | head -20)"
 fi
 
 after=$(manifest)

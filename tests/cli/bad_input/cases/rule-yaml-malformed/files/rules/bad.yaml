@@ -1,6 +1,5 @@
 rules:
   - id: test/bad
     phase: builtins
-    scope: device
-    pattern: "unterminated
-    replace: x
+   scope: device
+    status: supported
