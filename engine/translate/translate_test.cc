@@ -11,6 +11,7 @@
 #include "target_profile.h"
 #include "translate/arg_packing.h"
 #include "translate/build_files.h"
+#include "translate/build_isolation.h"
 #include "translate/kernel_plan.h"
 #include "translate/kernel_status.h"
 #include "translate/launch_call.h"
@@ -361,4 +362,32 @@ void host(real_T (*gpu_y)[1])
   CHECK(codes == std::vector<std::string>{"GC2CL-W204@1", "GC2CL-W207@2", "GC2CL-W201@8",
                                           "GC2CL-W201@12"});
   CHECK(s.device.find("__kernel") == std::string::npos);
+}
+
+TEST_CASE("build isolation: only the kernels that break the build are cut", "[status]") {
+  const std::string cl = "__kernel void good(__global int *y)\n{\n  y[0] = 1;\n}\n"
+                         "__kernel void bad(__global float *y)\n{\n  atomic_add(&y[0], 1.0f);\n}\n";
+  // A fake compiler: any text holding "atomic_add(&y[0], 1.0f)" fails.
+  int builds = 0;
+  const ClBuilder fake = [&](const std::string& text, std::string* log) {
+    ++builds;
+    if (text.find("atomic_add(&y[0], 1.0f)") == std::string::npos) return true;
+    *log = "t.cl:7:3: error: no matching function for call to 'atomic_add'\nmore";
+    return false;
+  };
+  std::vector<KernelRecord> kernels(2);
+  kernels[0].name = "good";
+  kernels[0].status = "translated";
+  kernels[1].name = "bad";
+  kernels[1].status = "translated";
+  const IsolationResult r = isolate_unbuildable_kernels(cl, fake, &kernels);
+  CHECK(r.built);
+  CHECK(r.failing == std::vector<std::string>{"bad"});
+  CHECK(kernels[0].status == "translated");
+  CHECK(kernels[1].status == "unsupported");
+  CHECK(kernels[1].reason ==
+        "the OpenCL build fails: t.cl:7:3: error: no matching function for call to 'atomic_add'");
+  CHECK(r.cl_text.find("__kernel void good") != std::string::npos);
+  CHECK(r.cl_text.find("__kernel void bad") == std::string::npos);
+  CHECK(builds == 4);  // whole file, each kernel alone, the result
 }

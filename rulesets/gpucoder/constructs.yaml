@@ -98,3 +98,7 @@ constructs:
     area: reporting
     status: supported
     description: 'a kernel whose device code (or a helper it calls) still holds an unsupported construct after the rule phases is reported unsupported and cut from the .cl'
+  - id: generator/build-isolation
+    area: reporting
+    status: supported
+    description: 'with --check: when a .cl fails to build, each kernel is built alone; the ones that fail are reported unsupported and cut (engine/translate/build_isolation.h)'

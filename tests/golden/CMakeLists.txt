@@ -95,3 +95,9 @@ if(TARGET gc2cl_runtime)
                          SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
   endforeach()
 endif()
+
+# Kernels that break a .cl's OpenCL build are found and cut (for --check), on a real compiler.
+add_executable(build_isolation_test build_isolation/build_isolation_test.cc)
+target_link_libraries(build_isolation_test PRIVATE gc2cl_engine OpenCL::OpenCL)
+add_test(NAME build-isolation-on-device COMMAND build_isolation_test ${golden_device_include})
+set_tests_properties(build-isolation-on-device PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
