@@ -49,6 +49,8 @@ function(frenet_translate lib out_subdir target)
     OUTPUT ${cpp_files} ${out_dir}/frenet_planner.cl
     COMMAND $<TARGET_FILE:gc2cl> translate ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export
             -o ${out_dir} --target ${target} --force
+    # gc2cl may leave an unchanged file untouched; the build must still see its outputs as new.
+    COMMAND ${CMAKE_COMMAND} -E touch ${cpp_files} ${out_dir}/frenet_planner.cl
     DEPENDS gc2cl ${frenet_export_files}
     COMMENT "gc2cl: translating the Frenet export for ${target}"
     VERBATIM)
