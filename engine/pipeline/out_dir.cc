@@ -98,6 +98,24 @@ std::vector<Diagnostic> check_out_dir(const std::string& export_dir, const std::
   return out;
 }
 
+std::vector<Diagnostic> check_side_file(const std::string& export_dir, const std::string& path,
+                                        const std::string& option) {
+  std::vector<Diagnostic> out;
+  if (path.empty()) return out;
+  const fs::path exp = normalised(export_dir);
+  const fs::path file = normalised(path);
+  if (is_within(file, exp)) {
+    out.push_back(refuse(path, option + " names a file inside the export folder",
+                         "the input is never modified: write it elsewhere"));
+    return out;
+  }
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    out.push_back(refuse(path, option + " names an existing folder", "give a file name"));
+  }
+  return out;
+}
+
 std::string OutDirWriter::begin(const std::string& out_dir) {
   std::error_code ec;
   m_out_dir = out_dir;

@@ -37,6 +37,11 @@ class OutDirWriter {
   int m_fail_after = -1;
 };
 
+// Refuses a side file (--report, --diff) inside the export folder or equal to it (the input is
+// never modified) or naming an existing folder. `option` names the flag in the message.
+std::vector<Diagnostic> check_side_file(const std::string& export_dir, const std::string& path,
+                                        const std::string& option);
+
 // Writes `files` as the new content of `out_dir` (OutDirWriter in one go). "" or an error.
 // Testing aid: GC2CL_FAULT_WRITE_AFTER=N makes the (N+1)-th file write fail.
 std::string write_out_dir(const std::string& out_dir, const std::vector<OutputFile>& files);

@@ -539,6 +539,12 @@ CommandResult run_translate(const TranslateOptions& options) {
     return result;
   }
   std::vector<Diagnostic> refusals = check_out_dir(options.export_dir, options.out_dir, options.force);
+  for (auto [path, option] : {std::pair{options.report_path, "--report"},
+                              std::pair{options.diff_path, "--diff"}}) {
+    for (Diagnostic& d : check_side_file(options.export_dir, path, option)) {
+      refusals.push_back(std::move(d));
+    }
+  }
   if (!refusals.empty()) {
     result.diagnostics = std::move(refusals);
     result.exit_code = k_exit_invalid;
