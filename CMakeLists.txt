@@ -12,13 +12,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+option(GC2CL_BUILD_TESTS "Build the test suites" ON)
+option(GC2CL_BUILD_FRENET "Build the Frenet case study (needs OpenCL)" ON)
+option(GC2CL_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 include(Warnings)
 include(Sanitizers)
 include(Dependencies)
 
-option(GC2CL_BUILD_TESTS "Build the test suites" ON)
-option(GC2CL_BUILD_FRENET "Build the Frenet case study (needs OpenCL)" ON)
-option(GC2CL_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 
 if(GC2CL_BUILD_TESTS)
   enable_testing()
