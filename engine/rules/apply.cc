@@ -61,15 +61,20 @@ class Subject {
 
 bool inside_ok(Inside inside, const Structure& structure, std::size_t pos) {
   if (inside == Inside::Any) return true;
-  for (const Function& f : structure.functions) {
-    if (!f.is_definition || f.body.empty()) continue;
-    if (pos < f.body.begin) break;
-    if (pos >= f.body.end) continue;
+  // Top-level functions come in source order and do not nest: binary search on the body start.
+  const auto& fns = structure.functions;
+  auto it = std::upper_bound(fns.begin(), fns.end(), pos, [](std::size_t p, const Function& f) {
+    return p < (f.is_definition ? f.body.begin : f.decl.begin);
+  });
+  while (it != fns.begin()) {
+    --it;
+    if (!it->is_definition || it->body.empty()) continue;
+    if (pos >= it->body.end) return false;
     switch (inside) {
-      case Inside::Kernel: return f.kind == FunctionKind::Global;
+      case Inside::Kernel: return it->kind == FunctionKind::Global;
       case Inside::DeviceFunction:
-        return f.kind == FunctionKind::Device || f.kind == FunctionKind::HostDevice;
-      case Inside::HostFunction: return f.kind == FunctionKind::Host;
+        return it->kind == FunctionKind::Device || it->kind == FunctionKind::HostDevice;
+      case Inside::HostFunction: return it->kind == FunctionKind::Host;
       case Inside::Any: return true;
     }
   }

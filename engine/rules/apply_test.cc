@@ -226,3 +226,39 @@ TEST_CASE("a failing example is reported with its location and both texts") {
 
 }  // namespace
 }  // namespace gc2cl
+
+namespace gc2cl {
+namespace {
+
+TEST_CASE("inside: restricts matches to kernels, device functions or host functions") {
+  const std::string text =
+      "static __device__ float helper(float v) { return fabs(v); }\n"
+      "static __global__ void k(float *x) { x[0] = fabs(x[0]); }\n"
+      "void host(float *y) { y[0] = fabs(y[0]); }\n"
+      "float g = fabs(1.0f);\n";
+  auto run = [&](const std::string& inside) {
+    auto rs = ruleset_from("rules:\n" + rule("h/fabs", "p", "\\bfabs\\b", "FABS",
+                                             "    inside: " + inside + "\n"),
+                           {"p"});
+    RuleHits hits;
+    return RuleEngine(*rs).apply(doc_of(text), Scope::Device, &hits).document.text();
+  };
+  CHECK(run("kernel") ==
+        "static __device__ float helper(float v) { return fabs(v); }\n"
+        "static __global__ void k(float *x) { x[0] = FABS(x[0]); }\n"
+        "void host(float *y) { y[0] = fabs(y[0]); }\n"
+        "float g = fabs(1.0f);\n");
+  CHECK(run("device_function") ==
+        "static __device__ float helper(float v) { return FABS(v); }\n"
+        "static __global__ void k(float *x) { x[0] = fabs(x[0]); }\n"
+        "void host(float *y) { y[0] = fabs(y[0]); }\n"
+        "float g = fabs(1.0f);\n");
+  CHECK(run("host_function") ==
+        "static __device__ float helper(float v) { return fabs(v); }\n"
+        "static __global__ void k(float *x) { x[0] = fabs(x[0]); }\n"
+        "void host(float *y) { y[0] = FABS(y[0]); }\n"
+        "float g = fabs(1.0f);\n");
+}
+
+}  // namespace
+}  // namespace gc2cl
