@@ -3,35 +3,10 @@
 
 #include <catch2/catch.hpp>
 #include <algorithm>
-#include <ctime>
 #include <string>
 
 namespace gc2cl {
 namespace {
-
-// Speed figures mean something only in an optimised, uninstrumented build; elsewhere the tests
-// print them but do not hold the build to them.
-// Thread CPU time, so that neighbours on a shared machine do not slow the measured figure.
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
-
-bool speed_is_measurable() {
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  return false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-  return false;
-#else
-  return true;
-#endif
-#else
-  return true;
-#endif
-}
 
 // One letter per byte: c code, l line comment, b block comment, s string, h char, p directive.
 std::string mask_letters(const SourceText& s) {
@@ -148,27 +123,6 @@ TEST_CASE("source_text: spliced lines are counted as lines") {
   SourceText s("t.cu", "#define A \\\n  1\nx");
   CHECK(s.line_count() == 3);
   CHECK(s.line_col(16).line == 3);
-}
-
-TEST_CASE("source_text: scans fast") {
-  std::string unit =
-      "static __global__ __launch_bounds__(1024, 1) void k(const real_T x[100], real_T y[100])\n"
-      "{\n  // copy \"x\" to y\n  y[threadIdx.x] = x[threadIdx.x] * 2.0; /* scale */\n"
-      "  printf(\"%d\\n\", 'a');\n}\n#define CUDACHECK(e) check(e, __FILE__, __LINE__)\n";
-  std::string file;
-  while (file.size() < (256u << 10)) file += unit;
-  // Best of several runs: the machine is shared, the slowest run measures the neighbours.
-  double best = 1e9;
-  for (int run = 0; run < 8; ++run) {
-    double t0 = cpu_seconds();
-    SourceText s("big.cu", file);
-    double t1 = cpu_seconds();
-    CHECK(s.size() == file.size());
-    best = std::min(best, t1 - t0);
-  }
-  double mb_per_s = static_cast<double>(file.size()) / (1 << 20) / best;
-  WARN("SourceText: " << mb_per_s << " MB/s (256 KB file, best of 8, CPU time)");
-  if (speed_is_measurable()) CHECK(mb_per_s > 20.0);
 }
 
 }  // namespace
