@@ -41,3 +41,6 @@ foreach(component IN LISTS GC2CL_COMPONENTS)
   endif()
   add_subdirectory(${component})
 endforeach()
+
+# install() rules and the exported find_package(gc2cl) package.
+include(Install)

@@ -21,9 +21,12 @@ target_compile_definitions(gc2cl_engine PRIVATE
   GC2CL_VERSION="${PROJECT_VERSION}")
 gc2cl_warnings(gc2cl_engine)
 
+# Review outputs (HTML page, SARIF, annotated diff) live in their own library.
+add_subdirectory(review)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
   add_executable(gc2cl main.cc)
-  target_link_libraries(gc2cl PRIVATE gc2cl_engine)
+  target_link_libraries(gc2cl PRIVATE gc2cl_engine gc2cl_review)
   gc2cl_warnings(gc2cl)
 endif()
 

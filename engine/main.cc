@@ -1,6 +1,8 @@
 // gc2cl: retargets GPU Coder CUDA exports to OpenCL. This file only parses arguments, calls the
 // library (pipeline/translate.h), prints what it returns and maps it to the documented exit codes;
 // it is also the one place an unexpected exception is caught.
+#include <unistd.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
@@ -8,13 +10,16 @@
 
 #include "diagnostic.h"
 #include "pipeline/translate.h"
+#include "review/review_cli.h"
 
 namespace {
 
 const char* k_usage =
     "usage:\n"
     "  gc2cl translate EXPORT -o OUT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
-    "                  [--report FILE] [--diff FILE] [--strict] [--dry-run] [--force]\n"
+    "                  [--report FILE] [--diff FILE] [--sarif FILE] [--strict] [--dry-run] [--force]\n"
+    "  gc2cl diff EXPORT [--annotate] [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
+    "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
     "  gc2cl rules list|test|lint [--ruleset DIR] [--extra-rules DIR]...\n"
     "  gc2cl --version | --help\n"
@@ -38,9 +43,9 @@ int finish(const gc2cl::CommandResult& result) {
 
 struct Args {
   std::vector<std::string> positional;
-  std::string out, ruleset, target, report, diff;
+  std::string out, ruleset, target, report, diff, sarif;
   std::vector<std::string> extra_rules;
-  bool strict = false, dry_run = false, force = false;
+  bool strict = false, dry_run = false, force = false, annotate = false;
 };
 
 // Parses options shared by the subcommands; `allowed` lists the ones this subcommand takes.
@@ -62,6 +67,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       if (a == "--strict") { args->strict = true; continue; }
       if (a == "--dry-run") { args->dry_run = true; continue; }
       if (a == "--force") { args->force = true; continue; }
+      if (a == "--annotate") { args->annotate = true; continue; }
       if (i + 1 >= argc) {
         *error = "option '" + a + "' needs a value";
         return false;
@@ -73,6 +79,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       else if (a == "--target") args->target = v;
       else if (a == "--report") args->report = v;
       else if (a == "--diff") args->diff = v;
+      else if (a == "--sarif") args->sarif = v;
       continue;
     }
     args->positional.push_back(a);
@@ -95,8 +102,8 @@ int run(int argc, char** argv) {
   std::string error;
   if (command == "translate") {
     if (!parse(argc, argv, 2,
-               {"-o", "--ruleset", "--extra-rules", "--target", "--report", "--diff", "--strict",
-                "--dry-run", "--force"},
+               {"-o", "--ruleset", "--extra-rules", "--target", "--report", "--diff", "--sarif",
+                "--strict", "--dry-run", "--force"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -112,7 +119,37 @@ int run(int argc, char** argv) {
     options.strict = args.strict;
     options.dry_run = args.dry_run;
     options.force = args.force;
-    return finish(gc2cl::run_translate(options));
+    gc2cl::CommandResult result = gc2cl::run_translate(options);
+    if (!args.sarif.empty() && !args.dry_run &&
+        (result.exit_code == gc2cl::k_exit_ok || result.exit_code == gc2cl::k_exit_strict)) {
+      std::string sarif_error = gc2cl::write_run_sarif(result.diagnostics, options.rules,
+                                                       options.export_dir, args.sarif);
+      if (!sarif_error.empty()) {
+        result.diagnostics.push_back({"GC2CL-E022", gc2cl::Severity::Error, args.sarif, 0, 0, "",
+                                      sarif_error, ""});
+        result.exit_code = gc2cl::k_exit_write;
+      }
+    }
+    return finish(result);
+  }
+  if (command == "diff") {
+    if (!parse(argc, argv, 2, {"--annotate", "--ruleset", "--extra-rules", "--target"}, &args,
+               &error)) {
+      return usage_error(error);
+    }
+    if (args.positional.size() != 1) return usage_error("diff takes one EXPORT folder");
+    return finish(gc2cl::run_diff(args.positional[0], {args.ruleset, args.extra_rules}, args.target,
+                                  args.annotate ? gc2cl::Annotate::Yes : gc2cl::Annotate::No,
+                                  gc2cl::color_mode_for(STDOUT_FILENO)));
+  }
+  if (command == "review") {
+    if (!parse(argc, argv, 2, {"-o", "--ruleset", "--extra-rules", "--target"}, &args, &error)) {
+      return usage_error(error);
+    }
+    if (args.positional.size() != 1) return usage_error("review takes one EXPORT folder");
+    if (args.out.empty()) return usage_error("review needs -o REVIEW.html");
+    return finish(gc2cl::run_review(args.positional[0], {args.ruleset, args.extra_rules}, args.target,
+                                    args.out));
   }
   if (command == "scan") {
     if (!parse(argc, argv, 2, {"--ruleset", "--extra-rules", "--target", "--strict"}, &args,

@@ -8,7 +8,7 @@ packages=(
   libre2-dev libyaml-cpp-dev nlohmann-json3-dev catch2
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
   clang libclang-rt-14-dev
-  python3 patch patchutils gnuplot-nox chromium
+  python3 patch patchutils gnuplot-nox chromium nodejs npm valgrind
 )
 
 missing=()

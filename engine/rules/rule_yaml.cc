@@ -212,7 +212,7 @@ void read_rule(const std::string& file, const YAML::Node& node, std::vector<Rule
   }
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.Scalar();
-    const YAML::Node& value = it->second;
+    const YAML::Node value = it->second;  // a copy: it->second is a temporary
     rule.key_locations[key] = location_of(file, it->first);
     if (key == "id") {
       read_string(file, rule.id, key, value, &rule.id, errors);
@@ -412,7 +412,8 @@ void read_rule_file(const std::string& file_label, const std::string& yaml_text,
                                  "'rules' must be a list of rules"));
       continue;
     }
-    for (const YAML::Node& node : it->second) read_rule(file_label, node, rules, errors);
+    const YAML::Node list = it->second;  // a copy: it->second is a temporary
+    for (const YAML::Node& node : list) read_rule(file_label, node, rules, errors);
   }
 }
 
@@ -428,7 +429,7 @@ void read_ruleset_file(const std::string& file_label, const std::string& yaml_te
   bool has_rule_dirs = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
-    const YAML::Node& value = it->second;
+    const YAML::Node value = it->second;  // a copy: it->second is a temporary
     if (key == "name") {
       read_string(file_label, "", key, value, &spec->name, errors);
     } else if (key == "description") {
