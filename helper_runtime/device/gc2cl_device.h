@@ -205,4 +205,233 @@ static inline double gc2cl_atomic_add_f64(volatile __global double* address, dou
 #endif
 #endif
 
+/* ---- double atan2/sin/cos: fdlibm 5.3 algorithms (GC2CL_FDLIBM) -----------------------
+   PoCL 3.1's double atan2, sin and cos cost several times glibc's on a CPU (atan2 alone took about
+   as long as the whole sequential Frenet cycle). These are fdlibm's algorithms, the ones glibc's
+   results are compared against: atan2/atan in full, sin/cos with fdlibm's medium argument
+   reduction (Cody-Waite, three parts of pi/2) for |x| < 2^19 pi/2 and their kernels; error below
+   1 ulp over that range (fdlibm's bound), the builtin beyond it and for inf/NaN. Float calls and
+   every other function keep the builtins.
+   On by default where the compiler is clang (PoCL, Kalray's kvx-poclcc): the double overloads
+   are selected with clang's overloadable attribute, so atan2/sin/cos in translated code
+   need no rewriting. -DGC2CL_BUILTIN_MATH (e.g. GC2CL_BUILD_OPTIONS) keeps the builtins. */
+#if defined(GC2CL_HAS_FP64) && defined(__clang__) && !defined(GC2CL_BUILTIN_MATH)
+#define GC2CL_FDLIBM 1
+static inline int gc2cl_hi_word(double x) { return (int)(as_ulong(x) >> 32); }
+
+static double gc2cl_fd_atan(double x)
+{
+#pragma OPENCL FP_CONTRACT OFF
+  const double atanhi[4] = {4.63647609000806093515e-01, 7.85398163397448278999e-01,
+                            9.82793723247329054082e-01, 1.57079632679489655800e+00};
+  const double atanlo[4] = {2.26987774529616870924e-17, 3.06161699786838301793e-17,
+                            1.39033110312309984516e-17, 6.12323399573676603587e-17};
+  const int hx = gc2cl_hi_word(x);
+  const int ix = hx & 0x7fffffff;
+  int id;
+  if (ix >= 0x44100000) { /* |x| >= 2^66, or NaN */
+    if (isnan(x)) return x + x;
+    return hx > 0 ? atanhi[3] + atanlo[3] : -atanhi[3] - atanlo[3];
+  }
+  if (ix < 0x3fdc0000) {           /* |x| < 0.4375 */
+    if (ix < 0x3e400000) return x; /* |x| < 2^-27 */
+    id = -1;
+  } else {
+    x = fabs(x);
+    if (ix < 0x3ff30000) {   /* |x| < 1.1875 */
+      if (ix < 0x3fe60000) { /* 7/16 <= |x| < 11/16 */
+        id = 0;
+        x = (2.0 * x - 1.0) / (2.0 + x);
+      } else { /* 11/16 <= |x| < 19/16 */
+        id = 1;
+        x = (x - 1.0) / (x + 1.0);
+      }
+    } else if (ix < 0x40038000) { /* |x| < 2.4375 */
+      id = 2;
+      x = (x - 1.5) / (1.0 + 1.5 * x);
+    } else { /* 2.4375 <= |x| < 2^66 */
+      id = 3;
+      x = -1.0 / x;
+    }
+  }
+  const double z = x * x;
+  const double w = z * z;
+  const double s1 =
+      z * (3.33333333333329318027e-01 +
+           w * (1.42857142725034663711e-01 +
+                w * (9.09088713343650656196e-02 +
+                     w * (6.66107313738753120669e-02 +
+                          w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
+  const double s2 = w * (-1.99999999998764832476e-01 +
+                         w * (-1.11111104054623557880e-01 +
+                              w * (-7.69187620504482999495e-02 +
+                                   w * (-5.83357013379057348645e-02 +
+                                        w * -3.65315727442169155270e-02))));
+  if (id < 0) return x - x * (s1 + s2);
+  const double r = atanhi[id] - ((x * (s1 + s2) - atanlo[id]) - x);
+  return hx < 0 ? -r : r;
+}
+
+static double gc2cl_fd_atan2(double y, double x)
+{
+#pragma OPENCL FP_CONTRACT OFF
+  const double pi = 3.1415926535897931160e+00;
+  const double pi_o_2 = 1.5707963267948965580e+00;
+  const double pi_lo = 1.2246467991473531772e-16;
+  if (isnan(x) || isnan(y)) return x + y;
+  if (x == 1.0) return gc2cl_fd_atan(y);
+  const int hx = gc2cl_hi_word(x);
+  const int hy = gc2cl_hi_word(y);
+  const int ix = hx & 0x7fffffff;
+  const int iy = hy & 0x7fffffff;
+  const int m = ((hy >> 31) & 1) | ((hx >> 30) & 2); /* 2*sign(x) + sign(y) */
+  if (y == 0.0) {
+    if (m <= 1) return y;
+    return m == 2 ? pi : -pi;
+  }
+  if (x == 0.0) return hy < 0 ? -pi_o_2 : pi_o_2;
+  if (isinf(x) || isinf(y)) return atan2(y, x); /* rare: the builtin */
+  const int k = (iy - ix) >> 20;
+  double z;
+  if (k > 60) {
+    z = pi_o_2 + 0.5 * pi_lo;
+  } else if (hx < 0 && k < -60) {
+    z = 0.0;
+  } else {
+    z = gc2cl_fd_atan(fabs(y / x));
+  }
+  switch (m) {
+    case 0: return z;
+    case 1: return -z;
+    case 2: return pi - (z - pi_lo);
+    default: return (z - pi_lo) - pi;
+  }
+}
+
+/* fdlibm __kernel_sin / __kernel_cos on [-pi/4, pi/4], x + y the reduced argument */
+static double gc2cl_fd_ksin(double x, double y, int iy)
+{
+#pragma OPENCL FP_CONTRACT OFF
+  if ((gc2cl_hi_word(x) & 0x7fffffff) < 0x3e400000) return x; /* |x| < 2^-27 */
+  const double z = x * x;
+  const double v = z * x;
+  const double r = 8.33333333332248946124e-03 +
+                   z * (-1.98412698298579493134e-04 +
+                        z * (2.75573137070700676789e-06 +
+                             z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
+  if (iy == 0) return x + v * (-1.66666666666666324348e-01 + z * r);
+  return x - ((z * (0.5 * y - v * r) - y) - v * -1.66666666666666324348e-01);
+}
+
+static double gc2cl_fd_kcos(double x, double y)
+{
+#pragma OPENCL FP_CONTRACT OFF
+  const int ix = gc2cl_hi_word(x) & 0x7fffffff;
+  if (ix < 0x3e400000) return 1.0; /* |x| < 2^-27 */
+  const double z = x * x;
+  const double r = z * (4.16666666666666019037e-02 +
+                        z * (-1.38888888888741095749e-03 +
+                             z * (2.48015872894767294178e-05 +
+                                  z * (-2.75573143513906633035e-07 +
+                                       z * (2.08757232129817482790e-09 +
+                                            z * -1.13596475577881948265e-11)))));
+  if (ix < 0x3fd33333) return 1.0 - (0.5 * z - (z * r - x * y)); /* |x| < 0.3 */
+  const double qx =
+      ix > 0x3fe90000 ? 0.28125 : as_double((ulong)(uint)(ix - 0x00200000) << 32);
+  const double hz = 0.5 * z - qx;
+  const double a = 1.0 - qx;
+  return a - (hz - (z * r - x * y));
+}
+
+/* fdlibm __ieee754_rem_pio2's medium case: x = n pi/2 + (*y0 + *y1), valid for |x| < 2^19 pi/2 */
+static int gc2cl_fd_rem_pio2(double x, double* y0, double* y1)
+{
+#pragma OPENCL FP_CONTRACT OFF
+  const double invpio2 = 6.36619772367581382433e-01;
+  const double pio2_1 = 1.57079632673412561417e+00;
+  const double pio2_1t = 6.07710050650619224932e-11;
+  const double pio2_2 = 6.07710050630396597660e-11;
+  const double pio2_2t = 2.02226624879595063154e-21;
+  const double pio2_3 = 2.02226624871116645580e-21;
+  const double pio2_3t = 8.47842766036889956997e-32;
+  const int j = (gc2cl_hi_word(x) & 0x7fffffff) >> 20;
+  const double t0 = fabs(x);
+  const int n = (int)(t0 * invpio2 + 0.5);
+  const double fn = (double)n;
+  double r = t0 - fn * pio2_1;
+  double w = fn * pio2_1t;
+  double a = r - w;
+  int i = j - ((gc2cl_hi_word(a) >> 20) & 0x7ff);
+  if (i > 16) { /* 2nd iteration: good to 118 bits */
+    double t = r;
+    w = fn * pio2_2;
+    r = t - w;
+    w = fn * pio2_2t - ((t - r) - w);
+    a = r - w;
+    i = j - ((gc2cl_hi_word(a) >> 20) & 0x7ff);
+    if (i > 49) { /* 3rd iteration: 151 bits */
+      t = r;
+      w = fn * pio2_3;
+      r = t - w;
+      w = fn * pio2_3t - ((t - r) - w);
+      a = r - w;
+    }
+  }
+  const double b = (r - a) - w;
+  if (x < 0.0) {
+    *y0 = -a;
+    *y1 = -b;
+    return -n;
+  }
+  *y0 = a;
+  *y1 = b;
+  return n;
+}
+
+static double gc2cl_fd_sin(double x)
+{
+  const int ix = gc2cl_hi_word(x) & 0x7fffffff;
+  if (ix <= 0x3fe921fb) return gc2cl_fd_ksin(x, 0.0, 0); /* |x| ~<= pi/4 */
+  if (ix >= 0x413921fb) return sin(x);                     /* |x| >= 2^19 pi/2, inf, NaN */
+  double y0;
+  double y1;
+  const int n = gc2cl_fd_rem_pio2(x, &y0, &y1);
+  switch (n & 3) {
+    case 0: return gc2cl_fd_ksin(y0, y1, 1);
+    case 1: return gc2cl_fd_kcos(y0, y1);
+    case 2: return -gc2cl_fd_ksin(y0, y1, 1);
+    default: return -gc2cl_fd_kcos(y0, y1);
+  }
+}
+
+static double gc2cl_fd_cos(double x)
+{
+  const int ix = gc2cl_hi_word(x) & 0x7fffffff;
+  if (ix <= 0x3fe921fb) return gc2cl_fd_kcos(x, 0.0);
+  if (ix >= 0x413921fb) return cos(x);
+  double y0;
+  double y1;
+  const int n = gc2cl_fd_rem_pio2(x, &y0, &y1);
+  switch (n & 3) {
+    case 0: return gc2cl_fd_kcos(y0, y1);
+    case 1: return -gc2cl_fd_ksin(y0, y1, 1);
+    case 2: return -gc2cl_fd_kcos(y0, y1);
+    default: return gc2cl_fd_ksin(y0, y1, 1);
+  }
+}
+
+/* Overloads under the builtin names: double goes to fdlibm, float stays the builtin. */
+#define GC2CL_OVL __attribute__((overloadable, always_inline))
+static inline GC2CL_OVL double gc2cl_atan2(double y, double x) { return gc2cl_fd_atan2(y, x); }
+static inline GC2CL_OVL float gc2cl_atan2(float y, float x) { return atan2(y, x); }
+static inline GC2CL_OVL double gc2cl_sin(double x) { return gc2cl_fd_sin(x); }
+static inline GC2CL_OVL float gc2cl_sin(float x) { return sin(x); }
+static inline GC2CL_OVL double gc2cl_cos(double x) { return gc2cl_fd_cos(x); }
+static inline GC2CL_OVL float gc2cl_cos(float x) { return cos(x); }
+#undef GC2CL_OVL
+#define atan2(y, x) gc2cl_atan2(y, x)
+#define sin(x) gc2cl_sin(x)
+#define cos(x) gc2cl_cos(x)
+#endif
+
 #endif /* GC2CL_DEVICE_H */
