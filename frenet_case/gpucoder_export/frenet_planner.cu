@@ -96,10 +96,10 @@ static __global__ __launch_bounds__(1024, 1) void
   gStride = mwGetTotalThreadsLaunched();
   for (uint64_T loopIdx{gThreadId}; loopIdx <= static_cast<uint64_T>(nCand - 1);
        loopIdx += gStride) {
+    real_T Dl[26];
+    real_T S[26];
     real_T X[26];
     real_T Y[26];
-    real_T ds[26];
-    real_T theta[26];
     real_T D;
     real_T Jp;
     real_T Js;
@@ -126,6 +126,8 @@ static __global__ __launch_bounds__(1024, 1) void
     int32_T iD;
     int32_T iT;
     int32_T iV;
+    int32_T n;
+    boolean_T exitg1;
     boolean_T ok;
     c = static_cast<int32_T>(loopIdx);
 
@@ -155,28 +157,24 @@ static __global__ __launch_bounds__(1024, 1) void
     g2 = -2.0 * b2;
     b3 = g1 / T2 - g2 / (3.0 * T);
     b4 = -g1 / (2.0 * T3) + g2 / (4.0 * T2);
+
+    //  Pass 1, kinematics only (cheap polynomials): speed, acceleration and
+    //  off-path limits, jerk sums. Stops at the first violation.
     ok = true;
     Jp = 0.0;
     Js = 0.0;
     dEnd = 0.0;
     sdEnd = 0.0;
-    for (int32_T n{0}; n < N; n++) {
+    n = 0;
+    exitg1 = false;
+    while ((!exitg1) && (n <= N - 1)) {
       real_T d;
       real_T d3;
-      real_T dx;
-      real_T dy;
-      real_T psi;
       real_T s;
       real_T s3;
       real_T sd;
       real_T sdd;
       real_T t;
-      real_T u;
-      real_T xr;
-      real_T yr;
-      int32_T hi;
-      int32_T lo;
-      int32_T m;
       t = static_cast<real_T>(n) * 0.25;
       d = d0 + t * (dd0 + t * (a2 + t * (a3 + t * (a4 + t * a5))));
       d3 = 6.0 * a3 + t * (24.0 * a4 + t * (60.0 * a5));
@@ -188,87 +186,123 @@ static __global__ __launch_bounds__(1024, 1) void
       Js += s3 * s3;
       dEnd = d;
       sdEnd = sd;
-      if (sd > V_MAX) {
+      S[n] = s;
+      Dl[n] = d;
+      if ((sd > V_MAX) || (fabs(sdd) > A_MAX) || (s > knots[12])) {
         ok = false;
+        exitg1 = true;
+      } else {
+        n++;
       }
+    }
 
-      if (fabs(sdd) > A_MAX) {
-        ok = false;
-      }
+    //  Pass 2, Cartesian samples and collisions, only for kinematically
+    //  feasible candidates. Stops after the first sample that collides.
+    if (ok) {
+      n = 0;
+      exitg1 = false;
+      while ((!exitg1) && (n <= N - 1)) {
+        real_T dx;
+        real_T dy;
+        real_T psi;
+        real_T u;
+        real_T xr;
+        real_T yr;
+        int32_T hi;
+        int32_T lo;
+        int32_T m;
 
-      //  Segment lookup: the largest m with knots(m) <= s (bisect right), clamped.
-      if (s > knots[12]) {
-        ok = false;
-      }
+        //  Segment lookup: the largest m with knots(m) <= s (bisect right), clamped.
+        lo = 0;
+        hi = 13;
+        while (lo < hi) {
+          int32_T mid;
+          mid = (lo + hi) / 2;
+          if (S[n] < knots[mid]) {
+            hi = mid;
+          } else {
+            lo = mid + 1;
+          }
+        }
 
-      lo = 0;
-      hi = 13;
-      while (lo < hi) {
-        int32_T mid;
-        mid = (lo + hi) / 2;
-        if (s < knots[mid]) {
-          hi = mid;
+        m = lo - 1;
+        if (m < 0) {
+          m = 0;
+        }
+
+        if (m > 11) {
+          m = 11;
+        }
+
+        u = S[n] - knots[m];
+        xr = coef[m] + u * (coef[m + 12] + u * (coef[m + 24] + u * coef[m + 36]));
+        yr = coef[m + 48] + u * (coef[m + 60] + u * (coef[m + 72] + u * coef[m +
+          84]));
+        dx = coef[m + 12] + u * (2.0 * coef[m + 24] + u * (3.0 * coef[m + 36]));
+        dy = coef[m + 60] + u * (2.0 * coef[m + 72] + u * (3.0 * coef[m + 84]));
+        psi = atan2(dy, dx);
+        X[n] = xr - Dl[n] * sin(psi);
+        Y[n] = yr + Dl[n] * cos(psi);
+        for (int32_T o{0}; o < 8; o++) {
+          real_T ex;
+          real_T ey;
+          ex = X[n] - obstacles[o];
+          ey = Y[n] - obstacles[o + 8];
+          if (ex * ex + ey * ey <= obsR2[o]) {
+            ok = false;
+          }
+        }
+
+        if (!ok) {
+          exitg1 = true;
         } else {
-          lo = mid + 1;
+          n++;
         }
       }
+    }
 
-      m = lo - 1;
-      if (m < 0) {
-        m = 0;
-      }
+    //  Pass 3, curvature from headings and arc lengths between consecutive
+    //  samples (theta(N) = theta(N-1)), heading difference wrapped into
+    //  (-pi, pi]. Only for candidates still feasible; stops at the first excess.
+    if (ok) {
+      real_T dsPrev;
+      real_T thetaPrev;
+      thetaPrev = atan2(Y[1] - Y[0], X[1] - X[0]);
+      dsPrev = hypot(X[1] - X[0], Y[1] - Y[0]);
+      n = 1;
+      exitg1 = false;
+      while ((!exitg1) && (n <= N - 1)) {
+        real_T dsN;
+        real_T dth;
+        real_T thetaN;
+        thetaN = thetaPrev;
+        dsN = dsPrev;
+        if (n <= N - 2) {
+          real_T ex;
+          real_T ey;
+          ex = X[n + 1] - X[n];
+          ey = Y[n + 1] - Y[n];
+          thetaN = atan2(ey, ex);
+          dsN = hypot(ex, ey);
+        }
 
-      if (m > 11) {
-        m = 11;
-      }
+        dth = thetaN - thetaPrev;
+        while (dth > 3.1415926535897931) {
+          dth -= 6.2831853071795862;
+        }
 
-      u = s - knots[m];
-      xr = coef[m] + u * (coef[m + 12] + u * (coef[m + 24] + u * coef[m + 36]));
-      yr = coef[m + 48] + u * (coef[m + 60] + u * (coef[m + 72] + u * coef[m +
-        84]));
-      dx = coef[m + 12] + u * (2.0 * coef[m + 24] + u * (3.0 * coef[m + 36]));
-      dy = coef[m + 60] + u * (2.0 * coef[m + 72] + u * (3.0 * coef[m + 84]));
-      psi = atan2(dy, dx);
-      X[n] = xr - d * sin(psi);
-      Y[n] = yr + d * cos(psi);
-      for (int32_T o{0}; o < 8; o++) {
-        real_T ex;
-        real_T ey;
-        ex = X[n] - obstacles[o];
-        ey = Y[n] - obstacles[o + 8];
-        if (ex * ex + ey * ey <= obsR2[o]) {
+        while (dth <= -3.1415926535897931) {
+          dth += 6.2831853071795862;
+        }
+
+        if (fabs(dth / dsPrev) > K_MAX) {
           ok = false;
+          exitg1 = true;
+        } else {
+          thetaPrev = thetaN;
+          dsPrev = dsN;
+          n++;
         }
-      }
-    }
-
-    //  Headings and arc lengths between consecutive samples.
-    for (int32_T n{0}; n <= N - 2; n++) {
-      real_T ex;
-      real_T ey;
-      ex = X[n + 1] - X[n];
-      ey = Y[n + 1] - Y[n];
-      theta[n] = atan2(ey, ex);
-      ds[n] = hypot(ex, ey);
-    }
-
-    theta[N - 1] = theta[N - 2];
-    ds[N - 1] = ds[N - 2];
-
-    //  Curvature, heading difference wrapped into (-pi, pi].
-    for (int32_T n{0}; n <= N - 2; n++) {
-      real_T dth;
-      dth = theta[n + 1] - theta[n];
-      while (dth > 3.1415926535897931) {
-        dth -= 6.2831853071795862;
-      }
-
-      while (dth <= -3.1415926535897931) {
-        dth += 6.2831853071795862;
-      }
-
-      if (fabs(dth / ds[n]) > K_MAX) {
-        ok = false;
       }
     }
 

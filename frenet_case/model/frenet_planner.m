@@ -18,7 +18,12 @@ function [cost, feasible, winner, nFeasible, nextState] = frenet_planner( ...
 % ONE candidate-wise loop whose iterations are independent; each iteration
 % keeps its samples in fixed-size local arrays (at most 26 samples), so GPU
 % Coder maps it to one thread per candidate with thread-private scratch and
-% no per-sample arrays in global memory.
+% no per-sample arrays in global memory. Inside it the cheap checks come
+% first: the kinematic pass (polynomials only) rejects most candidates
+% before the Cartesian pass (atan2/sin/cos per sample) and the curvature
+% pass run, and each pass stops at its first violation. The feasibility
+% mask and the feasible costs are those of evaluating every check; the cost
+% of an infeasible candidate is not defined (partial sums).
 
 coder.gpu.kernelfun;
 
@@ -41,10 +46,10 @@ dMin = -5.0 - 1.25 * ((nD - 40) / 10);
 
 coder.gpu.kernel;
 for c = 1:nCand
+    S = coder.nullcopy(zeros(N_MAX, 1));
+    Dl = coder.nullcopy(zeros(N_MAX, 1));
     X = coder.nullcopy(zeros(N_MAX, 1));
     Y = coder.nullcopy(zeros(N_MAX, 1));
-    theta = coder.nullcopy(zeros(N_MAX, 1));
-    ds = coder.nullcopy(zeros(N_MAX, 1));
 
     % Candidate c-1 = (iD*N_T + iT)*N_V + iV: lateral offset outermost.
     ci = int32(c - 1);
@@ -74,6 +79,8 @@ for c = 1:nCand
     b3 = g1 / T2 - g2 / (3 * T);
     b4 = -g1 / (2 * T3) + g2 / (4 * T2);
 
+    % Pass 1, kinematics only (cheap polynomials): speed, acceleration and
+    % off-path limits, jerk sums. Stops at the first violation.
     ok = true;
     Jp = 0;
     Js = 0;
@@ -91,68 +98,82 @@ for c = 1:nCand
         Js = Js + s3 * s3;
         dEnd = d;
         sdEnd = sd;
-        if sd > V_MAX
+        S(n) = s;
+        Dl(n) = d;
+        % beyond the last knot is off-path
+        if sd > V_MAX || abs(sdd) > A_MAX || s > knots(13)
             ok = false;
+            break;
         end
-        if abs(sdd) > A_MAX
-            ok = false;
-        end
+    end
 
-        % Segment lookup: the largest m with knots(m) <= s (bisect right),
-        % clamped to the 12 segments; beyond the last knot is off-path.
-        if s > knots(13)
-            ok = false;
-        end
-        lo = int32(0);
-        hi = int32(13);
-        while lo < hi
-            mid = idivide(lo + hi, int32(2));
-            if s < knots(mid + 1)
-                hi = mid;
-            else
-                lo = mid + 1;
+    % Pass 2, Cartesian samples and collisions, only for kinematically
+    % feasible candidates. Stops after the first sample that collides.
+    if ok
+        for n = 1:N
+            % Segment lookup: the largest m with knots(m) <= s (bisect
+            % right), clamped to the 12 segments.
+            lo = int32(0);
+            hi = int32(13);
+            while lo < hi
+                mid = idivide(lo + hi, int32(2));
+                if S(n) < knots(mid + 1)
+                    hi = mid;
+                else
+                    lo = mid + 1;
+                end
+            end
+            m = min(max(lo - 1, int32(0)), int32(11)) + 1;
+
+            u = S(n) - knots(m);
+            xr = coef(m, 1) + u * (coef(m, 2) + u * (coef(m, 3) + u * coef(m, 4)));
+            yr = coef(m, 5) + u * (coef(m, 6) + u * (coef(m, 7) + u * coef(m, 8)));
+            dx = coef(m, 2) + u * (2 * coef(m, 3) + u * (3 * coef(m, 4)));
+            dy = coef(m, 6) + u * (2 * coef(m, 7) + u * (3 * coef(m, 8)));
+            psi = atan2(dy, dx);
+            X(n) = xr - Dl(n) * sin(psi);
+            Y(n) = yr + Dl(n) * cos(psi);
+            for o = 1:8
+                ex = X(n) - obstacles(o, 1);
+                ey = Y(n) - obstacles(o, 2);
+                if ex * ex + ey * ey <= obsR2(o)
+                    ok = false;
+                end
+            end
+            if ~ok
+                break;
             end
         end
-        m = min(max(lo - 1, int32(0)), int32(11)) + 1;
+    end
 
-        u = s - knots(m);
-        xr = coef(m, 1) + u * (coef(m, 2) + u * (coef(m, 3) + u * coef(m, 4)));
-        yr = coef(m, 5) + u * (coef(m, 6) + u * (coef(m, 7) + u * coef(m, 8)));
-        dx = coef(m, 2) + u * (2 * coef(m, 3) + u * (3 * coef(m, 4)));
-        dy = coef(m, 6) + u * (2 * coef(m, 7) + u * (3 * coef(m, 8)));
-        psi = atan2(dy, dx);
-        X(n) = xr - d * sin(psi);
-        Y(n) = yr + d * cos(psi);
-        for o = 1:8
-            ex = X(n) - obstacles(o, 1);
-            ey = Y(n) - obstacles(o, 2);
-            if ex * ex + ey * ey <= obsR2(o)
+    % Pass 3, curvature from headings and arc lengths between consecutive
+    % samples (theta(N) = theta(N-1)), heading difference wrapped into
+    % (-pi, pi]. Only for candidates still feasible; stops at the first excess.
+    if ok
+        thetaPrev = atan2(Y(2) - Y(1), X(2) - X(1));
+        dsPrev = hypot(X(2) - X(1), Y(2) - Y(1));
+        for n = 2:N
+            thetaN = thetaPrev;
+            dsN = dsPrev;
+            if n <= N - 1
+                ex = X(n + 1) - X(n);
+                ey = Y(n + 1) - Y(n);
+                thetaN = atan2(ey, ex);
+                dsN = hypot(ex, ey);
+            end
+            dth = thetaN - thetaPrev;
+            while dth > pi
+                dth = dth - 2 * pi;
+            end
+            while dth <= -pi
+                dth = dth + 2 * pi;
+            end
+            if abs(dth / dsPrev) > K_MAX
                 ok = false;
+                break;
             end
-        end
-    end
-
-    % Headings and arc lengths between consecutive samples.
-    for n = 1:N-1
-        ex = X(n + 1) - X(n);
-        ey = Y(n + 1) - Y(n);
-        theta(n) = atan2(ey, ex);
-        ds(n) = hypot(ex, ey);
-    end
-    theta(N) = theta(N - 1);
-    ds(N) = ds(N - 1);
-
-    % Curvature, heading difference wrapped into (-pi, pi].
-    for n = 1:N-1
-        dth = theta(n + 1) - theta(n);
-        while dth > pi
-            dth = dth - 2 * pi;
-        end
-        while dth <= -pi
-            dth = dth + 2 * pi;
-        end
-        if abs(dth / ds(n)) > K_MAX
-            ok = false;
+            thetaPrev = thetaN;
+            dsPrev = dsN;
         end
     end
 
