@@ -16,6 +16,8 @@
 namespace frenet {
 namespace {
 
+double g_last_kernel_ms = -1.0;  // handwritten_last_kernel_ms(); one planner per process in practice
+
 enum class WaitMode { block, poll };
 
 constexpr double k_infinity = std::numeric_limits<double>::infinity();
@@ -116,7 +118,9 @@ class HandwrittenPlanner final : public Planner {
     for (cl_device_id dev : devices) {
       Cluster cluster;
       cluster.device = dev;
-      cluster.queue = clCreateCommandQueue(m_context, dev, 0, &rc);
+      m_profile = env_or("GC2CL_PROFILE", "") == "1";
+      cluster.queue = clCreateCommandQueue(
+          m_context, dev, m_profile ? CL_QUEUE_PROFILING_ENABLE : 0, &rc);
       if (rc != CL_SUCCESS) {
         error = cl_error("clCreateCommandQueue", rc);
         return false;
@@ -174,6 +178,7 @@ class HandwrittenPlanner final : public Planner {
     size_t share = (static_cast<size_t>(n_cand) + parts - 1) / parts;
     if (m_local_size > 0) share = (share + m_local_size - 1) / m_local_size * m_local_size;
     std::vector<cl_event> reads;
+    std::vector<cl_event> kernels;
     for (size_t p = 0; p < parts; ++p) {
       const size_t begin = p * share;
       const size_t end = std::min(static_cast<size_t>(n_cand), begin + share);
@@ -196,8 +201,10 @@ class HandwrittenPlanner final : public Planner {
         count = (count + m_local_size - 1) / m_local_size * m_local_size;
         local = &m_local_size;
       }
+      cl_event kernel_done = nullptr;
       rc = clEnqueueNDRangeKernel(cl.queue, cl.kernel, 1, &begin, &count, local, 0, nullptr,
-                                  nullptr);
+                                  m_profile ? &kernel_done : nullptr);
+      if (kernel_done) kernels.push_back(kernel_done);
       if (rc != CL_SUCCESS) {
         error = cl_error("clEnqueueNDRangeKernel", rc);
         return false;
@@ -215,6 +222,21 @@ class HandwrittenPlanner final : public Planner {
     }
     const bool waited = wait_all(reads, error);
     for (cl_event e : reads) clReleaseEvent(e);
+    if (m_profile) {
+      // Device time of the kernel: first start to last end over the sub-devices.
+      cl_ulong first = ~cl_ulong{0};
+      cl_ulong last = 0;
+      for (cl_event e : kernels) {
+        cl_ulong start = 0;
+        cl_ulong end = 0;
+        clGetEventProfilingInfo(e, CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr);
+        clGetEventProfilingInfo(e, CL_PROFILING_COMMAND_END, sizeof end, &end, nullptr);
+        first = std::min(first, start);
+        last = std::max(last, end);
+      }
+      g_last_kernel_ms = kernels.empty() ? 0.0 : 1e-6 * static_cast<double>(last - first);
+    }
+    for (cl_event e : kernels) clReleaseEvent(e);
     if (!waited) return false;
 
     // Feasible <=> finite cost. Argmin over feasible candidates, ties to the smallest index.
@@ -338,10 +360,13 @@ class HandwrittenPlanner final : public Planner {
   cl_mem m_cost = nullptr;
   size_t m_capacity = 0;
   size_t m_local_size = 0;
+  bool m_profile = false;
   WaitMode m_wait = WaitMode::block;
 };
 
 }  // namespace
+
+double handwritten_last_kernel_ms() { return g_last_kernel_ms; }
 
 std::unique_ptr<Planner> make_handwritten_planner(std::string& error)
 {
