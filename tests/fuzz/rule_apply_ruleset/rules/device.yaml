@@ -4,8 +4,15 @@ rules:
     scope: device
     status: supported
     description: __global__ -> __kernel
-    pattern: '\b__global__\s+(?:__launch_bounds__\s*${lb:parens}\s*)?'
+    pattern: '\b__global__\s+'
     replace: '__kernel '
+  - id: qualifiers/launch-bounds
+    phase: qualifiers
+    scope: device
+    status: supported
+    description: drop __launch_bounds__(...)
+    pattern: '\b__launch_bounds__\s*${lb:parens}'
+    replace: ''
   - id: builtins/thread-idx
     phase: builtins
     scope: device
