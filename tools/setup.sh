@@ -8,13 +8,18 @@ packages=(
   libre2-dev libyaml-cpp-dev nlohmann-json3-dev catch2
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
   clang libclang-rt-14-dev
-  python3 patch patchutils gnuplot-nox chromium nodejs npm valgrind
+  python3 patch patchutils gnuplot-nox chromium valgrind
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+
+# Node.js and npm (the SARIF schema test's validator) may come from another packaging of Node
+# that conflicts with Debian's npm package: ask for them only when the commands are missing.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
