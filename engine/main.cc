@@ -18,6 +18,7 @@ const char* k_usage =
     "usage:\n"
     "  gc2cl translate EXPORT -o OUT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "                  [--report FILE] [--diff FILE] [--sarif FILE] [--strict] [--dry-run] [--force]\n"
+    "                  [--check]\n"
     "  gc2cl diff EXPORT [--annotate] [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
@@ -25,7 +26,8 @@ const char* k_usage =
     "  gc2cl --version | --help\n"
     "\n"
     "exit codes: 0 ok, 1 usage, 2 invalid ruleset/target/input or refused out-dir,\n"
-    "            3 --strict and unsupported constructs or leftovers remain, 4 write failure\n"
+    "            3 --strict and unsupported constructs or leftovers remain, or --check found\n"
+    "              build errors in the emitted code, 4 write failure\n"
     "The rule language and report format: rulesets/README.md\n";
 
 int usage_error(const std::string& message) {
@@ -45,7 +47,7 @@ struct Args {
   std::vector<std::string> positional;
   std::string out, ruleset, target, report, diff, sarif;
   std::vector<std::string> extra_rules;
-  bool strict = false, dry_run = false, force = false, annotate = false;
+  bool strict = false, dry_run = false, force = false, annotate = false, check = false;
 };
 
 // Parses options shared by the subcommands; `allowed` lists the ones this subcommand takes.
@@ -67,6 +69,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       if (a == "--strict") { args->strict = true; continue; }
       if (a == "--dry-run") { args->dry_run = true; continue; }
       if (a == "--force") { args->force = true; continue; }
+      if (a == "--check") { args->check = true; continue; }
       if (a == "--annotate") { args->annotate = true; continue; }
       if (i + 1 >= argc) {
         *error = "option '" + a + "' needs a value";
@@ -103,7 +106,7 @@ int run(int argc, char** argv) {
   if (command == "translate") {
     if (!parse(argc, argv, 2,
                {"-o", "--ruleset", "--extra-rules", "--target", "--report", "--diff", "--sarif",
-                "--strict", "--dry-run", "--force"},
+                "--strict", "--dry-run", "--force", "--check"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -119,6 +122,7 @@ int run(int argc, char** argv) {
     options.strict = args.strict;
     options.dry_run = args.dry_run;
     options.force = args.force;
+    options.check = args.check;
     gc2cl::CommandResult result = gc2cl::run_translate(options);
     if (!args.sarif.empty() && !args.dry_run &&
         (result.exit_code == gc2cl::k_exit_ok || result.exit_code == gc2cl::k_exit_strict)) {

@@ -28,6 +28,7 @@ class OutDirWriter {
   std::string write(const OutputFile& file);
   std::string commit();
   void abort();
+  const std::string& tmp_dir() const { return m_tmp; }  // where files go until commit()
 
  private:
   std::string m_out_dir;

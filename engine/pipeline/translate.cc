@@ -2,6 +2,7 @@
 #include "pipeline/translate.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -9,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "pipeline/build_check.h"
 #include "pipeline/inventory.h"
 #include "pipeline/json_writer.h"
 #include "pipeline/out_dir.h"
@@ -18,6 +20,7 @@
 #include "rules/examples.h"
 #include "structure.h"
 #include "target_profile.h"
+#include "translate/build_isolation.h"
 #include "translate/kernel_status.h"
 
 #ifndef GC2CL_VERSION
@@ -118,16 +121,112 @@ void sort_diagnostics(std::vector<Diagnostic>* diags) {
   });
 }
 
-bool counts_as_untranslated(const Diagnostic& d) {
-  return means_untranslated(d) || d.code == codes::k_ptx_blob;
+bool is_build_failure(const Diagnostic& d) {
+  return d.code == codes::k_cl_build_failed || d.code == codes::k_cpp_compile_failed;
 }
 
-void write_span(JsonWriter* w, const Span& span, int line) {
-  w->begin_object();
-  w->field("begin", span.begin);
-  w->field("end", span.end);
-  w->field("line", line);
-  w->end_object();
+bool counts_as_untranslated(const Diagnostic& d) {
+  return means_untranslated(d) || d.code == codes::k_ptx_blob || is_build_failure(d);
+}
+
+std::string first_line_of(const std::string& text) {
+  const std::size_t nl = text.find('\n');
+  return nl == std::string::npos ? text : text.substr(0, nl);
+}
+
+bool is_error_message(const CompilerMessage& m) {
+  return m.severity == "error" || m.severity == "fatal error";
+}
+
+// A compiler message in an emitted file, charged to the original source line through `map`
+// (or left at the emitted file and line when that line is generated text).
+Diagnostic build_diag(const char* code, const CompilerMessage& m, const std::string& emitted,
+                      const LineMap& map, const std::string& what) {
+  Diagnostic d;
+  d.code = code;
+  d.severity = Severity::Error;
+  int line = 0, col = 0;
+  if (map.map(m.line, m.col, &line, &col)) {
+    d.file = map.source_path();
+    d.line = line;
+    d.col = col;
+    d.message = what + " " + emitted + ":" + std::to_string(m.line) + ": " + m.message;
+  } else {
+    d.file = emitted;
+    d.line = m.line;
+    d.col = m.col;
+    d.message = what + ": " + m.message;
+  }
+  return d;
+}
+
+// --check, device half: builds the .cl; when it fails, the build errors become diagnostics at the
+// .cu lines and the kernels that break the build are cut and reported unsupported.
+void check_device_build(const BuildCheck& check, const std::string& cl_rel, Document* doc,
+                        std::vector<KernelRecord>* kernels, std::vector<Diagnostic>* diags) {
+  bool first = true;
+  std::string first_log;
+  ClBuilder build = [&](const std::string& text, std::string* log) {
+    const bool ok = check.build_cl(text, cl_rel, log);
+    if (first && !ok) first_log = log->empty() ? "the OpenCL build fails" : *log;
+    first = false;
+    return ok;
+  };
+  IsolationResult iso = isolate_unbuildable_kernels(doc->text(), build, kernels);
+  if (first_log.empty()) return;
+  const LineMap map(*doc);
+  bool any = false;
+  for (const CompilerMessage& m : parse_compiler_messages(first_log)) {
+    if (!is_error_message(m)) continue;
+    if (m.file != fs::path(cl_rel).filename().string()) {  // in an included header
+      diags->push_back(Diagnostic{codes::k_cl_build_failed, Severity::Error, m.file, m.line, m.col,
+                                  "", "OpenCL build of " + cl_rel + " fails: " + m.message, ""});
+      any = true;
+      continue;
+    }
+    diags->push_back(build_diag(codes::k_cl_build_failed, m, cl_rel, map, "OpenCL build fails at"));
+    any = true;
+  }
+  if (!any) {
+    diags->push_back(Diagnostic{codes::k_cl_build_failed, Severity::Error, cl_rel, 0, 0, "",
+                                "OpenCL build fails: " + first_line_of(first_log), ""});
+  }
+  if (!iso.failing.empty()) {
+    std::string names;
+    for (const std::string& k : iso.failing) names += (names.empty() ? "" : ", ") + k;
+    diags->back().hint = "reported unsupported (the build fails with them): " + names;
+  }
+  if (iso.cl_text != doc->text()) {
+    *doc = with_final_text(*doc, iso.cl_text, "check/build-isolation");
+  }
+}
+
+// --check, host half: compiles one emitted .cpp and charges its errors to the .cu lines.
+void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, const LineMap& map,
+                        std::vector<Diagnostic>* diags) {
+  std::string output;
+  if (check.compile_cpp(cpp_rel, &output)) return;
+  const std::string prefix = check.out_prefix.empty() ? "" : check.out_prefix + "/";
+  bool any = false;
+  for (CompilerMessage m : parse_compiler_messages(output)) {
+    if (!is_error_message(m)) continue;
+    if (!prefix.empty() && m.file.compare(0, prefix.size(), prefix) == 0) {
+      m.file = m.file.substr(prefix.size());
+    }
+    if (m.file == cpp_rel) {
+      diags->push_back(build_diag(codes::k_cpp_compile_failed, m, cpp_rel, map,
+                                  "C++ compile fails at"));
+    } else {
+      diags->push_back(Diagnostic{codes::k_cpp_compile_failed, Severity::Error, m.file, m.line,
+                                  m.col, "", "C++ compile of " + cpp_rel + " fails: " + m.message,
+                                  ""});
+    }
+    any = true;
+  }
+  if (!any) {
+    diags->push_back(Diagnostic{codes::k_cpp_compile_failed, Severity::Error, cpp_rel, 0, 0, "",
+                                "C++ compile fails: " + first_line_of(output), ""});
+  }
 }
 
 struct FileRecord {
@@ -343,10 +442,13 @@ std::string builtin_ruleset_dir() {
 }
 
 Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
-                             const TargetProfile& target, bool with_diff, const OutputSink& sink) {
+                             const TargetProfile& target, bool with_diff, const OutputSink& sink,
+                             const BuildCheck* check) {
   Translation t;
   Inventory inv = take_inventory(export_dir);
   t.diagnostics = inv.diagnostics;
+  if (check) t.diagnostics.insert(t.diagnostics.end(), check->notes.begin(), check->notes.end());
+  std::vector<std::pair<std::string, LineMap>> host_maps;  // --check: emitted .cpp -> .cu lines
   const fs::path root(export_dir);
   // Outputs go to the sink as they are made (nothing but headers is held), or into t.files.
   std::size_t emitted = 0;
@@ -450,6 +552,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       for (Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) {
         t.diagnostics.push_back(std::move(d));
       }
+      if (check && check->compile_cpp) host_maps.emplace_back(cpp, LineMap(host.document));
       emit(e.relative_path, std::move(host.document));
       rec.outputs.push_back(cpp);
       TranslatedTu tu{e.relative_path, cpp, "", e.kind == FileKind::ExampleMain};
@@ -464,7 +567,12 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
         DowngradeResult down = downgrade_kernels(dev_diags, e.relative_path, cl, dev.document.text(),
                                                  split.device_functions, &split.kernels);
         t.diagnostics.insert(t.diagnostics.end(), dev_diags.begin(), dev_diags.end());
-        emit(e.relative_path, with_final_text(dev.document, down.cl_text, "generator/kernel-downgrade"));
+        Document final_dev =
+            with_final_text(dev.document, down.cl_text, "generator/kernel-downgrade");
+        if (check && check->build_cl) {
+          check_device_build(*check, cl, &final_dev, &split.kernels, &t.diagnostics);
+        }
+        emit(e.relative_path, std::move(final_dev));
         rec.outputs.push_back(cl);
         tu.cl_path = cl;
       }
@@ -497,6 +605,11 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
   // Build files, after the copies: a generated file replaces an export file of the same name.
   for (OutputFile& f : generate_build_files(tus, other_sources, target, export_name_of(export_dir))) {
     put(std::move(f));
+  }
+  if (check && check->compile_cpp && !t.failed && !t.write_failed) {
+    for (const auto& [cpp_rel, map] : host_maps) {
+      check_host_compile(*check, cpp_rel, map, &t.diagnostics);
+    }
   }
   sort_diagnostics(&t.diagnostics);
   // The split and the structure scan may both report one problem: keep one copy.
@@ -562,9 +675,57 @@ CommandResult run_translate(const TranslateOptions& options) {
       return write_error.empty();
     };
   }
+  // --check: the OpenCL device (if any) and the system C++ compiler.
+  std::unique_ptr<ClDeviceCompiler> device;
+  BuildCheck check;
+  if (options.check) {
+    auto skipped = [&](const std::string& message) {
+      Diagnostic d;
+      d.code = codes::k_check_skipped;
+      d.severity = Severity::Warning;
+      d.message = message;
+      check.notes.push_back(std::move(d));
+    };
+    device = std::make_unique<ClDeviceCompiler>();
+    if (device->available()) {
+      std::string cl_options = "-cl-std=CL1.2 -I " + helper_runtime_dir("device");
+      for (const std::string& o : loaded.target.build_options) {
+        if (o != "-cl-std=CL1.2") cl_options += " " + o;
+      }
+      const fs::path export_root(options.export_dir);
+      check.build_cl = [&device, cl_options, export_root](const std::string& text,
+                                                          const std::string& cl_rel,
+                                                          std::string* log) {
+        const fs::path dir = (export_root / cl_rel).parent_path();
+        const bool ok = device->build(text, cl_options + " -I " + dir.string(), log);
+        *log = normalize_build_log(*log, fs::path(cl_rel).filename().string());
+        return ok;
+      };
+    } else {
+      skipped("--check: " + device->unavailable_reason() + ": the OpenCL build of the .cl files was skipped");
+    }
+    const char* env_cxx = std::getenv("CXX");
+    const std::string cxx = env_cxx != nullptr && *env_cxx != '\0' ? env_cxx : "c++";
+    if (options.dry_run) {
+      skipped("--check with --dry-run: the .cpp files are not written, their compile was skipped");
+    } else if (!run_process({cxx, "--version"}).ran) {
+      skipped("--check: no C++ compiler '" + cxx + "' (set CXX): the compile of the .cpp files was skipped");
+    } else {
+      check.out_prefix = writer.tmp_dir();
+      const std::string include = helper_runtime_dir("include");
+      check.compile_cpp = [&writer, cxx, include](const std::string& cpp_rel, std::string* output) {
+        const std::string tmp = writer.tmp_dir();
+        ProcessResult p = run_process({cxx, "-std=c++17", "-fsyntax-only", "-I", tmp, "-I", include,
+                                       tmp + "/" + cpp_rel});
+        *output = p.output;
+        return p.ran && p.status == 0;
+      };
+    }
+  }
   Translation t = write_error.empty()
                       ? translate_export(options.export_dir, *loaded.ruleset, loaded.target,
-                                         !options.diff_path.empty(), sink)
+                                         !options.diff_path.empty(), sink,
+                                         options.check ? &check : nullptr)
                       : Translation{};
   result.diagnostics = t.diagnostics;
   if (t.failed) {
@@ -593,7 +754,13 @@ CommandResult run_translate(const TranslateOptions& options) {
     result.out = summary_line(t, "translated") + "\ngc2cl: wrote " + std::to_string(t.file_count) +
                  " files to " + options.out_dir + " (report: gc2cl-report.json)\n";
   }
-  if (options.strict &&
+  const auto build_failures =
+      std::count_if(t.diagnostics.begin(), t.diagnostics.end(), is_build_failure);
+  if (build_failures > 0) {
+    result.out += "gc2cl: --check: " + std::to_string(build_failures) + " build error" +
+                  (build_failures == 1 ? "" : "s") + " in the emitted code\n";
+    result.exit_code = k_exit_strict;
+  } else if (options.strict &&
       std::any_of(t.diagnostics.begin(), t.diagnostics.end(), counts_as_untranslated)) {
     result.out += "gc2cl: --strict: unsupported constructs or leftovers remain\n";
     result.exit_code = k_exit_strict;

@@ -35,6 +35,7 @@ struct TranslateOptions {
   bool strict = false;
   bool dry_run = false;
   bool force = false;
+  bool check = false;        // build every emitted .cl (OpenCL device) and .cpp (system compiler)
 };
 
 struct CommandResult {
@@ -56,6 +57,18 @@ struct Translation {
   int translation_units = 0;
 };
 
+// `translate --check`: builds what is emitted. An empty callback skips that half.
+struct BuildCheck {
+  // Builds one emitted .cl (`cl_rel` relative to OUT); false, with the build log, on failure.
+  std::function<bool(const std::string& cl_text, const std::string& cl_rel, std::string* log)>
+      build_cl;
+  // Compiles one emitted .cpp (relative to OUT) once every output but the report is written;
+  // false, with the compiler's output, on failure.
+  std::function<bool(const std::string& cpp_rel, std::string* output)> compile_cpp;
+  std::string out_prefix;             // the folder the compiler sees OUT as ("<prefix>/a.cpp")
+  std::vector<Diagnostic> notes;      // e.g. "device check skipped"; go into the report
+};
+
 // Receives each output file as soon as it is made; returns false to stop (a write failed).
 using OutputSink = std::function<bool(const OutputFile&)>;
 
@@ -65,7 +78,7 @@ using OutputSink = std::function<bool(const OutputFile&)>;
 // empty, so memory does not grow with the export; without one they are collected in `files`.
 Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
                              const TargetProfile& target, bool with_diff,
-                             const OutputSink& sink = {});
+                             const OutputSink& sink = {}, const BuildCheck* check = nullptr);
 
 CommandResult run_translate(const TranslateOptions& options);
 CommandResult run_scan(const std::string& export_dir, const RulesetChoice& rules,

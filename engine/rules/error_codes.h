@@ -34,6 +34,11 @@ inline constexpr const char* k_unmapped = "GC2CL-E042";
 inline constexpr const char* k_example_failed = "GC2CL-E043";
 inline constexpr const char* k_no_examples = "GC2CL-E044";
 
+// translate --check (exit code 3).
+inline constexpr const char* k_cl_build_failed = "GC2CL-E060";     // an emitted .cl does not build
+inline constexpr const char* k_cpp_compile_failed = "GC2CL-E061";  // an emitted .cpp does not compile
+inline constexpr const char* k_check_skipped = "GC2CL-W062";       // no OpenCL device / compiler
+
 // Findings.
 inline constexpr const char* k_report_rule_default = "GC2CL-W100";
 inline constexpr const char* k_leftover_device = "GC2CL-W301";

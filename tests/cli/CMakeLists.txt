@@ -11,6 +11,11 @@ add_test(NAME cli:end-to-end
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:end-to-end PROPERTIES LABELS "cli" TIMEOUT 300)
 
+add_test(NAME cli:translate-check
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:translate-check PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
   add_subdirectory(bad_input)
 endif()

@@ -1,0 +1,314 @@
+#include "pipeline/build_check.h"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#define CL_TARGET_OPENCL_VERSION 120
+#include <CL/cl.h>
+
+#ifndef GC2CL_SOURCE_ROOT
+#define GC2CL_SOURCE_ROOT "."
+#endif
+
+extern char** environ;
+
+namespace gc2cl {
+
+namespace fs = std::filesystem;
+
+// The OpenCL entry points the check uses, resolved from libOpenCL.so.1 at run time.
+struct ClDeviceCompiler::Api {
+  void* lib = nullptr;
+  decltype(&clGetPlatformIDs) get_platforms = nullptr;
+  decltype(&clGetDeviceIDs) get_devices = nullptr;
+  decltype(&clGetDeviceInfo) device_info = nullptr;
+  decltype(&clCreateContext) create_context = nullptr;
+  decltype(&clReleaseContext) release_context = nullptr;
+  decltype(&clCreateProgramWithSource) create_program = nullptr;
+  decltype(&clBuildProgram) build_program = nullptr;
+  decltype(&clGetProgramBuildInfo) build_info = nullptr;
+  decltype(&clReleaseProgram) release_program = nullptr;
+  cl_device_id device = nullptr;
+  cl_context context = nullptr;
+};
+
+namespace {
+template <typename F>
+bool resolve(void* lib, const char* name, F* f) {
+  *f = reinterpret_cast<F>(dlsym(lib, name));
+  return *f != nullptr;
+}
+}  // namespace
+
+ClDeviceCompiler::ClDeviceCompiler() : m_api(std::make_unique<Api>()) {
+  Api& a = *m_api;
+  a.lib = dlopen("libOpenCL.so.1", RTLD_NOW | RTLD_LOCAL);
+  if (a.lib == nullptr) a.lib = dlopen("libOpenCL.so", RTLD_NOW | RTLD_LOCAL);
+  if (a.lib == nullptr) {
+    m_why = "libOpenCL.so.1 not found";
+    return;
+  }
+  if (!resolve(a.lib, "clGetPlatformIDs", &a.get_platforms) ||
+      !resolve(a.lib, "clGetDeviceIDs", &a.get_devices) ||
+      !resolve(a.lib, "clGetDeviceInfo", &a.device_info) ||
+      !resolve(a.lib, "clCreateContext", &a.create_context) ||
+      !resolve(a.lib, "clReleaseContext", &a.release_context) ||
+      !resolve(a.lib, "clCreateProgramWithSource", &a.create_program) ||
+      !resolve(a.lib, "clBuildProgram", &a.build_program) ||
+      !resolve(a.lib, "clGetProgramBuildInfo", &a.build_info) ||
+      !resolve(a.lib, "clReleaseProgram", &a.release_program)) {
+    m_why = "libOpenCL.so.1 lacks OpenCL 1.2 entry points";
+    return;
+  }
+  cl_uint count = 0;
+  if (a.get_platforms(0, nullptr, &count) != CL_SUCCESS || count == 0) {
+    m_why = "no OpenCL platform";
+    return;
+  }
+  std::vector<cl_platform_id> platforms(count);
+  a.get_platforms(count, platforms.data(), nullptr);
+  for (cl_platform_id p : platforms) {
+    if (a.get_devices(p, CL_DEVICE_TYPE_ALL, 1, &a.device, nullptr) == CL_SUCCESS) break;
+    a.device = nullptr;
+  }
+  if (a.device == nullptr) {
+    m_why = "no OpenCL device";
+    return;
+  }
+  char name[256] = {0};
+  a.device_info(a.device, CL_DEVICE_NAME, sizeof name - 1, name, nullptr);
+  m_device_name = name;
+  cl_int err = CL_SUCCESS;
+  a.context = a.create_context(nullptr, 1, &a.device, nullptr, nullptr, &err);
+  if (err != CL_SUCCESS || a.context == nullptr) {
+    m_why = "cannot create an OpenCL context (error " + std::to_string(err) + ")";
+    a.context = nullptr;
+    return;
+  }
+  m_ready = true;
+}
+
+ClDeviceCompiler::~ClDeviceCompiler() {
+  if (m_api->context != nullptr) m_api->release_context(m_api->context);
+  // libOpenCL stays loaded: ICDs may register exit handlers.
+}
+
+bool ClDeviceCompiler::build(const std::string& text, const std::string& options,
+                             std::string* log) const {
+  const Api& a = *m_api;
+  log->clear();
+  if (!m_ready) return false;
+  const char* src = text.c_str();
+  const std::size_t len = text.size();
+  cl_int err = CL_SUCCESS;
+  cl_program prog = a.create_program(a.context, 1, &src, &len, &err);
+  if (err != CL_SUCCESS || prog == nullptr) {
+    *log = "clCreateProgramWithSource failed (error " + std::to_string(err) + ")";
+    return false;
+  }
+  // Some ICDs (PoCL) also print the compiler's summary ("3 warnings generated.") on stderr: the
+  // log below is what counts, so stderr is silenced for the build.
+  std::fflush(stderr);
+  const int saved = dup(STDERR_FILENO);
+  const int null_fd = open("/dev/null", O_WRONLY);
+  if (saved >= 0 && null_fd >= 0) dup2(null_fd, STDERR_FILENO);
+  err = a.build_program(prog, 1, &a.device, options.c_str(), nullptr, nullptr);
+  std::fflush(stderr);
+  if (saved >= 0 && null_fd >= 0) dup2(saved, STDERR_FILENO);
+  if (null_fd >= 0) close(null_fd);
+  if (saved >= 0) close(saved);
+  std::size_t size = 0;
+  a.build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);
+  std::string text_log(size, '\0');
+  if (size > 0) a.build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, size, text_log.data(), nullptr);
+  while (!text_log.empty() && (text_log.back() == '\0' || text_log.back() == '\n')) text_log.pop_back();
+  a.release_program(prog);
+  if (err != CL_SUCCESS && text_log.empty()) {
+    text_log = "clBuildProgram failed (error " + std::to_string(err) + ")";
+  }
+  *log = std::move(text_log);
+  return err == CL_SUCCESS;
+}
+
+std::string normalize_build_log(const std::string& log, const std::string& cl_name) {
+  static const char* const k_kinds[] = {"fatal error", "error", "warning", "note"};
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < log.size()) {
+    std::size_t nl = log.find('\n', pos);
+    if (nl == std::string::npos) nl = log.size();
+    std::string line = log.substr(pos, nl - pos);
+    pos = nl + 1;
+    for (const char* kind : k_kinds) {
+      const std::string lead = std::string(kind) + ": ";
+      if (line.compare(0, lead.size(), lead) != 0) continue;
+      // "error: PATH:L:C: MESSAGE" (PoCL) -> "PATH:L:C: error: MESSAGE"
+      const std::size_t cl = line.find(".cl:", lead.size());
+      if (cl == std::string::npos) break;
+      std::size_t p = cl + 4, numbers = 0;
+      while (p < line.size() && numbers < 2) {
+        const std::size_t colon = line.find(':', p);
+        if (colon == std::string::npos || colon == p ||
+            line.substr(p, colon - p).find_first_not_of("0123456789") != std::string::npos) {
+          break;
+        }
+        ++numbers;
+        p = colon + 1;
+      }
+      if (numbers == 0) break;
+      std::string message = line.substr(p);
+      if (!message.empty() && message[0] == ' ') message.erase(0, 1);
+      line = cl_name + line.substr(cl + 3, p - cl - 3) + " " + kind + ": " + message;
+      break;
+    }
+    // "TMP/x.cl:L:C: error: ..." -> "NAME:L:C: error: ..."
+    const std::size_t cl = line.find(".cl:");
+    const std::size_t space = line.find(' ');
+    if (cl != std::string::npos && (space == std::string::npos || cl < space) &&
+        line.compare(0, cl_name.size() + 1, cl_name + ":") != 0) {
+      line = cl_name + line.substr(cl + 3);
+    }
+    out += line;
+    if (nl < log.size()) out += '\n';
+  }
+  return out;
+}
+
+std::vector<CompilerMessage> parse_compiler_messages(const std::string& output) {
+  std::vector<CompilerMessage> out;
+  std::size_t pos = 0;
+  while (pos < output.size()) {
+    std::size_t nl = output.find('\n', pos);
+    if (nl == std::string::npos) nl = output.size();
+    const std::string line = output.substr(pos, nl - pos);
+    pos = nl + 1;
+    // FILE:LINE:COL: SEVERITY: MESSAGE, FILE may hold ':' only before the last two numbers.
+    static const char* const k_kinds[] = {"fatal error", "error", "warning", "note"};
+    for (const char* kind : k_kinds) {
+      const std::string marker = std::string(": ") + kind + ": ";
+      const std::size_t m = line.find(marker);
+      if (m == std::string::npos) continue;
+      const std::string head = line.substr(0, m);  // FILE:LINE:COL or FILE:LINE
+      std::size_t c2 = head.rfind(':');
+      if (c2 == std::string::npos) break;
+      std::size_t c1 = head.rfind(':', c2 - 1);
+      auto digits = [](const std::string& s) {
+        return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+      };
+      CompilerMessage msg;
+      if (c1 != std::string::npos && digits(head.substr(c1 + 1, c2 - c1 - 1)) &&
+          digits(head.substr(c2 + 1))) {
+        msg.file = head.substr(0, c1);
+        msg.line = std::stoi(head.substr(c1 + 1, c2 - c1 - 1));
+        msg.col = std::stoi(head.substr(c2 + 1));
+      } else if (digits(head.substr(c2 + 1))) {
+        msg.file = head.substr(0, c2);
+        msg.line = std::stoi(head.substr(c2 + 1));
+      } else {
+        break;
+      }
+      msg.severity = kind;
+      msg.message = line.substr(m + marker.size());
+      out.push_back(std::move(msg));
+      break;
+    }
+  }
+  return out;
+}
+
+ProcessResult run_process(const std::vector<std::string>& argv) {
+  ProcessResult r;
+  if (argv.empty()) return r;
+  int fds[2];
+  if (pipe(fds) != 0) return r;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  // Messages in the C locale: plain quotes, the same bytes on every machine.
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::strncmp(*e, "LC_ALL=", 7) != 0 && std::strncmp(*e, "LANGUAGE=", 9) != 0) {
+      env_strings.emplace_back(*e);
+    }
+  }
+  env_strings.emplace_back("LC_ALL=C");
+  std::vector<char*> env;
+  for (std::string& e : env_strings) env.push_back(e.data());
+  env.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  if (rc != 0) {
+    close(fds[0]);
+    return r;
+  }
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = read(fds[0], buf, sizeof buf);
+    if (n > 0) r.output.append(buf, static_cast<std::size_t>(n));
+    else if (n == 0 || errno != EINTR) break;
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  r.ran = !(WIFEXITED(status) && WEXITSTATUS(status) == 127);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+LineMap::LineMap(const Document& doc) : m_source(doc.original().path()), m_doc(doc) {
+  const std::string& t = doc.text();
+  m_line_starts.push_back(0);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] == '\n') m_line_starts.push_back(i + 1);
+  }
+}
+
+bool LineMap::map(int line, int col, int* source_line, int* source_col) const {
+  if (line < 1 || static_cast<std::size_t>(line) > m_line_starts.size()) return false;
+  const std::size_t begin = m_line_starts[static_cast<std::size_t>(line) - 1];
+  const std::size_t end = static_cast<std::size_t>(line) < m_line_starts.size()
+                              ? m_line_starts[static_cast<std::size_t>(line)]
+                              : m_doc.text().size();
+  std::size_t src = 0;
+  const std::size_t at = begin + static_cast<std::size_t>(col > 0 ? col - 1 : 0);
+  bool found = at < end && m_doc.source_offset(at, &src);
+  for (std::size_t o = begin; !found && o < end; ++o) found = m_doc.source_offset(o, &src);
+  if (!found) return false;
+  const LineCol lc = m_doc.original().line_col(src);
+  *source_line = lc.line;
+  *source_col = lc.col;
+  return true;
+}
+
+std::string helper_runtime_dir(const std::string& which) {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path prefix = exe.parent_path() / "..";
+    const fs::path installed = which == "device" ? prefix / "share" / "gc2cl" / "device"
+                                                 : prefix / "include" / "gc2cl";
+    if (fs::exists(installed / (which == "device" ? "gc2cl_device.h" : "opencl_helper.h"), ec)) {
+      return installed.lexically_normal().string();
+    }
+  }
+  return std::string(GC2CL_SOURCE_ROOT) + "/helper_runtime/" + which;
+}
+
+}  // namespace gc2cl

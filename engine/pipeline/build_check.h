@@ -1,0 +1,79 @@
+// Building what `translate --check` emitted: every .cl on the first available OpenCL device and
+// every .cpp with the system C++ compiler, with the compiler messages mapped back to the original
+// .cu lines through the documents' provenance. libOpenCL is opened at run time (dlopen), so the
+// engine has no link dependency on OpenCL and a machine without it just skips the device check.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "diagnostic.h"
+#include "rules/document.h"
+
+namespace gc2cl {
+
+// The first OpenCL device of the first platform that has one.
+class ClDeviceCompiler {
+ public:
+  ClDeviceCompiler();
+  ~ClDeviceCompiler();
+  ClDeviceCompiler(const ClDeviceCompiler&) = delete;
+  ClDeviceCompiler& operator=(const ClDeviceCompiler&) = delete;
+  bool available() const { return m_ready; }
+  const std::string& unavailable_reason() const { return m_why; }
+  const std::string& device_name() const { return m_device_name; }
+  // Builds `text` with `options`; false (with the build log) when the build fails.
+  bool build(const std::string& text, const std::string& options, std::string* log) const;
+
+ private:
+  struct Api;
+  std::unique_ptr<Api> m_api;
+  bool m_ready = false;
+  std::string m_why;
+  std::string m_device_name;
+};
+
+// One "FILE:LINE:COL: error|warning: MESSAGE" line of a compiler's output (clang, gcc, PoCL).
+struct CompilerMessage {
+  std::string file;
+  int line = 0;
+  int col = 0;
+  std::string severity;  // "error", "warning", "fatal error", "note"
+  std::string message;
+};
+std::vector<CompilerMessage> parse_compiler_messages(const std::string& output);
+
+// An OpenCL build log made deterministic and parseable: the ICD's temporary file names become
+// `cl_name`, PoCL's "error: FILE:L:C: MESSAGE" becomes "FILE:L:C: error: MESSAGE".
+std::string normalize_build_log(const std::string& log, const std::string& cl_name);
+
+// Runs `argv` (argv[0] looked up in PATH), capturing stdout and stderr. `ran` false: it could not
+// be started (no compiler). Returns the exit status (0 = success).
+struct ProcessResult {
+  bool ran = false;
+  int status = -1;
+  std::string output;
+};
+ProcessResult run_process(const std::vector<std::string>& argv);
+
+// Output line -> original source position, made from a document before its text is handed on.
+class LineMap {
+ public:
+  LineMap() = default;
+  explicit LineMap(const Document& doc);
+  // Maps an output line:col to the original file's line:col; false when the line is generated
+  // text standing for no source bytes.
+  bool map(int line, int col, int* source_line, int* source_col) const;
+  const std::string& source_path() const { return m_source; }
+
+ private:
+  std::string m_source;
+  std::vector<std::size_t> m_line_starts;  // output offsets
+  Document m_doc;
+};
+
+// helper_runtime/<which> ("include" or "device") of the source tree, or of the install
+// (../include/gc2cl, ../share/gc2cl/device beside the executable).
+std::string helper_runtime_dir(const std::string& which);
+
+}  // namespace gc2cl

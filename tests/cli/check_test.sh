@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# `gc2cl translate --check`: every emitted .cl is built on an OpenCL device and every .cpp compiled
+# with the system compiler; errors come back at the ORIGINAL .cu lines (GC2CL-E060/E061), a kernel
+# whose .cl does not build is reported unsupported (never translated), exit 3; no OpenCL platform
+# is a warning (GC2CL-W062), not an error. Compares stderr/stdout exactly.
+#   tests/cli/check_test.sh GC2CL SOURCE_ROOT
+set -uo pipefail
+gc2cl=$(realpath "${1:?usage: check_test.sh GC2CL SOURCE_ROOT}")
+root=$(realpath "${2:?usage: check_test.sh GC2CL SOURCE_ROOT}")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+same() {  # NAME WANT_FILE GOT_FILE
+  if cmp -s "$2" "$3"; then pass "$1"; else fail "$1"; diff -u "$2" "$3" | head -30; fi
+}
+command -v c++ >/dev/null || { echo "no c++: skipped"; exit 77; }
+cp -r "$root/tests/cli/data/check_export" "$work/export"
+cd "$work"
+
+# --- no OpenCL platform: the device half is skipped with a warning, the host half still runs
+OCL_ICD_VENDORS=$work/no-vendors "$gc2cl" translate export -o out0 --check >got0.out 2>got0.err
+rc=$?
+[ $rc -eq 3 ] && pass "no platform: host error still exits 3" || fail "no platform: exit $rc"
+cat >want0.err <<'X'
+warning[GC2CL-W062]: --check: no OpenCL platform: the OpenCL build of the .cl files was skipped
+scale.cu:48:3: error[GC2CL-E061]: C++ compile fails at scale.cpp:33: 'undeclared_host_counter' was not declared in this scope
+X
+same "no platform: stderr" want0.err got0.err
+
+# --- without --check nothing is built
+"$gc2cl" translate export -o out1 >/dev/null 2>got1.err
+[ $? -eq 0 ] && pass "without --check: exit 0" || fail "without --check: exit"
+[ -s got1.err ] && fail "without --check: no diagnostics expected" || pass "without --check: quiet"
+
+# --- with a device
+"$gc2cl" translate export -o probe --check >/dev/null 2>probe.err
+if grep -q 'GC2CL-W062' probe.err; then
+  echo "no OpenCL device: the device half is skipped ($(head -1 probe.err))"
+  [ $failures -eq 0 ] && exit 77 || exit 1
+fi
+"$gc2cl" translate export -o out2 --check >got2.out 2>got2.err
+rc=$?
+[ $rc -eq 3 ] && pass "--check with build errors: exit 3" || fail "--check: exit $rc"
+cat >want2.err <<'X'
+scale.cu:34:12: error[GC2CL-E060]: OpenCL build fails at scale.cl:21: use of undeclared identifier 'not_an_opencl_function'
+  hint: reported unsupported (the build fails with them): scale_kernel2
+scale.cu:48:3: error[GC2CL-E061]: C++ compile fails at scale.cpp:33: 'undeclared_host_counter' was not declared in this scope
+X
+same "--check: stderr" want2.err got2.err
+cat >want2.out <<X
+gc2cl: translated 1 translation unit, 2 kernels (1 translated, 1 unsupported); 2 errors, 0 warnings
+gc2cl: wrote 5 files to out2 (report: gc2cl-report.json)
+gc2cl: --check: 2 build errors in the emitted code
+X
+same "--check: stdout" want2.out got2.out
+python3 - out2/gc2cl-report.json <<'PY' && pass "report: kernel2 unsupported with the build error" || fail "report"
+import json, sys
+r = json.load(open(sys.argv[1]))
+k = {x["name"]: x for x in r["kernels"]}
+assert k["scale_kernel1"]["status"] == "translated", k
+assert k["scale_kernel2"]["status"] == "unsupported", k
+assert k["scale_kernel2"]["reason"] == ("the OpenCL build fails: scale.cl:13:12: error: use of "
+                                        "undeclared identifier 'not_an_opencl_function'"), k
+assert k["scale_kernel2"]["cl_file"] == ""
+assert r["summary"]["kernels_unsupported"] == 1
+codes = [(d["code"], d["file"], d["line"]) for d in r["diagnostics"]]
+assert codes == [("GC2CL-E060", "scale.cu", 34), ("GC2CL-E061", "scale.cu", 48)], codes
+PY
+grep -q 'scale_kernel2 is not translated' out2/scale.cl && pass "the failing kernel is cut from scale.cl" || fail "scale.cl still defines scale_kernel2"
+grep -q 'not_an_opencl_function' out2/scale.cl && fail "scale.cl keeps the failing call" || true
+# Deterministic: a second run gives the same bytes (no temporary file names in the report).
+"$gc2cl" translate export -o out3 --check >/dev/null 2>&1
+diff -r out2 out3 >/dev/null && pass "--check output is deterministic" || fail "--check output differs between runs"
+
+# --- a clean export builds: exit 0, no diagnostics
+"$gc2cl" translate "$root/frenet_case/gpucoder_export" -o out4 --check >got4.out 2>got4.err
+rc=$?
+[ $rc -eq 0 ] && pass "frenet export: --check exit 0" || { fail "frenet export: --check exit $rc"; cat got4.err; }
+[ -s got4.err ] && { fail "frenet export: --check printed diagnostics"; cat got4.err; } || pass "frenet export: nothing printed on stderr"
+
+echo "$failures failure(s)"
+[ $failures -eq 0 ]
