@@ -109,6 +109,17 @@ else()
   frenet_variant_exe(frenet_bench bench/frenet_bench.cc)
 endif()
 
+# frenet_case/translated/: the checked-in gc2cl output (review copy). Refresh it with the
+# just-built gc2cl: cmake --build <build> --target frenet_translated_refresh
+if(TARGET gc2cl)
+  add_custom_target(frenet_translated_refresh
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/translated_fresh.sh refresh $<TARGET_FILE:gc2cl>
+            ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export ${CMAKE_CURRENT_SOURCE_DIR}/translated
+    DEPENDS gc2cl
+    COMMENT "gc2cl: refreshing frenet_case/translated/"
+    VERBATIM)
+endif()
+
 if(NOT GC2CL_BUILD_TESTS)
   return()
 endif()
@@ -198,3 +209,11 @@ set_tests_properties(frenet_run_open_loop_trace_handwritten PROPERTIES
 add_test(NAME frenet_run_trace_format COMMAND frenet_run --variant baseline --cycles 2 --trace)
 set_tests_properties(frenet_run_trace_format PROPERTIES LABELS frenet PASS_REGULAR_EXPRESSION
   "^cycle=0 winner=[0-9]+ cost=[-0-9.e+]+ feasible=[0-9]+\ncycle=1 winner=[0-9]+ cost=[-0-9.e+]+ feasible=[0-9]+\n$")
+
+# The checked-in translation is what this gc2cl emits, byte for byte.
+if(TARGET gc2cl)
+  add_test(NAME frenet_translated_checked_in_fresh
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/translated_fresh.sh check $<TARGET_FILE:gc2cl>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/gpucoder_export ${CMAKE_CURRENT_SOURCE_DIR}/translated)
+  set_tests_properties(frenet_translated_checked_in_fresh PROPERTIES LABELS "frenet;golden")
+endif()

@@ -1,0 +1,36 @@
+//
+// File: frenet_planner_initialize.cu
+//
+// GPU Coder version                    : 24.1
+// CUDA/C/C++ source code generated on  : 13-Dec-2026 09:12:40
+//
+
+// Include Files
+#include "opencl_helper.h"
+#include "frenet_planner_initialize.h"
+#include "frenet_planner_data.h"
+#include <stdio.h>
+
+// Function Definitions
+//
+// Arguments    : void
+// Return Type  : void
+//
+void frenet_planner_initialize()
+{
+  cudaError_t errCode;
+  errCode = cudaGetLastError();
+  if (errCode != cudaSuccess) {
+    fprintf(stderr, "ERR[%d] %s:%s\n", errCode, cudaGetErrorName(errCode),
+            cudaGetErrorString(errCode));
+    exit(errCode);
+  }
+
+  isInitialized_frenet_planner = true;
+}
+
+//
+// File trailer for frenet_planner_initialize.cu
+//
+// [EOF]
+//
