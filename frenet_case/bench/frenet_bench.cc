@@ -279,7 +279,8 @@ std::string machine_line()
   return text;
 }
 
-void print_result(const Options& opt, const Config& c, const Accum& a)
+// baseline_median_ms: the baseline's median at the same candidate count in the same run (0: none).
+void print_result(const Options& opt, const Config& c, const Accum& a, double baseline_median_ms)
 {
   const double med = quantile(a.cycle_ms, 0.5);
   const double p90 = quantile(a.cycle_ms, 0.9);
@@ -309,6 +310,7 @@ void print_result(const Options& opt, const Config& c, const Accum& a)
       std::printf("  kernel %7.3f host %7.3f ms", quantile(a.kernel_ms, 0.5),
                   quantile(a.host_ms, 0.5));
     }
+    if (baseline_median_ms > 0.0) std::printf("  speed-up %.2fx", baseline_median_ms / med);
     std::printf("\n");
   }
   std::fflush(stdout);
@@ -388,7 +390,11 @@ int run_latency(const Options& opt, const std::string& self)
         accumulate(r, acc[i]);
       }
     }
-    for (size_t i = 0; i < configs.size(); ++i) print_result(opt, configs[i], acc[i]);
+    double baseline_ms = 0.0;
+    for (size_t i = 0; i < configs.size(); ++i) {
+      if (configs[i].variant == "baseline") baseline_ms = quantile(acc[i].cycle_ms, 0.5);
+    }
+    for (size_t i = 0; i < configs.size(); ++i) print_result(opt, configs[i], acc[i], baseline_ms);
   }
   std::fprintf(stderr, "# end, %s\n", machine_line().c_str());
   return 0;
