@@ -23,6 +23,8 @@ const char* k_usage =
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
     "  gc2cl rules list|test|lint [--ruleset DIR] [--extra-rules DIR]...\n"
+    "  gc2cl rules explain ID [--report gc2cl-report.json] [--ruleset DIR] [--extra-rules DIR]...\n"
+    "  gc2cl rules new AREA/NAME [--ruleset DIR | --extra-rules DIR]\n"
     "  gc2cl --version | --help\n"
     "\n"
     "exit codes: 0 ok, 1 usage, 2 invalid ruleset/target/input or refused out-dir,\n"
@@ -165,15 +167,27 @@ int run(int argc, char** argv) {
                                   args.target, args.strict));
   }
   if (command == "rules") {
-    if (!parse(argc, argv, 2, {"--ruleset", "--extra-rules"}, &args, &error)) {
+    if (!parse(argc, argv, 2, {"--ruleset", "--extra-rules", "--report"}, &args, &error)) {
       return usage_error(error);
     }
-    if (args.positional.size() != 1) return usage_error("rules takes one of list, test, lint");
+    if (args.positional.empty()) return usage_error("rules takes one of list, test, lint, explain, new");
     const std::string& action = args.positional[0];
+    const gc2cl::RulesetChoice choice{args.ruleset, args.extra_rules};
+    if (action == "explain" || action == "new") {
+      if (args.positional.size() != 2) {
+        return usage_error("rules " + action + " takes one " + (action == "new" ? "AREA/NAME" : "rule ID"));
+      }
+      if (action == "new" && !args.report.empty()) return usage_error("unknown option '--report'");
+      return finish(action == "explain"
+                        ? gc2cl::run_rules_explain(args.positional[1], choice, args.report)
+                        : gc2cl::run_rules_new(args.positional[1], choice));
+    }
+    if (!args.report.empty()) return usage_error("unknown option '--report'");
+    if (args.positional.size() != 1) return usage_error("rules takes one of list, test, lint, explain, new");
     if (action != "list" && action != "test" && action != "lint") {
       return usage_error("unknown rules action '" + action + "'");
     }
-    return finish(gc2cl::run_rules(action, {args.ruleset, args.extra_rules}));
+    return finish(gc2cl::run_rules(action, choice));
   }
   return usage_error("unknown command '" + command + "'");
 }

@@ -84,6 +84,12 @@ CommandResult run_translate(const TranslateOptions& options);
 CommandResult run_scan(const std::string& export_dir, const RulesetChoice& rules,
                        const std::string& target, bool strict);
 CommandResult run_rules(const std::string& action, const RulesetChoice& rules);  // list|test|lint
+// `rules explain ID [--report F]`: the rule's pattern, holes, scope, phase, status, examples (and
+// its hit count in a report F). `rules new AREA/NAME`: scaffolds AREA/NAME.yaml in the last
+// --extra-rules folder or the ruleset's first rule folder; never overwrites (rules_commands.cc).
+CommandResult run_rules_explain(const std::string& id, const RulesetChoice& rules,
+                                const std::string& report_path);
+CommandResult run_rules_new(const std::string& id, const RulesetChoice& rules);
 
 std::string builtin_ruleset_dir();   // rulesets/gpucoder of the source tree or the install
 std::string gc2cl_version();

@@ -16,6 +16,11 @@ add_test(NAME cli:translate-check
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:translate-check PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+add_test(NAME cli:rules-tools
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rules_tools_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:rules-tools PROPERTIES LABELS "cli" TIMEOUT 300)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
   add_subdirectory(bad_input)
 endif()
