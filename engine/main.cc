@@ -3,7 +3,9 @@
 // it is also the one place an unexpected exception is caught.
 #include <unistd.h>
 
+#include <algorithm>
 #include <exception>
+#include <thread>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -18,7 +20,7 @@ const char* k_usage =
     "usage:\n"
     "  gc2cl translate EXPORT -o OUT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "                  [--report FILE] [--diff FILE] [--sarif FILE] [--strict] [--dry-run] [--force]\n"
-    "                  [--check]\n"
+    "                  [--check] [--jobs N] [--quiet | --verbose]\n"
     "  gc2cl diff EXPORT [--annotate] [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
@@ -50,6 +52,8 @@ struct Args {
   std::string out, ruleset, target, report, diff, sarif;
   std::vector<std::string> extra_rules;
   bool strict = false, dry_run = false, force = false, annotate = false, check = false;
+  bool quiet = false, verbose = false;
+  std::string jobs;
 };
 
 // Parses options shared by the subcommands; `allowed` lists the ones this subcommand takes.
@@ -72,6 +76,8 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       if (a == "--dry-run") { args->dry_run = true; continue; }
       if (a == "--force") { args->force = true; continue; }
       if (a == "--check") { args->check = true; continue; }
+      if (a == "--quiet" || a == "-q") { args->quiet = true; continue; }
+      if (a == "--verbose" || a == "-v") { args->verbose = true; continue; }
       if (a == "--annotate") { args->annotate = true; continue; }
       if (i + 1 >= argc) {
         *error = "option '" + a + "' needs a value";
@@ -85,6 +91,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       else if (a == "--report") args->report = v;
       else if (a == "--diff") args->diff = v;
       else if (a == "--sarif") args->sarif = v;
+      else if (a == "--jobs" || a == "-j") args->jobs = v;
       continue;
     }
     args->positional.push_back(a);
@@ -108,7 +115,8 @@ int run(int argc, char** argv) {
   if (command == "translate") {
     if (!parse(argc, argv, 2,
                {"-o", "--ruleset", "--extra-rules", "--target", "--report", "--diff", "--sarif",
-                "--strict", "--dry-run", "--force", "--check"},
+                "--strict", "--dry-run", "--force", "--check", "--jobs", "-j", "--quiet", "-q",
+                "--verbose", "-v"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -125,6 +133,19 @@ int run(int argc, char** argv) {
     options.dry_run = args.dry_run;
     options.force = args.force;
     options.check = args.check;
+    if (args.quiet && args.verbose) return usage_error("--quiet and --verbose exclude each other");
+    options.noise = args.quiet     ? gc2cl::TranslateOptions::Noise::Quiet
+                    : args.verbose ? gc2cl::TranslateOptions::Noise::Verbose
+                                   : gc2cl::TranslateOptions::Noise::Normal;
+    options.progress = isatty(STDERR_FILENO) != 0;
+    if (!args.jobs.empty()) {
+      // --jobs N: N translation units at once; 0 = one per hardware thread. Default 1.
+      if (args.jobs.size() > 4 || args.jobs.find_first_not_of("0123456789") != std::string::npos) {
+        return usage_error("--jobs takes a number (0 = one per hardware thread)");
+      }
+      const int n = std::stoi(args.jobs);
+      options.jobs = n > 0 ? n : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    }
     gc2cl::CommandResult result = gc2cl::run_translate(options);
     if (!args.sarif.empty() && !args.dry_run &&
         (result.exit_code == gc2cl::k_exit_ok || result.exit_code == gc2cl::k_exit_strict)) {
@@ -135,6 +156,14 @@ int run(int argc, char** argv) {
                                       sarif_error, ""});
         result.exit_code = gc2cl::k_exit_write;
       }
+    }
+    if (args.quiet) {  // errors only
+      std::vector<gc2cl::Diagnostic> errors;
+      for (gc2cl::Diagnostic& d : result.diagnostics) {
+        if (d.severity == gc2cl::Severity::Error) errors.push_back(std::move(d));
+      }
+      result.diagnostics = std::move(errors);
+      result.out.clear();
     }
     return finish(result);
   }

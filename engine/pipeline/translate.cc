@@ -2,13 +2,17 @@
 #include "pipeline/translate.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "pipeline/build_check.h"
 #include "pipeline/inventory.h"
@@ -409,6 +413,32 @@ std::string export_name_of(const std::string& export_dir) {
   return name;
 }
 
+// A terminal shows a progress line from this many inventory entries on.
+constexpr std::size_t k_progress_min_files = 20;
+
+// --verbose: one line per file, then which rules fired.
+std::string verbose_lines(const Translation& t) {
+  std::ostringstream o;
+  for (const auto& [source, outputs] : t.file_outputs) {
+    o << "gc2cl: " << source << " ->";
+    if (outputs.empty()) o << " (nothing)";
+    for (const std::string& out : outputs) o << " " << out;
+    o << "\n";
+  }
+  int fired = 0;
+  std::vector<std::pair<int, std::string>> by_hits;
+  for (const auto& [id, n] : t.rule_hits) {
+    if (n > 0) {
+      ++fired;
+      by_hits.emplace_back(-n, id);
+    }
+  }
+  std::sort(by_hits.begin(), by_hits.end());
+  o << "gc2cl: rules: " << fired << " of " << t.rule_hits.size() << " fired\n";
+  for (const auto& [minus_n, id] : by_hits) o << "gc2cl:   " << -minus_n << "\t" << id << "\n";
+  return o.str();
+}
+
 std::string summary_line(const Translation& t, const std::string& verb) {
   int errors = 0, warnings = 0, unsupported = 0;
   for (const Diagnostic& d : t.diagnostics) {
@@ -441,9 +471,111 @@ std::string builtin_ruleset_dir() {
   return std::string(GC2CL_SOURCE_ROOT) + "/rulesets/gpucoder";
 }
 
+namespace {
+
+// One CUDA TU translated (by a worker thread when --jobs > 1), waiting to be emitted in order.
+struct TuWork {
+  const InventoryEntry* entry = nullptr;
+  bool failed = false;
+  std::vector<Diagnostic> diagnostics;
+  RuleHits hits;
+  std::shared_ptr<const SourceText> src;
+  std::string cpp, cl;
+  Document host;
+  bool has_device = false;
+  Document device;
+  std::vector<KernelRecord> kernels;
+  std::unique_ptr<LineMap> host_map;  // --check
+};
+
+bool load_source(const fs::path& root, const InventoryEntry& e, std::vector<Diagnostic>* diags,
+                 std::shared_ptr<const SourceText>* out) {
+  std::string bytes;
+  if (!read_file(root / e.relative_path, &bytes)) {
+    diags->push_back(error_diag(codes::k_input, e.relative_path, "cannot read file"));
+    return false;
+  }
+  if ((e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain ||
+       e.kind == FileKind::Header) &&
+      bytes.find('\0') != std::string::npos) {
+    diags->push_back(error_diag(codes::k_input, e.relative_path,
+                                "binary file (NUL bytes) where CUDA source was expected",
+                                "remove it from the export or rename it"));
+    return false;
+  }
+  *out = std::make_shared<const SourceText>(e.relative_path, std::move(bytes));
+  return true;
+}
+
+void note_unterminated(const SourceText& src, std::vector<Diagnostic>* diags) {
+  if (!src.has_unterminated_literal()) return;
+  Diagnostic d;
+  d.code = codes::k_unterminated;
+  d.severity = Severity::Warning;
+  d.file = src.path();
+  const LineCol lc = src.line_col(src.unterminated_offset());
+  d.line = lc.line;
+  d.col = lc.col;
+  d.message = "unterminated comment or literal: the rest of the file is not seen as code";
+  diags->push_back(std::move(d));
+}
+
+void translate_tu(const fs::path& root, const RuleEngine& engine, const TargetProfile& target,
+                  const std::vector<HeaderSource>& headers, const BuildCheck* check, TuWork* w) {
+  const InventoryEntry& e = *w->entry;
+  engine.register_rules(&w->hits);
+  if (!load_source(root, e, &w->diagnostics, &w->src)) {
+    w->failed = true;
+    return;
+  }
+  const SourceText& src = *w->src;
+  note_unterminated(src, &w->diagnostics);
+  const Structure structure = scan_structure(src);
+  w->diagnostics.insert(w->diagnostics.end(), structure.problems.begin(), structure.problems.end());
+  w->cpp = replace_suffix(e.relative_path, ".cu", ".cpp");
+  w->cl = replace_suffix(e.relative_path, ".cu", ".cl");
+  SplitOptions options;
+  options.relative_path = e.relative_path;
+  options.cl_file = fs::path(w->cl).filename().string();
+  options.target = target;
+  options.headers = headers;
+  SplitResult split = split_cuda_tu(src, structure, options);
+  w->diagnostics.insert(w->diagnostics.end(), split.diagnostics.begin(), split.diagnostics.end());
+  ApplyOutcome host = engine.apply(Document::from_pieces(w->cpp, w->src, split.host), Scope::Host, &w->hits);
+  w->failed = w->failed || host.failed;
+  w->diagnostics.insert(w->diagnostics.end(), host.diagnostics.begin(), host.diagnostics.end());
+  for (Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) {
+    w->diagnostics.push_back(std::move(d));
+  }
+  if (check && check->compile_cpp) w->host_map = std::make_unique<LineMap>(host.document);
+  w->host = std::move(host.document);
+  if (!split.device.empty()) {
+    ApplyOutcome dev =
+        engine.apply(Document::from_pieces(w->cl, w->src, split.device), Scope::Device, &w->hits);
+    w->failed = w->failed || dev.failed;
+    std::vector<Diagnostic> dev_diags = std::move(dev.diagnostics);
+    for (Diagnostic& d : engine.scan_leftovers(dev.document, Scope::Device)) {
+      dev_diags.push_back(std::move(d));
+    }
+    DowngradeResult down = downgrade_kernels(dev_diags, e.relative_path, w->cl, dev.document.text(),
+                                             split.device_functions, &split.kernels);
+    w->diagnostics.insert(w->diagnostics.end(), dev_diags.begin(), dev_diags.end());
+    Document final_dev = with_final_text(dev.document, down.cl_text, "generator/kernel-downgrade");
+    if (check && check->build_cl) {
+      check_device_build(*check, w->cl, &final_dev, &split.kernels, &w->diagnostics);
+    }
+    w->device = std::move(final_dev);
+    w->has_device = true;
+  }
+  w->kernels = std::move(split.kernels);
+}
+
+}  // namespace
+
 Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
                              const TargetProfile& target, bool with_diff, const OutputSink& sink,
-                             const BuildCheck* check) {
+                             const RunControl& control) {
+  const BuildCheck* check = control.check;
   Translation t;
   Inventory inv = take_inventory(export_dir);
   t.diagnostics = inv.diagnostics;
@@ -462,22 +594,9 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     }
   };
   auto load = [&](const InventoryEntry& e) -> std::shared_ptr<const SourceText> {
-    std::string bytes;
-    if (!read_file(root / e.relative_path, &bytes)) {
-      t.diagnostics.push_back(error_diag(codes::k_input, e.relative_path, "cannot read file"));
-      t.failed = true;
-      return nullptr;
-    }
-    if ((e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain ||
-         e.kind == FileKind::Header) &&
-        bytes.find('\0') != std::string::npos) {
-      t.diagnostics.push_back(error_diag(codes::k_input, e.relative_path,
-                                         "binary file (NUL bytes) where CUDA source was expected",
-                                         "remove it from the export or rename it"));
-      t.failed = true;
-      return nullptr;
-    }
-    return std::make_shared<const SourceText>(e.relative_path, std::move(bytes));
+    std::shared_ptr<const SourceText> src;
+    if (!load_source(root, e, &t.diagnostics, &src)) t.failed = true;
+    return src;
   };
   // Headers first: the split inlines the struct types kernels use.
   std::map<std::string, std::shared_ptr<const SourceText>> header_sources;
@@ -505,21 +624,71 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     std::string name = doc.name();
     put(OutputFile{std::move(name), std::move(doc).take_text()});
   };
-  auto note_unterminated = [&](const SourceText& src) {
-    if (!src.has_unterminated_literal()) return;
-    Diagnostic d;
-    d.code = codes::k_unterminated;
-    d.severity = Severity::Warning;
-    d.file = src.path();
-    const LineCol lc = src.line_col(src.unterminated_offset());
-    d.line = lc.line;
-    d.col = lc.col;
-    d.message = "unterminated comment or literal: the rest of the file is not seen as code";
-    t.diagnostics.push_back(std::move(d));
+  // CUDA TUs are translated ahead in windows of `window` entries (in parallel with --jobs) and
+  // emitted strictly in inventory order, so every output is the same for every job count.
+  const int jobs = std::max(1, control.jobs);
+  const std::size_t window = jobs == 1 ? 1 : static_cast<std::size_t>(4 * jobs);
+  std::vector<std::unique_ptr<TuWork>> work(inv.files.size());
+  std::size_t prepared = 0;  // entries [0, prepared) have their TU work done
+  auto prepare_from = [&](std::size_t first) {
+    std::vector<TuWork*> batch;
+    std::size_t i = first;
+    for (; i < inv.files.size() && batch.size() < window; ++i) {
+      const InventoryEntry& e = inv.files[i];
+      if (e.kind != FileKind::CudaTu && e.kind != FileKind::ExampleMain) continue;
+      work[i] = std::make_unique<TuWork>();
+      work[i]->entry = &e;
+      batch.push_back(work[i].get());
+    }
+    prepared = i;
+    if (batch.size() <= 1 || jobs == 1) {
+      for (TuWork* w : batch) translate_tu(root, engine, target, headers, check, w);
+      return;
+    }
+    std::atomic<std::size_t> next{0};
+    auto worker = [&]() {
+      for (std::size_t k = next++; k < batch.size(); k = next++) {
+        translate_tu(root, engine, target, headers, check, batch[k]);
+      }
+    };
+    std::vector<std::thread> threads;
+    const std::size_t n = std::min(batch.size(), static_cast<std::size_t>(jobs));
+    for (std::size_t k = 1; k < n; ++k) threads.emplace_back(worker);
+    worker();
+    for (std::thread& th : threads) th.join();
   };
+  std::size_t index = 0;
   for (const InventoryEntry& e : inv.files) {
+    const std::size_t i = index++;
     if (t.failed || t.write_failed) break;
+    if (control.progress && i > 0) control.progress(i, inv.files.size());
     FileRecord rec{e.relative_path, e.kind, {}};
+    if (e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain) {
+      if (i >= prepared) prepare_from(i);
+      std::unique_ptr<TuWork> w = std::move(work[i]);
+      t.diagnostics.insert(t.diagnostics.end(), w->diagnostics.begin(), w->diagnostics.end());
+      for (const auto& [id, n] : w->hits) hits[id] += n;
+      if (!w->src) {  // unreadable
+        t.failed = true;
+        records.push_back(std::move(rec));
+        continue;
+      }
+      ++t.translation_units;
+      t.failed = t.failed || w->failed;
+      if (w->host_map) host_maps.emplace_back(w->cpp, std::move(*w->host_map));
+      emit(e.relative_path, std::move(w->host));
+      rec.outputs.push_back(w->cpp);
+      TranslatedTu tu{e.relative_path, w->cpp, "", e.kind == FileKind::ExampleMain};
+      if (w->has_device) {
+        emit(e.relative_path, std::move(w->device));
+        rec.outputs.push_back(w->cl);
+        tu.cl_path = w->cl;
+      }
+      t.kernels.insert(t.kernels.end(), w->kernels.begin(), w->kernels.end());
+      tus.push_back(tu);
+      records.push_back(std::move(rec));
+      continue;
+    }
     std::shared_ptr<const SourceText> src;
     if (e.kind == FileKind::Header) {
       auto found = header_sources.find(e.relative_path);
@@ -531,55 +700,8 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       records.push_back(std::move(rec));
       continue;
     }
-    if (e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain) {
-      ++t.translation_units;
-      note_unterminated(*src);
-      const Structure structure = scan_structure(*src);
-      t.diagnostics.insert(t.diagnostics.end(), structure.problems.begin(),
-                           structure.problems.end());
-      const std::string cpp = replace_suffix(e.relative_path, ".cu", ".cpp");
-      const std::string cl = replace_suffix(e.relative_path, ".cu", ".cl");
-      SplitOptions options;
-      options.relative_path = e.relative_path;
-      options.cl_file = fs::path(cl).filename().string();
-      options.target = target;
-      options.headers = headers;
-      SplitResult split = split_cuda_tu(*src, structure, options);
-      t.diagnostics.insert(t.diagnostics.end(), split.diagnostics.begin(), split.diagnostics.end());
-      ApplyOutcome host = engine.apply(Document::from_pieces(cpp, src, split.host), Scope::Host, &hits);
-      t.failed = t.failed || host.failed;
-      t.diagnostics.insert(t.diagnostics.end(), host.diagnostics.begin(), host.diagnostics.end());
-      for (Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) {
-        t.diagnostics.push_back(std::move(d));
-      }
-      if (check && check->compile_cpp) host_maps.emplace_back(cpp, LineMap(host.document));
-      emit(e.relative_path, std::move(host.document));
-      rec.outputs.push_back(cpp);
-      TranslatedTu tu{e.relative_path, cpp, "", e.kind == FileKind::ExampleMain};
-      if (!split.device.empty()) {
-        ApplyOutcome dev =
-            engine.apply(Document::from_pieces(cl, src, split.device), Scope::Device, &hits);
-        t.failed = t.failed || dev.failed;
-        std::vector<Diagnostic> dev_diags = std::move(dev.diagnostics);
-        for (Diagnostic& d : engine.scan_leftovers(dev.document, Scope::Device)) {
-          dev_diags.push_back(std::move(d));
-        }
-        DowngradeResult down = downgrade_kernels(dev_diags, e.relative_path, cl, dev.document.text(),
-                                                 split.device_functions, &split.kernels);
-        t.diagnostics.insert(t.diagnostics.end(), dev_diags.begin(), dev_diags.end());
-        Document final_dev =
-            with_final_text(dev.document, down.cl_text, "generator/kernel-downgrade");
-        if (check && check->build_cl) {
-          check_device_build(*check, cl, &final_dev, &split.kernels, &t.diagnostics);
-        }
-        emit(e.relative_path, std::move(final_dev));
-        rec.outputs.push_back(cl);
-        tu.cl_path = cl;
-      }
-      t.kernels.insert(t.kernels.end(), split.kernels.begin(), split.kernels.end());
-      tus.push_back(tu);
-    } else if (e.kind == FileKind::Header) {
-      note_unterminated(*src);
+    if (e.kind == FileKind::Header) {
+      note_unterminated(*src, &t.diagnostics);
       ApplyOutcome host = engine.apply(Document::from_source(e.relative_path, src), Scope::Host, &hits);
       t.failed = t.failed || host.failed;
       t.diagnostics.insert(t.diagnostics.end(), host.diagnostics.begin(), host.diagnostics.end());
@@ -602,6 +724,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     }
     records.push_back(std::move(rec));
   }
+  if (control.progress) control.progress(inv.files.size(), inv.files.size());
   // Build files, after the copies: a generated file replaces an export file of the same name.
   for (OutputFile& f : generate_build_files(tus, other_sources, target, export_name_of(export_dir))) {
     put(std::move(f));
@@ -621,6 +744,8 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
   t.report_json = build_report(export_name_of(export_dir), ruleset, target, records, t.kernels,
                                t.diagnostics, hits, docs, t.translation_units);
   put(OutputFile{"gc2cl-report.json", t.report_json});
+  t.rule_hits = hits;
+  for (const FileRecord& r : records) t.file_outputs.emplace_back(r.source, r.outputs);
   t.file_count = emitted;
   std::stable_sort(t.files.begin(), t.files.end(),
             [](const OutputFile& a, const OutputFile& b) { return a.relative_path < b.relative_path; });
@@ -722,10 +847,33 @@ CommandResult run_translate(const TranslateOptions& options) {
       };
     }
   }
+  RunControl control;
+  control.check = options.check ? &check : nullptr;
+  control.jobs = options.jobs;
+  std::mutex device_mutex;  // one OpenCL build at a time (the stderr silencing is process-wide)
+  if (check.build_cl) {
+    check.build_cl = [inner = check.build_cl, &device_mutex](const std::string& text,
+                                                           const std::string& cl_rel,
+                                                           std::string* log) {
+      std::lock_guard<std::mutex> lock(device_mutex);
+      return inner(text, cl_rel, log);
+    };
+  }
+  int last_shown = -1;
+  if (options.progress && options.noise != TranslateOptions::Noise::Quiet) {
+    control.progress = [&last_shown](std::size_t done, std::size_t total) {
+      if (total < k_progress_min_files) return;
+      const int percent = static_cast<int>(100 * done / total);
+      if (percent == last_shown) return;
+      last_shown = percent;
+      std::fprintf(stderr, "\rgc2cl: translating %zu/%zu files (%d%%)", done, total, percent);
+      if (done == total) std::fprintf(stderr, "\r\033[K");
+      std::fflush(stderr);
+    };
+  }
   Translation t = write_error.empty()
                       ? translate_export(options.export_dir, *loaded.ruleset, loaded.target,
-                                         !options.diff_path.empty(), sink,
-                                         options.check ? &check : nullptr)
+                                         !options.diff_path.empty(), sink, control)
                       : Translation{};
   result.diagnostics = t.diagnostics;
   if (t.failed) {
@@ -737,6 +885,7 @@ CommandResult run_translate(const TranslateOptions& options) {
   if (options.dry_run) {
     result.out = summary_line(t, "would translate") + "\ngc2cl: --dry-run: nothing written (" +
                  std::to_string(t.file_count) + " files)\n";
+    if (options.noise == TranslateOptions::Noise::Verbose) result.out = verbose_lines(t) + result.out;
   } else {
     if (write_error.empty()) write_error = writer.commit();
     if (write_error.empty() && !options.report_path.empty()) {
@@ -753,6 +902,7 @@ CommandResult run_translate(const TranslateOptions& options) {
     }
     result.out = summary_line(t, "translated") + "\ngc2cl: wrote " + std::to_string(t.file_count) +
                  " files to " + options.out_dir + " (report: gc2cl-report.json)\n";
+    if (options.noise == TranslateOptions::Noise::Verbose) result.out = verbose_lines(t) + result.out;
   }
   const auto build_failures =
       std::count_if(t.diagnostics.begin(), t.diagnostics.end(), is_build_failure);

@@ -3,6 +3,7 @@
 // arguments, prints what these return and exits with `exit_code`.
 #pragma once
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct TranslateOptions {
   bool dry_run = false;
   bool force = false;
   bool check = false;        // build every emitted .cl (OpenCL device) and .cpp (system compiler)
+  int jobs = 1;              // translation units translated in parallel
+  enum class Noise { Quiet, Normal, Verbose } noise = Noise::Normal;
+  bool progress = false;     // a progress line on stderr (main.cc sets it for a terminal)
 };
 
 struct CommandResult {
@@ -55,6 +59,8 @@ struct Translation {
   std::vector<Diagnostic> diagnostics;   // sorted by file, line, col
   std::vector<KernelRecord> kernels;
   int translation_units = 0;
+  std::map<std::string, int> rule_hits;  // every rule id, 0 when it never fired
+  std::vector<std::pair<std::string, std::vector<std::string>>> file_outputs;  // source -> outputs
 };
 
 // `translate --check`: builds what is emitted. An empty callback skips that half.
@@ -69,6 +75,14 @@ struct BuildCheck {
   std::vector<Diagnostic> notes;      // e.g. "device check skipped"; go into the report
 };
 
+// How translate_export runs: the --check hooks, parallel jobs, a progress callback.
+struct RunControl {
+  const BuildCheck* check = nullptr;
+  int jobs = 1;  // TUs translated at once (std::thread); outputs are identical for every value
+  // Called after each inventory entry is emitted: (entries done, entries in all).
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
 // Receives each output file as soon as it is made; returns false to stop (a write failed).
 using OutputSink = std::function<bool(const OutputFile&)>;
 
@@ -78,7 +92,7 @@ using OutputSink = std::function<bool(const OutputFile&)>;
 // empty, so memory does not grow with the export; without one they are collected in `files`.
 Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
                              const TargetProfile& target, bool with_diff,
-                             const OutputSink& sink = {}, const BuildCheck* check = nullptr);
+                             const OutputSink& sink = {}, const RunControl& control = {});
 
 CommandResult run_translate(const TranslateOptions& options);
 CommandResult run_scan(const std::string& export_dir, const RulesetChoice& rules,

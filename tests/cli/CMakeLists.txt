@@ -21,6 +21,11 @@ add_test(NAME cli:rules-tools
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:rules-tools PROPERTIES LABELS "cli" TIMEOUT 300)
 
+add_test(NAME cli:jobs-and-noise
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:jobs-and-noise PROPERTIES LABELS "cli" TIMEOUT 600)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
   add_subdirectory(bad_input)
 endif()
