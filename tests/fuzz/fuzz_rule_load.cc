@@ -3,7 +3,8 @@
 // exactly as `gc2cl translate --ruleset` would. The same text is also parsed as a ruleset.yaml
 // (read_ruleset_file + compile_ruleset). Besides "no crash, no sanitizer report": loading either
 // succeeds with no errors or fails with errors that all carry a code, a file and a line inside the
-// input; and a loaded rule's pattern can be run over its own examples.
+// input; and a loaded rule's pattern can be run over its own examples. The same bytes are also
+// loaded as a target profile (load_target_profile), the other YAML data gc2cl reads.
 #include <unistd.h>
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "fuzz_check.h"
 #include "rules/rule_yaml.h"
 #include "rules/ruleset.h"
+#include "target_profile.h"
 
 namespace {
 
@@ -22,6 +24,7 @@ namespace fs = std::filesystem;
 
 std::string g_dir;        // the temporary ruleset folder
 std::string g_rule_file;  // g_dir/rules/fuzz.yaml
+std::string g_target_file;  // g_dir/fuzz-target.yaml
 
 int line_count(const std::string& text) {
   int lines = 1;
@@ -55,10 +58,12 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
       << "name: fuzz\nphases: [includes, qualifiers, builtins, host-api, report]\n"
          "rule_dirs: [rules]\n";
   g_rule_file = g_dir + "/rules/fuzz.yaml";
+  g_target_file = g_dir + "/fuzz-target.yaml";
   std::atexit([] {
     std::error_code ec;
     fs::remove_all(g_dir, ec);
   });
+
   return 0;
 }
 
@@ -109,5 +114,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     gc2cl::RulesetLoadResult compiled = gc2cl::compile_ruleset(std::move(spec));
     check_errors(compiled.errors, "fuzz/ruleset.yaml", lines);
   }
+
+  // The same bytes as a target profile.
+  {
+    std::ofstream out(g_target_file, std::ios::binary | std::ios::trunc);
+    out << text;
+  }
+  gc2cl::TargetLoadResult target = gc2cl::load_target_profile(g_target_file);
+  FUZZ_CHECK(target.ok == target.errors.empty(), "a profile loads exactly when there are no errors");
+  check_errors(target.errors, g_target_file, lines);
+  if (target.ok) {
+    FUZZ_CHECK(target.profile.max_kernel_args >= 0 && target.profile.max_parameter_size >= 0 &&
+                   target.profile.max_work_group_size >= 0,
+               "a loaded profile has no negative limits");
+  }
+
   return 0;
 }
