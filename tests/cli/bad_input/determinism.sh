@@ -29,7 +29,8 @@ failures=0
 fail() { echo "FAIL determinism: $*"; failures=$((failures + 1)); }
 
 has_jobs=0
-if "$gc2cl" translate --help 2>&1 | grep -q -- '--jobs'; then has_jobs=1; fi
+help_text=$("$gc2cl" translate --help 2>&1 || true)   # exits 1 (usage): no pipe, pipefail is on
+if grep -q -- '--jobs' <<< "$help_text"; then has_jobs=1; fi
 
 # run NAME CWD OUT [extra args...]: one translation, stderr kept; fails the test on a non-0/3 exit.
 run() {
