@@ -73,7 +73,7 @@ void parse(const std::string& path, const YAML::Node& root, TargetLoadResult* re
   }
   bool has_name = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
-    const YAML::Node& key = it->first;
+    const YAML::Node key = it->first;
     const YAML::Node value = it->second;  // a copy: it->second is a temporary
     const std::string k = key.as<std::string>();
     if (k == "name") {
