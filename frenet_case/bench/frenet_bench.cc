@@ -39,6 +39,10 @@ const char* const k_usage =
     "usage: frenet_bench [--variants baseline,translated,handwritten] [--candidates N[,N...]]\n"
     "                    [--cycles 45] [--repeat R] [--clusters 1,2,...] [--wait block,poll]\n"
     "                    [--target pocl-cpu|kalray-mppa-coolidge2] [--budget-ms B] [--json]\n"
+    "                    [--cores-per-cluster K]\n"
+    "  --cores-per-cluster K: PoCL gets clusters*K worker threads (POCL_MAX_PTHREAD_COUNT), so a\n"
+    "  cluster is K cores, as a Kalray compute cluster is a fixed unit (default 0: the whole device,\n"
+    "  split into the sub-devices).\n"
     "  variants run in child processes, interleaved run by run; translated_kalray (or\n"
     "  --target kalray-mppa-coolidge2) runs the packed Kalray translation (frenet_bench_kalray).\n"
     "  --budget-ms B: largest candidate count (4000 + k*1000) whose max per-cycle time over the\n"
@@ -53,8 +57,11 @@ struct Options {
   int cycles = 45;
   int repeat = 5;
   double budget_ms = 0.0;
+  int cores_per_cluster = 0;
   bool json = false;
 };
+
+int g_cores_per_cluster = 0;  // Options::cores_per_cluster, for run_child
 
 std::vector<std::string> split(const std::string& text)
 {
@@ -212,6 +219,9 @@ bool run_child(const Config& c, int cycles, WorkerResult& r)
     setenv("GC2CL_CLUSTERS", std::to_string(c.clusters).c_str(), 1);
     setenv("GC2CL_WAIT", c.wait == "-" ? "block" : c.wait.c_str(), 1);
     setenv("GC2CL_PROFILE", "1", 1);
+    if (g_cores_per_cluster > 0) {
+      setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(c.clusters * g_cores_per_cluster).c_str(), 1);
+    }
     const std::string n = std::to_string(c.candidates);
     const std::string k = std::to_string(cycles);
     execl(c.exe.c_str(), c.exe.c_str(), "--worker", c.worker_variant.c_str(), n.c_str(), k.c_str(),
@@ -287,9 +297,10 @@ void print_result(const Options& opt, const Config& c, const Accum& a, double ba
   const double mx = quantile(a.cycle_ms, 1.0);
   if (opt.json) {
     std::printf("{\"variant\":\"%s\",\"target\":\"%s\",\"candidates\":%lld,\"clusters\":%d,"
-                "\"wait\":\"%s\",\"cycles\":%d,\"repeat\":%d,\"median_ms\":%.4f,\"p90_ms\":%.4f,"
-                "\"max_ms\":%.4f,\"cpu_ms\":%.4f,\"first_call_ms\":%.2f",
+                "\"wait\":\"%s\",\"cores_per_cluster\":%d,\"cycles\":%d,\"repeat\":%d,\"median_ms\":%.4f,"
+                "\"p90_ms\":%.4f,\"max_ms\":%.4f,\"cpu_ms\":%.4f,\"first_call_ms\":%.2f",
                 c.variant.c_str(), c.target.c_str(), c.candidates, c.clusters, c.wait.c_str(),
+                c.variant == "baseline" ? 0 : opt.cores_per_cluster,
                 opt.cycles, opt.repeat, med, p90, mx, quantile(a.cpu_ms, 0.5),
                 quantile(a.first_ms, 0.5));
     if (!a.kernel_ms.empty()) {
@@ -458,10 +469,10 @@ int run_budget(const Options& opt, const std::string& self)
     std::sort(probes.begin(), probes.end());
     if (opt.json) {
       std::printf("{\"variant\":\"%s\",\"target\":\"%s\",\"clusters\":%d,\"wait\":\"%s\","
-                  "\"cycles\":%d,\"repeat\":%d,\"budget_ms\":%.3f,\"max_admissible\":%lld,"
+                  "\"cores_per_cluster\":%d,\"cycles\":%d,\"repeat\":%d,\"budget_ms\":%.3f,\"max_admissible\":%lld,"
                   "\"probes\":[",
-                  c.variant.c_str(), c.target.c_str(), c.clusters, c.wait.c_str(), opt.cycles,
-                  opt.repeat, opt.budget_ms, best);
+                  c.variant.c_str(), c.target.c_str(), c.clusters, c.wait.c_str(),
+                  opt.cores_per_cluster, opt.cycles, opt.repeat, opt.budget_ms, best);
       for (size_t i = 0; i < probes.size(); ++i) {
         std::printf("%s[%lld,%.4f]", i ? "," : "", probes[i].first, probes[i].second);
       }
@@ -535,6 +546,9 @@ int main(int argc, char** argv)
       }
     } else if (arg == "--target" && (value == "pocl-cpu" || value == "kalray-mppa-coolidge2")) {
       opt.target = value;
+    } else if (arg == "--cores-per-cluster" && parse_ll(value, n) && n >= 0) {
+      opt.cores_per_cluster = static_cast<int>(n);
+      g_cores_per_cluster = opt.cores_per_cluster;
     } else if (arg == "--budget-ms") {
       char* end = nullptr;
       opt.budget_ms = std::strtod(value.c_str(), &end);
