@@ -739,6 +739,8 @@ void Splitter::emit_host() {
             : unsupported_launch_text(l, plan.cl_name, lines);
     edits.push_back(TextEdit{l.statement, text, "generator/launch"});
   }
+  // Nothing is inserted before a UTF-8 byte-order mark: it must stay the file's first bytes.
+  const std::size_t text_start = m_bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   // The program reference and packed structs: in place of the first prototype when it follows
   // the includes, else right after the last include.
   if (!m_kernel_defs.empty()) {
@@ -746,7 +748,7 @@ void Splitter::emit_host() {
     for (const KernelPlan& p : m_plans)
       if (p.packed && p.record.status == "translated") anchor += "\n" + packed_struct_cpp(p.layout);
     if (!anchor.empty() && anchor.back() == '\n') anchor.pop_back();
-    std::size_t last_include_end = 0;
+    std::size_t last_include_end = text_start;
     for (const Include& inc : m_st.includes)
       if (inc.span.begin < first_removed) last_include_end = std::max(last_include_end, inc.span.end);
     bool merged = false;
@@ -759,8 +761,8 @@ void Splitter::emit_host() {
     }
     if (!merged)
       edits.push_back(TextEdit{Span{last_include_end, last_include_end},
-                           (last_include_end == 0 ? "" : "\n") + anchor +
-                               (last_include_end == 0 ? "\n" : ""),
+                           (last_include_end == text_start ? "" : "\n") + anchor +
+                               (last_include_end == text_start ? "\n" : ""),
                            "generator/host-document"});
   }
   // nvcc includes cuda_runtime.h implicitly; the host file needs its replacement explicitly.
@@ -770,7 +772,7 @@ void Splitter::emit_host() {
         inc.target == "cuda_runtime_api.h" || inc.target == "opencl_helper.h")
       has_runtime_include = true;
   if (!has_runtime_include) {
-    const std::size_t at = m_st.includes.empty() ? 0 : m_st.includes.front().span.begin;
+    const std::size_t at = m_st.includes.empty() ? text_start : m_st.includes.front().span.begin;
     edits.insert(edits.begin(),
                  TextEdit{Span{at, at}, "#include \"opencl_helper.h\"\n", "generator/host-document"});
   }
