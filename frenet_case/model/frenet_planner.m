@@ -108,40 +108,42 @@ for c = 1:nCand
     end
 
     % Pass 2, Cartesian samples and collisions, only for kinematically
-    % feasible candidates. Stops after the first sample that collides.
+    % feasible candidates; the samples after the first collision are skipped
+    % (a guarded body rather than a break: GPU Coder then emits a counted
+    % loop, which the OpenCL compilers optimise better than the exit-flag
+    % while loop a break becomes).
     if ok
         for n = 1:N
-            % Segment lookup: the largest m with knots(m) <= s (bisect
-            % right), clamped to the 12 segments.
-            lo = int32(0);
-            hi = int32(13);
-            while lo < hi
-                mid = idivide(lo + hi, int32(2));
-                if S(n) < knots(mid + 1)
-                    hi = mid;
-                else
-                    lo = mid + 1;
+            if ok
+                % Segment lookup: the largest m with knots(m) <= s (bisect
+                % right), clamped to the 12 segments.
+                lo = int32(0);
+                hi = int32(13);
+                while lo < hi
+                    mid = idivide(lo + hi, int32(2));
+                    if S(n) < knots(mid + 1)
+                        hi = mid;
+                    else
+                        lo = mid + 1;
+                    end
                 end
-            end
-            m = min(max(lo - 1, int32(0)), int32(11)) + 1;
+                m = min(max(lo - 1, int32(0)), int32(11)) + 1;
 
-            u = S(n) - knots(m);
-            xr = coef(m, 1) + u * (coef(m, 2) + u * (coef(m, 3) + u * coef(m, 4)));
-            yr = coef(m, 5) + u * (coef(m, 6) + u * (coef(m, 7) + u * coef(m, 8)));
-            dx = coef(m, 2) + u * (2 * coef(m, 3) + u * (3 * coef(m, 4)));
-            dy = coef(m, 6) + u * (2 * coef(m, 7) + u * (3 * coef(m, 8)));
-            psi = atan2(dy, dx);
-            X(n) = xr - Dl(n) * sin(psi);
-            Y(n) = yr + Dl(n) * cos(psi);
-            for o = 1:8
-                ex = X(n) - obstacles(o, 1);
-                ey = Y(n) - obstacles(o, 2);
-                if ex * ex + ey * ey <= obsR2(o)
-                    ok = false;
+                u = S(n) - knots(m);
+                xr = coef(m, 1) + u * (coef(m, 2) + u * (coef(m, 3) + u * coef(m, 4)));
+                yr = coef(m, 5) + u * (coef(m, 6) + u * (coef(m, 7) + u * coef(m, 8)));
+                dx = coef(m, 2) + u * (2 * coef(m, 3) + u * (3 * coef(m, 4)));
+                dy = coef(m, 6) + u * (2 * coef(m, 7) + u * (3 * coef(m, 8)));
+                psi = atan2(dy, dx);
+                X(n) = xr - Dl(n) * sin(psi);
+                Y(n) = yr + Dl(n) * cos(psi);
+                for o = 1:8
+                    ex = X(n) - obstacles(o, 1);
+                    ey = Y(n) - obstacles(o, 2);
+                    if ex * ex + ey * ey <= obsR2(o)
+                        ok = false;
+                    end
                 end
-            end
-            if ~ok
-                break;
             end
         end
     end

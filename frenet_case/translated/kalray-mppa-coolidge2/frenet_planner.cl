@@ -212,66 +212,60 @@ __kernel void frenet_planner_kernel2(__global const frenet_planner_kernel2_args 
     }
 
     //  Pass 2, Cartesian samples and collisions, only for kinematically
-    //  feasible candidates. Stops after the first sample that collides.
+    //  feasible candidates; the samples after the first collision are skipped.
     if (ok) {
-      n = 0;
-      exitg1 = false;
-      while ((!exitg1) && (n <= N - 1)) {
-        real_T dx;
-        real_T dy;
-        real_T psi;
-        real_T u;
-        real_T xr;
-        real_T yr;
-        int32_T hi;
-        int32_T lo;
-        int32_T m;
+      for (n = 0; n < N; n++) {
+        if (ok) {
+          real_T dx;
+          real_T dy;
+          real_T psi;
+          real_T u;
+          real_T xr;
+          real_T yr;
+          int32_T hi;
+          int32_T lo;
+          int32_T m;
 
-        //  Segment lookup: the largest m with knots(m) <= s (bisect right), clamped.
-        lo = 0;
-        hi = 13;
-        while (lo < hi) {
-          int32_T mid;
-          mid = (lo + hi) / 2;
-          if (S[n] < knots[mid]) {
-            hi = mid;
-          } else {
-            lo = mid + 1;
+          //  Segment lookup: the largest m with knots(m) <= s (bisect right), clamped.
+          lo = 0;
+          hi = 13;
+          while (lo < hi) {
+            int32_T mid;
+            mid = (lo + hi) / 2;
+            if (S[n] < knots[mid]) {
+              hi = mid;
+            } else {
+              lo = mid + 1;
+            }
           }
-        }
 
-        m = lo - 1;
-        if (m < 0) {
-          m = 0;
-        }
-
-        if (m > 11) {
-          m = 11;
-        }
-
-        u = S[n] - knots[m];
-        xr = coef[m] + u * (coef[m + 12] + u * (coef[m + 24] + u * coef[m + 36]));
-        yr = coef[m + 48] + u * (coef[m + 60] + u * (coef[m + 72] + u * coef[m +
-          84]));
-        dx = coef[m + 12] + u * (2.0 * coef[m + 24] + u * (3.0 * coef[m + 36]));
-        dy = coef[m + 60] + u * (2.0 * coef[m + 72] + u * (3.0 * coef[m + 84]));
-        psi = atan2(dy, dx);
-        X[n] = xr - Dl[n] * sin(psi);
-        Y[n] = yr + Dl[n] * cos(psi);
-        for (int32_T o = 0; o < 8; o++) {
-          real_T ex;
-          real_T ey;
-          ex = X[n] - obstacles[o];
-          ey = Y[n] - obstacles[o + 8];
-          if (ex * ex + ey * ey <= obsR2[o]) {
-            ok = false;
+          m = lo - 1;
+          if (m < 0) {
+            m = 0;
           }
-        }
 
-        if (!ok) {
-          exitg1 = true;
-        } else {
-          n++;
+          if (m > 11) {
+            m = 11;
+          }
+
+          u = S[n] - knots[m];
+          xr = coef[m] + u * (coef[m + 12] + u * (coef[m + 24] + u * coef[m + 36]));
+          yr = coef[m + 48] + u * (coef[m + 60] + u * (coef[m + 72] + u * coef[m +
+            84]));
+          dx = coef[m + 12] + u * (2.0 * coef[m + 24] + u * (3.0 * coef[m + 36]));
+          dy = coef[m + 60] + u * (2.0 * coef[m + 72] + u * (3.0 * coef[m + 84]));
+          psi = atan2(dy, dx);
+          X[n] = xr - Dl[n] * sin(psi);
+          Y[n] = yr + Dl[n] * cos(psi);
+          for (int32_T o = 0; o < 8; o++) {
+            real_T ex;
+            real_T ey;
+            ex = X[n] - obstacles[o];
+            ey = Y[n] - obstacles[o + 8];
+            if (ex * ex + ey * ey <= obsR2[o]) {
+              ok = false;
+            }
+          }
         }
       }
     }
