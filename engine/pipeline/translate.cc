@@ -233,6 +233,18 @@ void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, con
   }
 }
 
+// Appends a decimal number without a temporary string: six per provenance record, and a large
+// export has hundreds of thousands of records.
+void append_number(std::string* out, std::size_t n) {
+  char buf[24];
+  char* p = buf + sizeof buf;
+  do {
+    *--p = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n != 0);
+  out->append(p, static_cast<std::size_t>(buf + sizeof buf - p));
+}
+
 struct FileRecord {
   std::string source;
   FileKind kind;
@@ -317,16 +329,26 @@ std::string build_report(const std::string& export_name, const Ruleset& ruleset,
     for (const ProvenanceRecord& r : d->provenance) {
       // Compact, one record per line: a large export has hundreds of thousands of them.
       record.clear();
-      record += "{\"output\": {\"begin\": " + std::to_string(r.output.begin) +
-                ", \"end\": " + std::to_string(r.output.end) +
-                ", \"line\": " + std::to_string(r.output_line) + "}, \"rule\": ";
+      record += "{\"output\": {\"begin\": ";
+      append_number(&record, r.output.begin);
+      record += ", \"end\": ";
+      append_number(&record, r.output.end);
+      record += ", \"line\": ";
+      append_number(&record, static_cast<std::size_t>(r.output_line));
+      record += "}, \"rule\": ";
       JsonWriter::append_string(&record, r.rule);
       if (r.has_source) {
-        record += ", \"source\": {\"begin\": " + std::to_string(r.source.begin) +
-                  ", \"end\": " + std::to_string(r.source.end) +
-                  ", \"line\": " + std::to_string(r.source_line) + "}";
+        record += ", \"source\": {\"begin\": ";
+        append_number(&record, r.source.begin);
+        record += ", \"end\": ";
+        append_number(&record, r.source.end);
+        record += ", \"line\": ";
+        append_number(&record, static_cast<std::size_t>(r.source_line));
+        record += "}";
       }
-      record += ", \"source_file\": " + source_file + "}";
+      record += ", \"source_file\": ";
+      record += source_file;
+      record += "}";
       w.raw(record);
     }
     w.end_array();
