@@ -118,6 +118,13 @@ rules:
       - 'y = my_old_fast_exp(a);'
 X
 same "new: the scaffolded file" "$work/want.yaml" "$work/mine/math/fast-exp.yaml"
+# ... and validates against rulesets/schema.json (what editors use), where jsonschema is installed.
+if python3 -c 'import jsonschema, yaml' 2>/dev/null; then
+  python3 - "$root/rulesets/schema.json" "$work/mine/math/fast-exp.yaml" <<'PY' && pass "the scaffold validates against schema.json" || fail "the scaffold does not validate against schema.json"
+import json, sys, jsonschema, yaml
+jsonschema.validate(yaml.safe_load(open(sys.argv[2])), json.load(open(sys.argv[1])))
+PY
+fi
 run "the scaffold passes rules test" 0 "$gc2cl" rules test --ruleset mini --extra-rules mine
 grep -q ' 0 failed' "$work/got.out" && pass "rules test: 0 failed" || fail "rules test: $(cat "$work/got.out")"
 run "the scaffold passes rules lint" 0 "$gc2cl" rules lint --ruleset mini --extra-rules mine
