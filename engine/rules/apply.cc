@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <memory>
 
+#include <re2/re2.h>
+#include <re2/set.h>
+
 #include "rules/error_codes.h"
 #include "structure.h"
 
@@ -116,8 +119,31 @@ void locate(const Document& document, const SourceText& current, std::size_t off
   }
 }
 
+struct RuleEngine::LeftoverPrefilter {
+  re2::RE2::Set set{latin1(), re2::RE2::UNANCHORED};
+  std::vector<int> index;  // per leftover: its literal's index in `set`, -1 = no literal
+  static re2::RE2::Options latin1() {
+    re2::RE2::Options o;
+    o.set_encoding(re2::RE2::Options::EncodingLatin1);
+    o.set_log_errors(false);
+    return o;
+  }
+};
+
 RuleEngine::RuleEngine(const Ruleset& ruleset, std::vector<const CompiledRule*> only)
     : m_ruleset(ruleset), m_phases(ruleset.phases.size()) {
+  auto prefilter = std::make_shared<LeftoverPrefilter>();
+  bool ok = true;
+  for (const Leftover& lo : ruleset.leftovers) {
+    const std::string& lit = lo.pattern->required_literal();
+    int index = -1;
+    if (!lit.empty()) {
+      index = prefilter->set.Add(re2::RE2::QuoteMeta(lit), nullptr);
+      ok = ok && index >= 0;
+    }
+    prefilter->index.push_back(index);
+  }
+  if (ok && prefilter->set.Compile()) m_leftover_prefilter = std::move(prefilter);
   if (only.empty()) {
     for (const CompiledRule& rule : ruleset.rules) only.push_back(&rule);
   }
@@ -281,12 +307,33 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
 std::vector<Diagnostic> RuleEngine::scan_leftovers(const Document& document, Scope scope) const {
   std::vector<Diagnostic> out;
   const SourceText* current = nullptr;
+  // Which leftover literals the raw text holds, in one pass (falls back to memmem per check).
+  std::vector<bool> present;
+  if (m_leftover_prefilter) {
+    std::vector<int> hits;
+    re2::RE2::Set::ErrorInfo error{};
+    const re2::StringPiece text(document.text().data(), document.text().size());
+    if (m_leftover_prefilter->set.Match(text, &hits, &error) ||
+        error.kind == re2::RE2::Set::kNoError) {
+      present.assign(m_ruleset.leftovers.size(), false);
+      for (int h : hits) {
+        for (std::size_t i = 0; i < m_leftover_prefilter->index.size(); ++i) {
+          if (m_leftover_prefilter->index[i] == h) present[i] = true;
+        }
+      }
+    }
+  }
+  std::size_t leftover_index = 0;
   for (const Leftover& lo : m_ruleset.leftovers) {
+    const std::size_t li = leftover_index++;
     if (lo.scope != Scope::All && lo.scope != scope) continue;
     const std::string& lit = lo.pattern->required_literal();
-    if (!lit.empty() &&
-        memmem(document.text().data(), document.text().size(), lit.data(), lit.size()) == nullptr) {
-      continue;  // cheap: no need to mask a text that cannot contain it
+    if (!lit.empty()) {
+      const bool may_match =
+          !present.empty()
+              ? present[li]
+              : memmem(document.text().data(), document.text().size(), lit.data(), lit.size()) != nullptr;
+      if (!may_match) continue;  // cheap: no need to mask a text that cannot contain it
     }
     if (!current) current = &document.current();
     const MatchSubject view{current->code_view(), current->mask().data()};

@@ -4,6 +4,7 @@
 // Also the leftover scan that runs after the last phase.
 #pragma once
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ class RuleEngine {
   };
   const Ruleset& m_ruleset;
   std::vector<PhaseRules> m_phases;
+  // One pass over a document tells which leftover literals it contains (RE2::Set of them), instead
+  // of one memmem per leftover check; null when the set could not be built.
+  struct LeftoverPrefilter;
+  std::shared_ptr<const LeftoverPrefilter> m_leftover_prefilter;
 };
 
 // Where a position of `document`'s current text is reported: the original file and its line:col
