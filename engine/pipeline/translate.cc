@@ -551,9 +551,18 @@ void translate_tu(const fs::path& root, const RuleEngine& engine, const TargetPr
     return;
   }
   const SourceText& src = *w->src;
-  note_unterminated(src, &w->diagnostics);
   const Structure structure = scan_structure(src);
   w->diagnostics.insert(w->diagnostics.end(), structure.problems.begin(), structure.problems.end());
+  // A TU whose brackets, literals or launches do not close is not GPU Coder output (nvcc would
+  // reject it too): refuse it with the scanner's located errors rather than emit code built on a
+  // guessed structure.
+  for (const Diagnostic& d : structure.problems) {
+    if (d.severity == Severity::Error) {
+      w->failed = true;
+      return;
+    }
+  }
+  note_unterminated(src, &w->diagnostics);
   w->cpp = replace_suffix(e.relative_path, ".cu", ".cpp");
   w->cl = replace_suffix(e.relative_path, ".cu", ".cl");
   SplitOptions options;
