@@ -75,12 +75,15 @@ void Runtime::shutdown() {
 void Runtime::at_exit() {
   std::lock_guard<std::mutex> lock(m_mutex);
   if (!m_ready) return;
+  // Only the profile summary needs the device at exit. Draining or releasing anything else here
+  // would make the OpenCL implementation compile or run work while the process tears itself down
+  // (PoCL's compiler crashed that way on a program whose only launch was still queued); the
+  // operating system reclaims everything, as a CUDA process exiting with work queued would.
   if (m_stream->profiling()) {
     m_stream->synchronize();
     const std::string text = format_profile(m_stream->profile().snapshot());
     std::fputs(text.c_str(), stderr);
   }
-  shutdown();
 }
 
 }  // namespace gc2cl
