@@ -205,6 +205,55 @@ static inline double gc2cl_atomic_add_f64(volatile __global double* address, dou
 #endif
 #endif
 
+/* CUDA's atomicAdd is one name for every element type; OpenCL C 1.2's atomic_add takes 32-bit
+   integers only. One overloaded name (a clang extension; PoCL and kvx-poclcc are clang) lets the
+   ruleset map every atomicAdd without knowing the pointer's type, so a float or 64-bit atomicAdd
+   builds instead of failing at atomic_add. */
+#if defined(__clang__)
+#define GC2CL_ATOMIC_OVL __attribute__((overloadable, always_inline))
+static inline GC2CL_ATOMIC_OVL int gc2cl_atomicAdd(volatile __global int* p, int v) {
+  return atomic_add(p, v);
+}
+static inline GC2CL_ATOMIC_OVL uint gc2cl_atomicAdd(volatile __global uint* p, uint v) {
+  return atomic_add(p, v);
+}
+static inline GC2CL_ATOMIC_OVL int gc2cl_atomicAdd(volatile __local int* p, int v) {
+  return atomic_add(p, v);
+}
+static inline GC2CL_ATOMIC_OVL uint gc2cl_atomicAdd(volatile __local uint* p, uint v) {
+  return atomic_add(p, v);
+}
+static inline GC2CL_ATOMIC_OVL float gc2cl_atomicAdd(volatile __global float* p, float v) {
+  return gc2cl_atomic_add_f32(p, v);
+}
+static inline GC2CL_ATOMIC_OVL float gc2cl_atomicAdd(volatile __local float* p, float v) {
+  volatile __local uint* word = (volatile __local uint*)p;
+  uint old = *word;
+  uint assumed;
+  do {
+    assumed = old;
+    old = atomic_cmpxchg(word, assumed, as_uint(as_float(assumed) + v));
+  } while (assumed != old);
+  return as_float(old);
+}
+#ifdef GC2CL_HAS_INT64_ATOMICS
+static inline GC2CL_ATOMIC_OVL ulong gc2cl_atomicAdd(volatile __global ulong* p, ulong v) {
+  return atom_add(p, v);
+}
+static inline GC2CL_ATOMIC_OVL long gc2cl_atomicAdd(volatile __global long* p, long v) {
+  return atom_add(p, v);
+}
+#ifdef GC2CL_HAS_FP64
+static inline GC2CL_ATOMIC_OVL double gc2cl_atomicAdd(volatile __global double* p, double v) {
+  return gc2cl_atomic_add_f64(p, v);
+}
+#endif
+#endif
+#undef GC2CL_ATOMIC_OVL
+#else
+#define gc2cl_atomicAdd atomic_add
+#endif
+
 /* ---- double atan2/sin/cos: fdlibm 5.3 algorithms (GC2CL_FDLIBM) -----------------------
    PoCL 3.1's double atan2, sin and cos cost several times glibc's on a CPU (atan2 alone took about
    as long as the whole sequential Frenet cycle). These are fdlibm's algorithms, the ones glibc's

@@ -1,11 +1,12 @@
-// Runs the translated accum() (double CAS-loop atomics and integer atomic_add) on an OpenCL device.
+// Runs the translated accum() (double CAS-loop atomics, integer and native float atomicAdd) on an
+// OpenCL device.
 // Exit 77 without OpenCL.
 #include <cstdio>
 
 #include "opencl_helper.h"
 #include "rtwtypes.h"
 
-void accum(const real_T x[10000], real_T *total, int32_T *count);
+void accum(const real_T x[10000], real_T *total, int32_T *count, real32_T *fsum);
 
 int main() {
   if (gc2cl::initialize() != cudaSuccess) {
@@ -24,7 +25,9 @@ int main() {
   }
   real_T total = -1.0;
   int32_T count = -1;
-  accum(x, &total, &count);
-  std::printf("accum: total %.1f (want %.1f), count %d (want %d)\n", total, want, count, want_count);
-  return (total == want && count == want_count) ? 0 : 1;
+  real32_T fsum = -1.0F;
+  accum(x, &total, &count, &fsum);
+  std::printf("accum: total %.1f (want %.1f), count %d (want %d), float sum %.1f (want %.1f)\n",
+              total, want, count, want_count, static_cast<double>(fsum), want);
+  return (total == want && count == want_count && static_cast<real_T>(fsum) == want) ? 0 : 1;
 }

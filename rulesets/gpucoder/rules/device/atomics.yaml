@@ -3,15 +3,17 @@ rules:
     phase: atomics
     scope: device
     status: supported
-    description: atomicAdd/Sub/Exch/Min/Max/And/Or/Xor on int/uint -> atomic_add/... (OpenCL 1.2 core, __global or __local)
-    note: CUDA's native float atomicAdd has no OpenCL 1.2 builtin; such a call fails the OpenCL build and is reported by --check
+    description: atomicAdd -> gc2cl_atomicAdd (one overloaded name in gc2cl_device.h for int, uint, float, and 64-bit/double where the target has int64 atomics); atomicSub/Exch/Min/Max/And/Or/Xor on int/uint -> atomic_sub/... (OpenCL 1.2 core, __global or __local)
+    note: atomicSub/Min/Max/And/Or/Xor on 64-bit or floating-point data have no OpenCL 1.2 form; such a call fails the OpenCL build and is reported by --check
     pattern: '\b(?P<f>atomicAdd|atomicSub|atomicExch|atomicMin|atomicMax|atomicAnd|atomicOr|atomicXor)\s*\('
     replace: '${f|cl}('
     maps:
-      cl: {atomicAdd: atomic_add, atomicSub: atomic_sub, atomicExch: atomic_xchg, atomicMin: atomic_min, atomicMax: atomic_max, atomicAnd: atomic_and, atomicOr: atomic_or, atomicXor: atomic_xor}
+      cl: {atomicAdd: gc2cl_atomicAdd, atomicSub: atomic_sub, atomicExch: atomic_xchg, atomicMin: atomic_min, atomicMax: atomic_max, atomicAnd: atomic_and, atomicOr: atomic_or, atomicXor: atomic_xor}
     examples:
       - input: "atomicAdd(&count[0], 1);"
-        expect: "atomic_add(&count[0], 1);"
+        expect: "gc2cl_atomicAdd(&count[0], 1);"
+      - input: "(void)atomicMax(&best[0], v);"
+        expect: "(void)atomic_max(&best[0], v);"
     untouched:
       - "// atomicAdd(&count[0], 1)"
       - "myatomicAdd(x);"

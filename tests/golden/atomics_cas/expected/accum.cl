@@ -32,17 +32,20 @@ real_T gc2cl_atomicOpreal_T(__global real_T *address, real_T value)
 //                const real_T x[10000]
 //                real_T total[1]
 //                int32_T count[1]
+//                real32_T fsum[1]
 // Return Type  : void
 //
 __kernel __attribute__((reqd_work_group_size(512, 1, 1)))
-void accum_kernel1(__global const real_T *x, __global real_T *total, __global int32_T *count)
+void accum_kernel1(__global const real_T *x, __global real_T *total, __global int32_T *count,
+                   __global real32_T *fsum)
 {
   int32_T i;
   i = ((int32_T)(mwGetGlobalThreadIndex()));
   if (i < 10000) {
     if (x[i] > 0.0) {
       gc2cl_atomicOpreal_T(&total[0], x[i]);
-      atomic_add(&count[0], 1);
+      gc2cl_atomicAdd(&count[0], 1);
+      gc2cl_atomicAdd(&fsum[0], ((real32_T)(x[i])));
     }
   }
 }

@@ -30,7 +30,7 @@ void c1_eML_blk_kernel_kernel1(__global const real_T *u, __global real_T *y, __g
                ((uint)get_local_id(2)) * ((uint)get_local_size(0)) * ((uint)get_local_size(1))) + ((uint)get_local_id(1)) * ((uint)get_local_size(0)))
     + ((uint)get_local_id(0));
   if (!(((int32_T)(threadId)) >= 100)) {
-    atomic_add((__global int32_T *)&w[0], 0);
+    gc2cl_atomicAdd((__global int32_T *)&w[0], 0);
     y[0] += c1_sq(u[threadId]);
   }
 }
