@@ -18,6 +18,7 @@ option(GC2CL_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 include(Warnings)
 include(Sanitizers)
 include(Dependencies)
+include(CatchMain)
 
 
 if(GC2CL_BUILD_TESTS)

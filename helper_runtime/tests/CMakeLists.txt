@@ -9,7 +9,6 @@ if(NOT TARGET Catch2::Catch2)
 endif()
 
 add_executable(gc2cl_runtime_unit_tests
-  ${PROJECT_SOURCE_DIR}/tests/catch_main.cc
   cl_errors_test.cc
   device_memory_test.cc
   launch_parameters_test.cc
@@ -21,6 +20,7 @@ target_include_directories(gc2cl_runtime_unit_tests PRIVATE ${CMAKE_CURRENT_SOUR
                            $<TARGET_PROPERTY:OpenCL::OpenCL,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(gc2cl_runtime_unit_tests PRIVATE CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(gc2cl_runtime_unit_tests PRIVATE gc2cl_runtime_core Catch2::Catch2)
+gc2cl_link_catch_main(gc2cl_runtime_unit_tests)
 gc2cl_warnings(gc2cl_runtime_unit_tests)
 catch_discover_tests(gc2cl_runtime_unit_tests TEST_PREFIX "runtime.unit.")
 
