@@ -11,6 +11,7 @@ add_library(gc2cl_runtime_core STATIC
   src/cuda_error_names.cc
   src/device_memory.cc
   src/error_state.cc
+  src/idle_buffers.cc
   src/launch_geometry.cc
   src/pointer_table.cc
   src/profile_stats.cc

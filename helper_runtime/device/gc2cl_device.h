@@ -110,17 +110,31 @@ typedef struct {
 #endif
 
 /* ---- cluster-aware group geometry -----------------------------------------------------------
-   With GC2CL_CLUSTERS = N > 1 the runtime splits a launch's work-groups along dimension 0 into N
-   equal contiguous chunks, each enqueued on its own sub-device with a global offset. get_global_id
-   already includes the offset; the group id and group count in dimension 0 must be corrected, which
-   these do. Translated code should use them for blockIdx / gridDim (identical when N = 1). */
+   With GC2CL_CLUSTERS = N > 1 the runtime enqueues a launch as N chunks of equal size along
+   dimension 0, chunk i on sub-device i with global offset i * (chunk size). The chunks are
+   interleaved: chunk i's local work-group g is the launch's work-group g * N + i, so every
+   sub-device gets an even share of each part of the grid (GPU Coder's threads are ordered by the
+   problem's loop nest, and the costly iterations are seldom spread evenly over it). CUDA blocks
+   are independent, so any assignment of blocks to sub-devices keeps a kernel's meaning.
+   Translated code uses these for blockIdx / gridDim and the global index (identical to the
+   OpenCL built-ins when N = 1). */
 static inline size_t gc2cl_group_id(uint d) {
-  return d == 0U ? get_group_id(0) + get_global_offset(0) / get_local_size(0) : get_group_id(d);
+#if GC2CL_CLUSTERS > 1
+  if (d == 0U) return get_group_id(0) * (size_t)GC2CL_CLUSTERS + get_global_offset(0) / get_global_size(0);
+#endif
+  return get_group_id(d);
 }
 static inline size_t gc2cl_num_groups(uint d) {
   return d == 0U ? get_num_groups(0) * (size_t)GC2CL_CLUSTERS : get_num_groups(d);
 }
 static inline size_t gc2cl_global_size(uint d) { return gc2cl_num_groups(d) * get_local_size(d); }
+/* blockIdx * blockDim + threadIdx */
+static inline size_t gc2cl_global_id(uint d) {
+#if GC2CL_CLUSTERS > 1
+  if (d == 0U) return gc2cl_group_id(0) * get_local_size(0) + get_local_id(0);
+#endif
+  return get_global_id(d);
+}
 
 /* ---- GPU Coder's MWCudaDimUtility helpers --------------------------------------------------- */
 /* blockDim.x*y*z */
@@ -153,7 +167,7 @@ static inline ulong mwGetGlobalThreadIndex(void) {
   return gc2cl_linear_block_index() * (ulong)(get_local_size(0) * get_local_size(1) * get_local_size(2)) +
          (ulong)mwGetThreadIndexWithinBlock();
 }
-static inline int mwGetGlobalThreadIndexInXDimension(void) { return (int)get_global_id(0); }
+static inline int mwGetGlobalThreadIndexInXDimension(void) { return (int)gc2cl_global_id(0); }
 static inline int mwGetGlobalThreadIndexInYDimension(void) { return (int)get_global_id(1); }
 static inline int mwGetGlobalThreadIndexInZDimension(void) { return (int)get_global_id(2); }
 /* true for the block whose indices are the last in all three dimensions */

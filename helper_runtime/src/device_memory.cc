@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "error_state.h"
 
@@ -25,7 +26,7 @@ cudaError_t DeviceMemory::allocate(size_t bytes, void** out) {
   }
   BufferHandle buffer = nullptr;
   if (bytes > 0) {
-    const cudaError_t e = m_backend.create_buffer(bytes, &buffer);
+    const cudaError_t e = new_buffer(bytes, &buffer);
     if (e != cudaSuccess) return e;
   }
   if (!m_table.insert(base, bytes, buffer)) {  // cannot happen: addresses are never reused
@@ -47,8 +48,29 @@ cudaError_t DeviceMemory::release(void* device_address) {
     return fail(cudaErrorInvalidDevicePointer,
                 "cudaFree(" + hex(device_address) + "): unknown or already freed device pointer");
   }
-  if (removed.buffer) m_backend.release_buffer(removed.buffer);
+  if (removed.buffer) {
+    std::vector<BufferHandle> evicted;
+    m_idle.put(removed.size, removed.buffer, &evicted);
+    for (BufferHandle b : evicted) m_backend.release_buffer(b);
+  }
   return cudaSuccess;
+}
+
+cudaError_t DeviceMemory::new_buffer(size_t bytes, BufferHandle* out) {
+  if ((*out = m_idle.take(bytes))) return cudaSuccess;
+  if (m_idle.count() == 0) return m_backend.create_buffer(bytes, out);
+  // Idle memory must never be the reason an allocation fails: on failure, free it and retry.
+  const ErrorSnapshot before = save_error_state();
+  if (m_backend.create_buffer(bytes, out) == cudaSuccess) return cudaSuccess;
+  restore_error_state(before);
+  release_idle();
+  return m_backend.create_buffer(bytes, out);
+}
+
+void DeviceMemory::release_idle() {
+  std::vector<BufferHandle> idle;
+  m_idle.drain(&idle);
+  for (BufferHandle b : idle) m_backend.release_buffer(b);
 }
 
 cudaError_t DeviceMemory::find_device(const void* address, size_t bytes, const char* role,
@@ -193,6 +215,7 @@ void DeviceMemory::release_all() {
   });
   m_table.clear();
   m_symbols.clear();
+  release_idle();
 }
 
 }  // namespace gc2cl

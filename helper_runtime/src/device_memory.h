@@ -9,6 +9,7 @@
 #include <string>
 
 #include "address_space.h"
+#include "idle_buffers.h"
 #include "memory_backend.h"
 #include "opencl_helper.h"
 #include "pointer_table.h"
@@ -17,7 +18,9 @@ namespace gc2cl {
 
 class DeviceMemory {
  public:
-  DeviceMemory(MemoryBackend& backend, AddressSpace& space) : m_backend(backend), m_space(space) {}
+  // `pool_bytes`: how much freed memory is kept for reuse by cudaMalloc (see idle_buffers.h).
+  DeviceMemory(MemoryBackend& backend, AddressSpace& space, size_t pool_bytes = 0)
+      : m_backend(backend), m_space(space), m_idle(pool_bytes) {}
   ~DeviceMemory() { release_all(); }
   DeviceMemory(const DeviceMemory&) = delete;
   DeviceMemory& operator=(const DeviceMemory&) = delete;
@@ -34,17 +37,21 @@ class DeviceMemory {
                                cudaMemcpyKind kind);
 
   const PointerTable& table() const { return m_table; }
-  // Frees every allocation and symbol (cudaDeviceReset).
+  const IdleBuffers& idle() const { return m_idle; }
+  // Frees every allocation, symbol and idle buffer (cudaDeviceReset).
   void release_all();
 
  private:
   cudaError_t find_device(const void* address, size_t bytes, const char* role,
                           const Allocation** allocation, size_t* offset) const;
   cudaError_t check_host(const void* address, size_t bytes, const char* role) const;
+  cudaError_t new_buffer(size_t bytes, BufferHandle* out);
+  void release_idle();
 
   MemoryBackend& m_backend;
   AddressSpace& m_space;
   PointerTable m_table;
+  IdleBuffers m_idle;
   std::map<std::string, uintptr_t> m_symbols;
 };
 

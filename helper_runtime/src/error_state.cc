@@ -27,6 +27,13 @@ void reset_error_state() {
   t_detail.clear();
 }
 
+ErrorSnapshot save_error_state() { return {t_last_error, t_detail}; }
+
+void restore_error_state(const ErrorSnapshot& snapshot) {
+  t_last_error = snapshot.code;
+  t_detail = snapshot.detail;
+}
+
 const char* last_error_detail() { return t_detail.c_str(); }
 
 }  // namespace gc2cl

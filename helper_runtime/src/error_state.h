@@ -16,6 +16,15 @@ cudaError_t take_last_error();
 cudaError_t peek_last_error();
 void reset_error_state();
 
+// For a call that retries after a failure: the state before the first try, restored when the
+// retry is taken so that only the final outcome is recorded.
+struct ErrorSnapshot {
+  cudaError_t code = cudaSuccess;
+  std::string detail;
+};
+ErrorSnapshot save_error_state();
+void restore_error_state(const ErrorSnapshot& snapshot);
+
 }  // namespace gc2cl
 
 #endif  // GC2CL_RUNTIME_ERROR_STATE_H

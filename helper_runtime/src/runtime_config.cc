@@ -77,6 +77,14 @@ bool read_runtime_config(EnvLookup lookup, RuntimeConfig* config, std::string* e
       }
     }
   }
+  if (const char* v = lookup("GC2CL_BUFFER_POOL_MB")) {
+    unsigned long n = 0;
+    if (!parse_unsigned(v, 1UL << 20, &n)) {
+      *error = invalid("GC2CL_BUFFER_POOL_MB", v, "a size in MiB from 0 to 1048576");
+      return false;
+    }
+    c.buffer_pool_mb = n;
+  }
   if (const char* v = lookup("GC2CL_KERNEL_DIR")) c.kernel_dir = v;
   if (const char* v = lookup("GC2CL_BUILD_OPTIONS")) c.extra_build_options = v;
   *config = c;

@@ -3,6 +3,7 @@
 #ifndef GC2CL_RUNTIME_CONFIG_H
 #define GC2CL_RUNTIME_CONFIG_H
 
+#include <cstddef>
 #include <string>
 
 #include "opencl_helper.h"
@@ -19,6 +20,7 @@ struct RuntimeConfig {
   bool program_binary = false;  // GC2CL_PROGRAM_BINARY=1
   bool save_binary = false;     // GC2CL_SAVE_BINARY=1
   std::string extra_build_options;  // GC2CL_BUILD_OPTIONS, appended after the defaults
+  size_t buffer_pool_mb = 256;  // GC2CL_BUFFER_POOL_MB: freed device memory kept for reuse (0 = none)
 };
 
 using EnvLookup = const char* (*)(const char* name);

@@ -135,6 +135,25 @@ TEST_CASE("GC2CL_CLUSTERS=2 spreads launches over two sub-devices with identical
   CHECK(one[3000] == 151.0);  // count: 1 + 150 work-items, padding blocks guarded out
 }
 
+TEST_CASE("GC2CL_CLUSTERS=2 interleaves blocks over the sub-devices", "[cl][clusters]") {
+  ScopedEnv env({{"GC2CL_CLUSTERS", "2"}});
+  if (gc2cl::initialize() == cudaErrorNotSupported) {
+    WARN("device cannot be split into 2 sub-devices: " << gc2cl::last_error_detail());
+    return;
+  }
+  // 7 blocks, padded to 8: block b runs on sub-device b % 2, so costly neighbouring blocks
+  // (GPU Coder orders threads by the loop nest) are shared rather than all on one sub-device.
+  const int blocks = 8;
+  int* chunk = nullptr;
+  REQUIRE(cudaMalloc(&chunk, blocks * sizeof(int)) == cudaSuccess);
+  REQUIRE(cudaMemset(chunk, 0xff, blocks * sizeof(int)) == cudaSuccess);
+  gc2cl::launch(k_test_program, "placement", dim3(7U), dim3(16U), {gc2cl::global_arg(chunk)});
+  std::vector<int> out(blocks);
+  REQUIRE(cudaMemcpy(out.data(), chunk, blocks * sizeof(int), cudaMemcpyDeviceToHost) == cudaSuccess);
+  CHECK(out == std::vector<int>{0, 1, 0, 1, 0, 1, 0, 1});
+  cudaFree(chunk);
+}
+
 TEST_CASE("GC2CL_CLUSTERS larger than the compute units is a clear error", "[cl][clusters]") {
   ScopedEnv env({{"GC2CL_CLUSTERS", "256"}});
   CHECK(gc2cl::initialize() == cudaErrorNotSupported);

@@ -16,7 +16,9 @@ class FakeBackend : public gc2cl::MemoryBackend {
  public:
   cudaError_t create_buffer(size_t bytes, gc2cl::BufferHandle* out) override {
     if (bytes > m_limit) return gc2cl::fail(cudaErrorMemoryAllocation, "fake: too large");
+    if (m_live_bytes + bytes > m_live_limit) return gc2cl::fail(cudaErrorMemoryAllocation, "fake: out of memory");
     auto* b = new std::vector<unsigned char>(bytes, 0xEE);
+    m_live_bytes += bytes;
     m_live.insert(b);
     *out = b;
     return cudaSuccess;
@@ -24,6 +26,7 @@ class FakeBackend : public gc2cl::MemoryBackend {
   void release_buffer(gc2cl::BufferHandle buffer) override {
     auto* b = static_cast<std::vector<unsigned char>*>(buffer);
     REQUIRE(m_live.erase(b) == 1);  // never released twice
+    m_live_bytes -= b->size();
     delete b;
   }
   cudaError_t write(gc2cl::BufferHandle dst, size_t offset, const void* src, size_t bytes) override {
@@ -44,7 +47,8 @@ class FakeBackend : public gc2cl::MemoryBackend {
     return cudaSuccess;
   }
   size_t live() const { return m_live.size(); }
-  size_t m_limit = size_t(1) << 30;
+  size_t m_limit = size_t(1) << 30;       // largest single buffer
+  size_t m_live_limit = size_t(1) << 40;  // largest total of live buffers
 
  private:
   unsigned char* at(gc2cl::BufferHandle b, size_t offset, size_t bytes) {
@@ -54,6 +58,7 @@ class FakeBackend : public gc2cl::MemoryBackend {
     return v->data() + offset;
   }
   std::set<std::vector<unsigned char>*> m_live;
+  size_t m_live_bytes = 0;
 };
 
 struct Fixture {
@@ -184,4 +189,66 @@ TEST_CASE("named symbols", "[device_memory]") {
   f.memory.release_all();
   CHECK(f.backend.live() == 0);
   CHECK(f.memory.symbol_address("coeffs", 0) != p);  // recreated fresh after a reset
+}
+
+TEST_CASE("freed buffers are reused by the next allocation of the same size", "[device_memory][pool]") {
+  FakeBackend backend;
+  gc2cl::AddressSpace space{size_t(1) << 28};
+  gc2cl::DeviceMemory memory{backend, space, 1000};
+  gc2cl::reset_error_state();
+  void* a = nullptr;
+  REQUIRE(memory.allocate(400, &a) == cudaSuccess);
+  const double value = 42.0;
+  REQUIRE(memory.copy(a, &value, sizeof value, cudaMemcpyHostToDevice) == cudaSuccess);
+  REQUIRE(memory.release(a) == cudaSuccess);
+  CHECK(backend.live() == 1);  // kept idle
+  CHECK(memory.idle().bytes() == 400);
+  double back = 0.0;
+  CHECK(memory.copy(&back, a, sizeof back, cudaMemcpyDeviceToHost) == cudaErrorInvalidDevicePointer);
+
+  void* b = nullptr;
+  REQUIRE(memory.allocate(400, &b) == cudaSuccess);
+  CHECK(b != a);                   // a fresh device address: stale pointers stay invalid
+  CHECK(backend.live() == 1);      // but the same buffer underneath
+  CHECK(memory.idle().count() == 0);
+  void* c = nullptr;
+  REQUIRE(memory.allocate(300, &c) == cudaSuccess);  // another size: a new buffer
+  CHECK(backend.live() == 2);
+
+  // The capacity bounds what stays idle: least recently freed goes first.
+  void* d = nullptr;
+  REQUIRE(memory.allocate(500, &d) == cudaSuccess);
+  REQUIRE(memory.release(b) == cudaSuccess);  // idle 400
+  REQUIRE(memory.release(c) == cudaSuccess);  // idle 700
+  REQUIRE(memory.release(d) == cudaSuccess);  // 1200 > 1000: the 400 one is released
+  CHECK(memory.idle().bytes() == 800);
+  CHECK(backend.live() == 2);
+  void* big = nullptr;
+  REQUIRE(memory.allocate(2000, &big) == cudaSuccess);
+  REQUIRE(memory.release(big) == cudaSuccess);  // larger than the capacity: released at once
+  CHECK(backend.live() == 2);
+
+  memory.release_all();  // cudaDeviceReset frees idle buffers too
+  CHECK(backend.live() == 0);
+  CHECK(memory.idle().count() == 0);
+}
+
+TEST_CASE("idle buffers never make an allocation fail", "[device_memory][pool]") {
+  FakeBackend backend;
+  gc2cl::AddressSpace space{size_t(1) << 28};
+  gc2cl::DeviceMemory memory{backend, space, 1 << 20};
+  gc2cl::reset_error_state();
+  void* a = nullptr;
+  REQUIRE(memory.allocate(600, &a) == cudaSuccess);
+  REQUIRE(memory.release(a) == cudaSuccess);
+  // The fake refuses anything while its live total would pass 1000 bytes; the idle 600 must go.
+  backend.m_live_limit = 1000;
+  void* b = nullptr;
+  REQUIRE(memory.allocate(700, &b) == cudaSuccess);
+  CHECK(gc2cl::peek_last_error() == cudaSuccess);  // the first, failed try is not reported
+  CHECK(backend.live() == 1);
+  CHECK(memory.idle().count() == 0);
+  void* c = nullptr;
+  CHECK(memory.allocate(700, &c) == cudaErrorMemoryAllocation);  // a real shortage still is
+  REQUIRE(memory.release(b) == cudaSuccess);
 }
