@@ -2,6 +2,8 @@
 // sarif.cc; every exception it can throw is caught here and becomes a Diagnostic.
 #include "review/review_input.h"
 
+#include "file_bytes.h"
+
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -29,14 +31,6 @@ Diagnostic error(std::string code, std::string file, std::string message, std::s
   return d;
 }
 
-bool read_file(const std::string& path, std::string* bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  *bytes = ss.str();
-  return static_cast<bool>(in) || in.eof();
-}
 
 std::string join_path(const std::string& dir, const std::string& rel) {
   if (dir.empty()) return rel;

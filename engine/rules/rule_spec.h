@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "diagnostic.h"
+
 namespace gc2cl {
 
 // Where a value came from, for errors: the YAML file and the 1-based line/col of the key or value.
@@ -14,6 +16,10 @@ struct SpecLocation {
   int line = 0;
   int col = 0;
 };
+
+// An error Diagnostic at `loc`, charged to rule `rule` ("" for a ruleset-level problem).
+Diagnostic error_at(const SpecLocation& loc, const char* code, const std::string& rule,
+                    std::string message, std::string hint = {});
 
 struct ExampleSpec {
   std::string input;

@@ -2,6 +2,8 @@
 // diagnostics; nothing yaml-cpp-shaped leaves this file.
 #include "rules/rule_yaml.h"
 
+#include "file_bytes.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -26,19 +28,6 @@ SpecLocation location_of(const std::string& file, const YAML::Node& node) {
   return loc;
 }
 
-Diagnostic error_at(const SpecLocation& loc, const char* code, const std::string& rule,
-                    std::string message, std::string hint = {}) {
-  Diagnostic d;
-  d.code = code;
-  d.severity = Severity::Error;
-  d.file = loc.file;
-  d.line = loc.line;
-  d.col = loc.col;
-  d.rule = rule;
-  d.message = std::move(message);
-  d.hint = std::move(hint);
-  return d;
-}
 
 // Reads a scalar as a string; reports a shape error otherwise.
 bool read_string(const std::string& file, const std::string& rule, const std::string& key,
@@ -343,14 +332,6 @@ bool parse_yaml(const std::string& file, const std::string& text, YAML::Node* ro
   return false;
 }
 
-bool read_file(const fs::path& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  *out = ss.str();
-  return !in.bad();
-}
 
 // Every *.yaml below `root`, relative to it, '/'-separated, sorted. Symlinked folders are not
 // followed, so a loop cannot hang the loader.
