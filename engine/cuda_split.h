@@ -2,6 +2,7 @@
 // C++17 host document (.cpp): kernel signatures, __device__ helpers, launches -> helper-runtime
 // calls, argument packing. The YAML rule phases run on the two documents afterwards.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct SplitOptions {
   std::string cl_file;         // "frenet_planner.cl": what the host code loads
   TargetProfile target;
   std::vector<HeaderSource> headers;  // the export's headers; may be empty
+  // Kernels (.cl names) found untranslatable after the device phases (a construct the rules report,
+  // a failing `--check` build) -> why. Splitting again with them makes their launches stubs.
+  std::map<std::string, std::string> not_translated;
 };
 
 // A function emitted into the .cl, with the .cu lines it came from, so that diagnostics the device

@@ -1,6 +1,8 @@
 // The gc2cl commands: translate, scan and rules, as library calls returning exit codes.
 #include "pipeline/translate.h"
 
+#include "file_bytes.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
@@ -18,6 +20,7 @@
 #include "pipeline/inventory.h"
 #include "pipeline/json_writer.h"
 #include "pipeline/out_dir.h"
+#include "pipeline/translate_unit.h"
 #include "pipeline/unified_diff.h"
 #include "rules/apply.h"
 #include "rules/error_codes.h"
@@ -39,14 +42,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool read_file(const fs::path& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  *out = ss.str();
-  return !in.bad();
-}
 
 Diagnostic error_diag(const char* code, std::string file, std::string message,
                       std::string hint = {}) {
@@ -99,22 +94,6 @@ std::vector<ProvenanceRecord> provenance_of(const Document& doc) {
     out.push_back(std::move(r));
   }
   return out;
-}
-
-// Re-expresses a text change made after the phases (kernel downgrade) as one edit, so the
-// provenance of the rest of the document stays exact.
-Document with_final_text(const Document& doc, const std::string& final_text, const char* rule) {
-  const std::string& t = doc.text();
-  if (t == final_text) return doc;
-  std::size_t p = 0;
-  while (p < t.size() && p < final_text.size() && t[p] == final_text[p]) ++p;
-  std::size_t s = 0;
-  while (s < t.size() - p && s < final_text.size() - p &&
-         t[t.size() - 1 - s] == final_text[final_text.size() - 1 - s]) {
-    ++s;
-  }
-  Edit e{Span{p, t.size() - s}, final_text.substr(p, final_text.size() - s - p), rule};
-  return doc.with_edits({e});
 }
 
 void sort_diagnostics(std::vector<Diagnostic>* diags) {
@@ -513,7 +492,7 @@ struct TuWork {
 bool load_source(const fs::path& root, const InventoryEntry& e, std::vector<Diagnostic>* diags,
                  std::shared_ptr<const SourceText>* out) {
   std::string bytes;
-  if (!read_file(root / e.relative_path, &bytes)) {
+  if (!read_file((root / e.relative_path).string(), &bytes)) {
     diags->push_back(error_diag(codes::k_input, e.relative_path, "cannot read file"));
     return false;
   }
@@ -570,35 +549,21 @@ void translate_tu(const fs::path& root, const RuleEngine& engine, const TargetPr
   options.cl_file = fs::path(w->cl).filename().string();
   options.target = target;
   options.headers = headers;
-  SplitResult split = split_cuda_tu(src, structure, options);
-  w->diagnostics.insert(w->diagnostics.end(), split.diagnostics.begin(), split.diagnostics.end());
-  ApplyOutcome host = engine.apply(Document::from_pieces(w->cpp, w->src, split.host), Scope::Host, &w->hits);
-  w->failed = w->failed || host.failed;
-  w->diagnostics.insert(w->diagnostics.end(), host.diagnostics.begin(), host.diagnostics.end());
-  for (Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) {
-    w->diagnostics.push_back(std::move(d));
+  DeviceCheck device_check;
+  if (check && check->build_cl) {
+    device_check = [check, w](Document* device, std::vector<KernelRecord>* kernels,
+                              std::vector<Diagnostic>* diags) {
+      check_device_build(*check, w->cl, device, kernels, diags);
+    };
   }
-  if (check && check->compile_cpp) w->host_map = std::make_unique<LineMap>(host.document);
-  w->host = std::move(host.document);
-  if (!split.device.empty()) {
-    ApplyOutcome dev =
-        engine.apply(Document::from_pieces(w->cl, w->src, split.device), Scope::Device, &w->hits);
-    w->failed = w->failed || dev.failed;
-    std::vector<Diagnostic> dev_diags = std::move(dev.diagnostics);
-    for (Diagnostic& d : engine.scan_leftovers(dev.document, Scope::Device)) {
-      dev_diags.push_back(std::move(d));
-    }
-    DowngradeResult down = downgrade_kernels(dev_diags, e.relative_path, w->cl, dev.document.text(),
-                                             split.device_functions, &split.kernels);
-    w->diagnostics.insert(w->diagnostics.end(), dev_diags.begin(), dev_diags.end());
-    Document final_dev = with_final_text(dev.document, down.cl_text, "generator/kernel-downgrade");
-    if (check && check->build_cl) {
-      check_device_build(*check, w->cl, &final_dev, &split.kernels, &w->diagnostics);
-    }
-    w->device = std::move(final_dev);
-    w->has_device = true;
-  }
-  w->kernels = std::move(split.kernels);
+  UnitResult unit = translate_unit(w->src, structure, options, w->cpp, w->cl, engine, &w->hits, device_check);
+  w->failed = w->failed || unit.failed;
+  w->diagnostics.insert(w->diagnostics.end(), unit.diagnostics.begin(), unit.diagnostics.end());
+  if (check && check->compile_cpp) w->host_map = std::make_unique<LineMap>(unit.host);
+  w->host = std::move(unit.host);
+  w->device = std::move(unit.device);
+  w->has_device = unit.has_device;
+  w->kernels = std::move(unit.kernels);
 }
 
 }  // namespace

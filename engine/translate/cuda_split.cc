@@ -332,6 +332,8 @@ void Splitter::plan_kernels() {
       if (l.enclosing_function == fi)
         plan.unsupported.push_back("launches kernel '" + l.kernel +
                                    "' from device code (dynamic parallelism)");
+    const auto late = m_opt.not_translated.find(m_cl_names[fi]);
+    if (late != m_opt.not_translated.end()) plan.unsupported.push_back(late->second);
     if (!plan.unsupported.empty()) {
       plan.record.status = "unsupported";
       plan.record.reason = plan.unsupported.front();
@@ -426,6 +428,16 @@ void Splitter::resolve_launches() {
       common = b;
     }
     if (all_literal) plan.reqd_work_group_size = common;
+  }
+  // Each call of a kernel that is not translated is reported where it is, so that a reviewer sees
+  // which host code paths cannot run.
+  for (const auto& [li, k] : m_launch_plan) {
+    const KernelPlan& plan = m_plans[static_cast<std::size_t>(k)];
+    if (plan.record.status == "translated") continue;
+    diag("GC2CL-W208", Severity::Warning, m_st.launches[static_cast<std::size_t>(li)].name_span.begin,
+         "generator/launch",
+         "launch of kernel '" + plan.cl_name + "', which is not translated: " + plan.record.reason,
+         "the call is kept as a stub; at run time it sets cudaErrorInvalidDeviceFunction (cudaGetLastError)");
   }
 }
 
@@ -732,11 +744,11 @@ void Splitter::emit_host() {
     const Launch& l = m_st.launches[static_cast<std::size_t>(li)];
     const int lines = count_newlines(m_bytes, l.statement) + 1;
     const KernelPlan& plan = m_plans[static_cast<std::size_t>(k)];
-    const std::string text =
-        plan.record.status == "translated"
-            ? launch_call_text(plan, l, line_indent(m_bytes, l.statement.begin) + "    ", lines,
-                               static_cast<std::size_t>(m_src.line_col(l.statement.begin).col - 1))
-            : unsupported_launch_text(l, plan.cl_name, lines);
+    const std::string indent = line_indent(m_bytes, l.statement.begin);
+    const std::size_t col = static_cast<std::size_t>(m_src.line_col(l.statement.begin).col - 1);
+    const std::string text = plan.record.status == "translated"
+                                 ? launch_call_text(plan, l, indent + "    ", lines, col)
+                                 : unsupported_launch_text(l, plan.cl_name, indent, lines, col);
     edits.push_back(TextEdit{l.statement, text, "generator/launch"});
   }
   // Nothing is inserted before a UTF-8 byte-order mark: it must stay the file's first bytes.

@@ -119,13 +119,14 @@ std::string launch_call_text(const KernelPlan& plan, const Launch& launch, const
   return layout_chunks(chunks, indent, lines, first_col);
 }
 
-std::string unsupported_launch_text(const Launch& launch, const std::string& cl_name, int lines) {
+std::string unsupported_launch_text(const Launch& launch, const std::string& cl_name,
+                                    const std::string& indent, int lines, std::size_t first_col) {
   const std::string& grid = launch.config.size() > 0 ? launch.config[0] : std::string("1U");
   const std::string& block = launch.config.size() > 1 ? launch.config[1] : std::string("1U");
   std::vector<std::string> chunks{
       "/* gc2cl: kernel " + cl_name + " is not translated (see the report) */",
       "gc2cl::launch(gc2cl_program, \"" + cl_name + "\", " + grid + ", " + block + ", {});"};
-  return layout_chunks(chunks, "", lines, 0);
+  return layout_chunks(chunks, indent, lines, first_col);
 }
 
 }  // namespace gc2cl

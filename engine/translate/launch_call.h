@@ -18,7 +18,8 @@ std::string launch_call_text(const KernelPlan& plan, const Launch& launch, const
 
 // For a kernel that is not translated: a call that keeps the host compiling and fails at run time
 // (recorded for cudaGetLastError), with the reason in a comment.
-std::string unsupported_launch_text(const Launch& launch, const std::string& cl_name, int lines);
+std::string unsupported_launch_text(const Launch& launch, const std::string& cl_name,
+                                    const std::string& indent, int lines, std::size_t first_col);
 
 // Lays `chunks` out filled to 100 columns; when that needs fewer than `lines` lines they are
 // spread over exactly `lines` lines instead (the original statement's line count). Continuation

@@ -242,7 +242,7 @@ void host(emxArray_real_T *x)
   CHECK(s.device.find("__kernel") == std::string::npos);
   std::vector<std::string> codes;
   for (const Diagnostic& d : s.result.diagnostics) codes.push_back(d.code + "@" + std::to_string(d.line));
-  CHECK(codes == std::vector<std::string>{"GC2CL-W201@1", "GC2CL-E201@8"});
+  CHECK(codes == std::vector<std::string>{"GC2CL-W201@1", "GC2CL-W208@7", "GC2CL-E201@8"});
   CHECK(s.host.find("/* gc2cl: kernel k is not translated (see the report) */") != std::string::npos);
 }
 
@@ -360,8 +360,12 @@ void host(real_T (*gpu_y)[1])
   std::vector<std::string> codes;
   for (const Diagnostic& d : s.result.diagnostics) codes.push_back(d.code + "@" + std::to_string(d.line));
   CHECK(codes == std::vector<std::string>{"GC2CL-W204@1", "GC2CL-W207@2", "GC2CL-W201@8",
-                                          "GC2CL-W201@12"});
+                                          "GC2CL-W201@12", "GC2CL-W208@18", "GC2CL-W208@19"});
   CHECK(s.device.find("__kernel") == std::string::npos);
+  // Their launches are stubs, reported at the call.
+  CHECK(s.host.find("/* gc2cl: kernel k1 is not translated (see the report) */") != std::string::npos);
+  CHECK(s.result.diagnostics[4].message ==
+        "launch of kernel 'k1', which is not translated: " + s.result.kernels[0].reason);
 }
 
 TEST_CASE("build isolation: only the kernels that break the build are cut", "[status]") {

@@ -46,11 +46,13 @@ rc=$?
 cat >want2.err <<'X'
 scale.cu:34:12: error[GC2CL-E060]: OpenCL build fails at scale.cl:21: use of undeclared identifier 'not_an_opencl_function'
   hint: reported unsupported (the build fails with them): scale_kernel2
+scale.cu:46:3: warning[GC2CL-W208] rule generator/launch: launch of kernel 'scale_kernel2', which is not translated: the OpenCL build fails: scale.cl:13:12: error: use of undeclared identifier 'not_an_opencl_function'
+  hint: the call is kept as a stub; at run time it sets cudaErrorInvalidDeviceFunction (cudaGetLastError)
 scale.cu:48:3: error[GC2CL-E061]: C++ compile fails at scale.cpp:33: 'undeclared_host_counter' was not declared in this scope
 X
 same "--check: stderr" want2.err got2.err
 cat >want2.out <<X
-gc2cl: translated 1 translation unit, 2 kernels (1 translated, 1 unsupported); 2 errors, 0 warnings
+gc2cl: translated 1 translation unit, 2 kernels (1 translated, 1 unsupported); 2 errors, 1 warning
 gc2cl: wrote 5 files to out2 (report: gc2cl-report.json)
 gc2cl: --check: 2 build errors in the emitted code
 X
@@ -66,10 +68,13 @@ assert k["scale_kernel2"]["reason"] == ("the OpenCL build fails: scale.cl:13:12:
 assert k["scale_kernel2"]["cl_file"] == ""
 assert r["summary"]["kernels_unsupported"] == 1
 codes = [(d["code"], d["file"], d["line"]) for d in r["diagnostics"]]
-assert codes == [("GC2CL-E060", "scale.cu", 34), ("GC2CL-E061", "scale.cu", 48)], codes
+assert codes == [("GC2CL-E060", "scale.cu", 34), ("GC2CL-W208", "scale.cu", 46),
+                 ("GC2CL-E061", "scale.cu", 48)], codes
 PY
 grep -q 'scale_kernel2 is not translated' out2/scale.cl && pass "the failing kernel is cut from scale.cl" || fail "scale.cl still defines scale_kernel2"
 grep -q 'not_an_opencl_function' out2/scale.cl && fail "scale.cl keeps the failing call" || true
+grep -q '/\* gc2cl: kernel scale_kernel2 is not translated (see the report) \*/' out2/scale.cpp &&
+  pass "its launch in scale.cpp is a stub" || fail "scale.cpp still launches scale_kernel2 with its arguments"
 # Deterministic: a second run gives the same bytes (no temporary file names in the report).
 "$gc2cl" translate export -o out3 --check >/dev/null 2>&1
 diff -r out2 out3 >/dev/null && pass "--check output is deterministic" || fail "--check output differs between runs"

@@ -1,6 +1,7 @@
 // Golden-case driver: translates tests/golden/<case>/input/ the way the pipeline does (structure
-// scan, CUDA split, the ruleset's phases on both documents, leftover scan, kernel downgrade) and
-// compares the result with <case>/expected/ byte for byte, or (`write`) replaces expected/.
+// scan, then pipeline/translate_unit.h: the split, both documents' phases, leftover scans, kernel
+// downgrade and the stubbed launches of cut kernels) and compares the result with
+// <case>/expected/ byte for byte, or (`write`) replaces expected/.
 //   golden_driver check|write CASE_DIR RULESET_DIR TARGETS_DIR
 // CASE_DIR/target (optional, one line) names the target profile; default pocl-cpu.
 #include <algorithm>
@@ -17,7 +18,7 @@
 #include "rules/ruleset.h"
 #include "structure.h"
 #include "target_profile.h"
-#include "translate/kernel_status.h"
+#include "pipeline/translate_unit.h"
 
 namespace fs = std::filesystem;
 using namespace gc2cl;
@@ -70,7 +71,7 @@ bool translate_case(const fs::path& case_dir, const Ruleset& ruleset, const Targ
     const std::string ext = f.extension().string();
     std::vector<Diagnostic> diags;
     if (ext == ".cu") {
-      auto src = std::make_shared<SourceText>(rel, read_file(f));
+      std::shared_ptr<const SourceText> src = std::make_shared<SourceText>(rel, read_file(f));
       const Structure st = scan_structure(*src);
       const std::string stem = rel.substr(0, rel.size() - 3);
       SplitOptions opt;
@@ -78,25 +79,11 @@ bool translate_case(const fs::path& case_dir, const Ruleset& ruleset, const Targ
       opt.cl_file = fs::path(stem + ".cl").filename().string();
       opt.target = target;
       for (const auto& h : headers) opt.headers.push_back(HeaderSource{h->path(), h.get()});
-      SplitResult split = split_cuda_tu(*src, st, opt);
-      diags = split.diagnostics;
-      ApplyOutcome host =
-          engine.apply(Document::from_pieces(stem + ".cpp", src, split.host), Scope::Host, &hits);
-      for (const Diagnostic& d : host.diagnostics) diags.push_back(d);
-      for (const Diagnostic& d : engine.scan_leftovers(host.document, Scope::Host)) diags.push_back(d);
-      (*out)[stem + ".cpp"] = host.document.text();
-      if (!split.device.empty()) {
-        ApplyOutcome dev = engine.apply(Document::from_pieces(stem + ".cl", src, split.device),
-                                        Scope::Device, &hits);
-        std::vector<Diagnostic> dev_diags = dev.diagnostics;
-        for (const Diagnostic& d : engine.scan_leftovers(dev.document, Scope::Device))
-          dev_diags.push_back(d);
-        DowngradeResult down = downgrade_kernels(dev_diags, rel, stem + ".cl", dev.document.text(),
-                                                 split.device_functions, &split.kernels);
-        for (const Diagnostic& d : dev_diags) diags.push_back(d);
-        (*out)[stem + ".cl"] = down.cl_text;
-      }
-      for (const KernelRecord& k : split.kernels) kernels_text += kernel_line(k);
+      const UnitResult unit = translate_unit(src, st, opt, stem + ".cpp", stem + ".cl", engine, &hits);
+      diags = unit.diagnostics;
+      (*out)[stem + ".cpp"] = unit.host.text();
+      if (unit.has_device) (*out)[stem + ".cl"] = unit.device.text();
+      for (const KernelRecord& k : unit.kernels) kernels_text += kernel_line(k);
     } else if (ext == ".h" || ext == ".hpp" || ext == ".cuh") {
       auto src = std::make_shared<SourceText>(rel, read_file(f));
       ApplyOutcome host = engine.apply(Document::from_source(rel, src), Scope::Host, &hits);

@@ -39,5 +39,5 @@ void emx(emxArray_real_T *gpu_x, const struct0_T *p, emxArray_real_T *gpu_y,
   }
 
   /* gc2cl: kernel emx_kernel2 is not translated (see the report) */
-gc2cl::launch(gc2cl_program, "emx_kernel2", dim3(1U, 1U, 1U), dim3(32U, 1U, 1U), {});
+  gc2cl::launch(gc2cl_program, "emx_kernel2", dim3(1U, 1U, 1U), dim3(32U, 1U, 1U), {});
 }

@@ -34,8 +34,8 @@ real32_T reduce(const real32_T x[4096])
   cudaMemcpy(*gpu_x, &x[0], 16384ULL, cudaMemcpyHostToDevice);
   gc2cl::launch(gc2cl_program, "reduce_kernel1", dim3(1U, 1U, 1U), dim3(32U, 1U, 1U),
       {gc2cl::global_arg(*gpu_out)});
-  gc2cl::launch(gc2cl_program, "coder_reduce0", dim3(4U, 1U, 1U), dim3(1024U, 1U, 1U),
-      {gc2cl::global_arg(*gpu_x), gc2cl::global_arg(*gpu_out)});
+  /* gc2cl: kernel coder_reduce0 is not translated (see the report) */
+  gc2cl::launch(gc2cl_program, "coder_reduce0", dim3(4U, 1U, 1U), dim3(1024U, 1U, 1U), {});
   cudaMemcpy(&out, *gpu_out, 4ULL, cudaMemcpyDeviceToHost);
   cudaFree(*gpu_x);
   cudaFree(*gpu_out);
