@@ -35,6 +35,13 @@ TEST_CASE("a well-formed rule loads without errors") {
   CHECK(load_errors(k_good_rule).empty());
 }
 
+TEST_CASE("a quoted string may span lines when it swallows no key") {
+  const std::string yaml = std::string(k_good_rule) + "    note: 'one line,\n      and the next'\n";
+  CHECK(load_errors(yaml).empty());
+  const std::string escaped = std::string(k_good_rule) + "    note: \"a \\\" quote, \\n: and 'x' ''\"\n";
+  CHECK(load_errors(escaped).empty());
+}
+
 TEST_CASE("each rule loading error is reported exactly") {
   struct Case {
     const char* name;
@@ -48,6 +55,14 @@ TEST_CASE("each rule loading error is reported exactly") {
       {"yaml syntax",
        "rules:\n  - id: a/b\n    pattern: [unclosed\n",
        {"r.yaml:4:1: error[GC2CL-E002]: YAML syntax error: end of sequence flow not found"}},
+      {"quoted string left open: names the swallowed key, not the keys it hid",
+       head.substr(0, head.size() - 19) + "    description: \"unterminated\n    pattern: 'x'\n    replace: 'y'\n",
+       {"r.yaml:6:18: error[GC2CL-E002]: YAML syntax error: quoted string not closed on its line; it runs "
+        "on into 'pattern:' on line 7\n  hint: add the closing quote (a multi-line text wants a block scalar: |)"}},
+      {"quoted string left open at the end of the file",
+       head + "    pattern: 'x'\n    replace: 'y\n",
+       {"r.yaml:8:14: error[GC2CL-E002]: YAML syntax error: quoted string not closed on its line; it runs "
+        "on to the end of the file\n  hint: add the closing quote (a multi-line text wants a block scalar: |)"}},
       {"unknown key",
        head + "    pattern: 'x'\n    replace: 'y'\n    replce: 'z'\n",
        {"r.yaml:9:5: error[GC2CL-E003] rule builtins/x: unknown key 'replce'\n"
