@@ -101,31 +101,66 @@ typedef struct {
 #define MIN_int64_T ((int64_T)(-9223372036854775807L - 1L))
 #define MAX_uint64_T ((uint64_T)(0xFFFFFFFFFFFFFFFFUL))
 
-/* ---- CUDA math constants -------------------------------------------------------------------- */
+/* ---- CUDA math constants (math_constants.h; the host has helper_runtime/include's copy) ------- */
 #define CUDART_NAN_F NAN
 #define CUDART_INF_F INFINITY
+#define CUDART_MIN_DENORM_F (as_float(0x00000001U))
+#define CUDART_MAX_NORMAL_F FLT_MAX
+#define CUDART_NEG_ZERO_F (-0.0f)
+#define CUDART_ZERO_F 0.0f
+#define CUDART_ONE_F 1.0f
+#define CUDART_SQRT_HALF_F 0.707106781f
+#define CUDART_SQRT_TWO_F 1.414213562f
+#define CUDART_PI_F 3.141592654f
+#define CUDART_PIO2_F 1.570796327f
+#define CUDART_PIO4_F 0.785398163f
+#define CUDART_LN2_F 0.693147181f
 #ifdef GC2CL_HAS_FP64
 #define CUDART_NAN (as_double(0x7FF8000000000000UL))
 #define CUDART_INF (as_double(0x7FF0000000000000UL))
+#define CUDART_MIN_DENORM (as_double(0x0000000000000001UL))
+#define CUDART_NEG_ZERO (-0.0)
+#define CUDART_ZERO 0.0
+#define CUDART_ONE 1.0
+#define CUDART_SQRT_TWO 1.4142135623730951e+0
+#define CUDART_SQRT_HALF 7.0710678118654757e-1
+#define CUDART_PI 3.1415926535897931e+0
+#define CUDART_PIO2 1.5707963267948966e+0
+#define CUDART_PIO4 7.8539816339744828e-1
+#define CUDART_LN2 6.9314718055994529e-1
 #endif
 
 /* ---- cluster-aware group geometry -----------------------------------------------------------
-   With GC2CL_CLUSTERS = N > 1 the runtime enqueues a launch as N chunks of equal size along
-   dimension 0, chunk i on sub-device i with global offset i * (chunk size). The chunks are
-   interleaved: chunk i's local work-group g is the launch's work-group g * N + i, so every
-   sub-device gets an even share of each part of the grid (GPU Coder's threads are ordered by the
-   problem's loop nest, and the costly iterations are seldom spread evenly over it). CUDA blocks
-   are independent, so any assignment of blocks to sub-devices keeps a kernel's meaning.
-   Translated code uses these for blockIdx / gridDim and the global index (identical to the
-   OpenCL built-ins when N = 1). */
+   With GC2CL_CLUSTERS = N > 1 the runtime enqueues a launch of G work-groups (dimension 0) as up to
+   N chunks, chunk i on sub-device i running the launch's work-groups i, i + N, i + 2N, ... below G:
+   GPU Coder numbers threads along the problem's loop nest and the costly iterations are seldom
+   spread evenly over it, so interleaving shares them out. CUDA blocks are independent, so any
+   assignment of blocks to sub-devices keeps a kernel's meaning. Chunk i's global offset is
+   (i + N * G) * local size, from which these recover the launch's own geometry (no padding: gridDim
+   and mwIsLastBlock see G). Translated code uses them for blockIdx / gridDim and the global index
+   (identical to the OpenCL built-ins when N = 1). */
+#if GC2CL_CLUSTERS > 1
+static inline size_t gc2cl_chunk_code(void) { return get_global_offset(0) / get_local_size(0); }
+#endif
+/* Which chunk (sub-device) runs this work-item; 0 without clusters. */
+static inline size_t gc2cl_chunk_index(void) {
+#if GC2CL_CLUSTERS > 1
+  return gc2cl_chunk_code() % (size_t)GC2CL_CLUSTERS;
+#else
+  return 0;
+#endif
+}
 static inline size_t gc2cl_group_id(uint d) {
 #if GC2CL_CLUSTERS > 1
-  if (d == 0U) return get_group_id(0) * (size_t)GC2CL_CLUSTERS + get_global_offset(0) / get_global_size(0);
+  if (d == 0U) return get_group_id(0) * (size_t)GC2CL_CLUSTERS + gc2cl_chunk_index();
 #endif
   return get_group_id(d);
 }
 static inline size_t gc2cl_num_groups(uint d) {
-  return d == 0U ? get_num_groups(0) * (size_t)GC2CL_CLUSTERS : get_num_groups(d);
+#if GC2CL_CLUSTERS > 1
+  if (d == 0U) return gc2cl_chunk_code() / (size_t)GC2CL_CLUSTERS;
+#endif
+  return get_num_groups(d);
 }
 static inline size_t gc2cl_global_size(uint d) { return gc2cl_num_groups(d) * get_local_size(d); }
 /* blockIdx * blockDim + threadIdx */

@@ -230,6 +230,7 @@ cudaError_t ClStream::enqueue_kernel(cl_kernel kernel, const NdRange& range, con
   std::vector<cl_event> events;
   events.reserve(m_queues.size());
   for (size_t i = 0; i < m_queues.size(); ++i) {
+    if (m_chunks[i].global0 == 0) continue;  // fewer work-groups than sub-devices
     size_t offset[3] = {m_chunks[i].offset0, 0, 0};
     size_t global[3] = {m_chunks[i].global0, range.global[1], range.global[2]};
     cl_event ev = nullptr;

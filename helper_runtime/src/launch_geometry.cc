@@ -18,11 +18,12 @@ cudaError_t make_ndrange(dim3 grid, dim3 block, NdRange* out) {
 
 void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks) {
   if (parts == 0) return;
-  const size_t groups = range.global[0] / range.local[0];
-  const size_t per = (groups + parts - 1) / parts;
+  const size_t local = range.local[0];
+  const size_t groups = range.global[0] / local;
   for (unsigned i = 0; i < parts; ++i) {
-    chunks[i].offset0 = static_cast<size_t>(i) * per * range.local[0];
-    chunks[i].global0 = per * range.local[0];
+    const size_t mine = groups > i ? (groups - i + parts - 1) / parts : 0;
+    chunks[i].offset0 = (static_cast<size_t>(i) + static_cast<size_t>(parts) * groups) * local;
+    chunks[i].global0 = mine * local;
   }
 }
 

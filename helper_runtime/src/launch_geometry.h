@@ -19,17 +19,19 @@ struct NdRange {
 // dimension is 0 (CUDA rejects those launches too).
 cudaError_t make_ndrange(dim3 grid, dim3 block, NdRange* out);
 
-// One of N equal contiguous chunks of dimension 0, as enqueued on sub-device `index`:
-// global_offset[0] = offset0, global[0] = global0 (other dimensions unchanged).
+// One of N interleaved chunks of dimension 0, as enqueued on sub-device `index`:
+// global_offset[0] = offset0, global[0] = global0 (other dimensions unchanged); global0 == 0: the
+// launch has fewer work-groups than sub-devices and this one gets none (nothing is enqueued).
 struct Chunk {
   size_t offset0 = 0;
   size_t global0 = 0;
 };
 
-// Splits range.global[0] / range.local[0] work-groups into `parts` chunks of ceil(groups / parts)
-// groups each: the group count is padded up to a multiple of `parts`, so every chunk has the same
-// size and the device side can recover the full grid as get_num_groups(0) * GC2CL_CLUSTERS. The
-// padding work-groups run like surplus CUDA blocks (GPU Coder kernels guard `idx < n`).
+// Splits the G = range.global[0] / range.local[0] work-groups over `parts` = N sub-devices without
+// padding: chunk i runs the launch's work-groups i, i + N, i + 2N, ... below G, i.e. ceil((G - i)/N)
+// of them. Its global offset carries what the device side needs to recover the launch's own grid,
+// (i + N * G) * local[0]: gc2cl_device.h decodes i = offset/local % N and G = offset/local / N, so
+// gridDim and mwIsLastBlock see the real grid and no surplus block ever runs.
 // Writes `parts` chunks to `chunks` (capacity >= parts).
 void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks);
 

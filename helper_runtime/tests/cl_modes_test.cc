@@ -132,7 +132,7 @@ TEST_CASE("GC2CL_CLUSTERS=2 spreads launches over two sub-devices with identical
   }
   REQUIRE(one.size() == two.size());
   CHECK(one == two);
-  CHECK(one[3000] == 151.0);  // count: 1 + 150 work-items, padding blocks guarded out
+  CHECK(one[3000] == 151.0);  // count: 1 + 150 work-items
 }
 
 TEST_CASE("GC2CL_CLUSTERS=2 interleaves blocks over the sub-devices", "[cl][clusters]") {
@@ -141,17 +141,29 @@ TEST_CASE("GC2CL_CLUSTERS=2 interleaves blocks over the sub-devices", "[cl][clus
     WARN("device cannot be split into 2 sub-devices: " << gc2cl::last_error_detail());
     return;
   }
-  // 7 blocks, padded to 8: block b runs on sub-device b % 2, so costly neighbouring blocks
-  // (GPU Coder orders threads by the loop nest) are shared rather than all on one sub-device.
-  const int blocks = 8;
-  int* chunk = nullptr;
-  REQUIRE(cudaMalloc(&chunk, blocks * sizeof(int)) == cudaSuccess);
-  REQUIRE(cudaMemset(chunk, 0xff, blocks * sizeof(int)) == cudaSuccess);
-  gc2cl::launch(k_test_program, "placement", dim3(7U), dim3(16U), {gc2cl::global_arg(chunk)});
-  std::vector<int> out(blocks);
-  REQUIRE(cudaMemcpy(out.data(), chunk, blocks * sizeof(int), cudaMemcpyDeviceToHost) == cudaSuccess);
-  CHECK(out == std::vector<int>{0, 1, 0, 1, 0, 1, 0, 1});
+  // Block b runs on sub-device b % 2, so costly neighbouring blocks (GPU Coder orders threads by
+  // the loop nest) are shared rather than all on one sub-device. 7 blocks are not padded to 8:
+  // every block sees gridDim.x = 7, only block 6 is the last, and no eighth block runs.
+  const int slots = 8;
+  int *chunk = nullptr, *grid = nullptr;
+  REQUIRE(cudaMalloc(&chunk, slots * sizeof(int)) == cudaSuccess);
+  REQUIRE(cudaMalloc(&grid, slots * sizeof(int)) == cudaSuccess);
+  REQUIRE(cudaMemset(chunk, 0xff, slots * sizeof(int)) == cudaSuccess);
+  REQUIRE(cudaMemset(grid, 0xff, slots * sizeof(int)) == cudaSuccess);
+  gc2cl::launch(k_test_program, "placement", dim3(7U), dim3(16U), {gc2cl::global_arg(chunk), gc2cl::global_arg(grid)});
+  std::vector<int> out(slots), seen(slots);
+  REQUIRE(cudaMemcpy(out.data(), chunk, slots * sizeof(int), cudaMemcpyDeviceToHost) == cudaSuccess);
+  REQUIRE(cudaMemcpy(seen.data(), grid, slots * sizeof(int), cudaMemcpyDeviceToHost) == cudaSuccess);
+  CHECK(out == std::vector<int>{0, 1, 0, 1, 0, 1, 0, -1});
+  CHECK(seen == std::vector<int>{70, 70, 70, 70, 70, 70, 71, -1});
+  // One block over two sub-devices: only sub-device 0 gets work.
+  REQUIRE(cudaMemset(grid, 0xff, slots * sizeof(int)) == cudaSuccess);
+  gc2cl::launch(k_test_program, "placement", dim3(1U), dim3(32U), {gc2cl::global_arg(chunk), gc2cl::global_arg(grid)});
+  REQUIRE(cudaMemcpy(seen.data(), grid, slots * sizeof(int), cudaMemcpyDeviceToHost) == cudaSuccess);
+  CHECK(seen == std::vector<int>{11, -1, -1, -1, -1, -1, -1, -1});
+  CHECK(cudaGetLastError() == cudaSuccess);
   cudaFree(chunk);
+  cudaFree(grid);
 }
 
 TEST_CASE("GC2CL_CLUSTERS larger than the compute units is a clear error", "[cl][clusters]") {

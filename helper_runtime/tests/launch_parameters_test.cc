@@ -119,17 +119,20 @@ TEST_CASE("splitting a launch over sub-devices", "[launch_geometry]") {
   gc2cl::NdRange r;
   REQUIRE(gc2cl::make_ndrange(dim3(8U), dim3(64U), &r) == cudaSuccess);
   gc2cl::Chunk c[4];
-  gc2cl::split_dim0(r, 2, c);
-  CHECK(c[0].offset0 == 0);
+  gc2cl::split_dim0(r, 2, c);  // 8 groups: 4 each; offsets encode (chunk i + 2 * 8 groups) * 64
+  CHECK(c[0].offset0 == 16 * 64);
   CHECK(c[0].global0 == 256);
-  CHECK(c[1].offset0 == 256);
+  CHECK(c[1].offset0 == 17 * 64);
   CHECK(c[1].global0 == 256);
-  gc2cl::split_dim0(r, 3, c);  // 8 groups over 3: padded to 9, 3 each
+  gc2cl::split_dim0(r, 3, c);  // 8 groups over 3, not padded: 3, 3, 2
   CHECK(c[0].global0 == 192);
-  CHECK(c[2].offset0 == 384);
-  CHECK(c[2].global0 == 192);
+  CHECK(c[1].global0 == 192);
+  CHECK(c[2].global0 == 128);
+  CHECK(c[2].offset0 == (2 + 3 * 8) * 64);
   REQUIRE(gc2cl::make_ndrange(dim3(1U), dim3(32U), &r) == cudaSuccess);
-  gc2cl::split_dim0(r, 4, c);  // one block: each sub-device runs one (surplus ones are guarded)
-  CHECK(c[3].offset0 == 96);
-  CHECK(c[3].global0 == 32);
+  gc2cl::split_dim0(r, 4, c);  // one block: sub-device 0 runs it, the others get nothing
+  CHECK(c[0].global0 == 32);
+  CHECK(c[0].offset0 == 4 * 32);
+  CHECK(c[1].global0 == 0);
+  CHECK(c[3].global0 == 0);
 }

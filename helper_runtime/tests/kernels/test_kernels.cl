@@ -35,11 +35,11 @@ __kernel void ids(__global uint64_T* global_index, __global int32_T* block_index
   last[g] = (uchar)mwIsLastBlock();
 }
 
-/* Which chunk of a launch spread over sub-devices ran each block: the runtime enqueues chunk i
-   with global offset i * (chunk size), so this is the sub-device index (0 without clusters). */
-__kernel void placement(__global int32_T* chunk_of_block) {
+/* Which chunk (sub-device) of a launch spread over sub-devices ran each block, and the grid it saw. */
+__kernel void placement(__global int32_T* chunk_of_block, __global int32_T* grid_seen) {
   if (get_local_id(0) == 0) {
-    chunk_of_block[gc2cl_group_id(0)] = (int32_T)(get_global_offset(0) / get_global_size(0));
+    chunk_of_block[gc2cl_group_id(0)] = (int32_T)gc2cl_chunk_index();
+    grid_seen[gc2cl_group_id(0)] = mwGetBlocksPerGrid() * 10 + mwIsLastBlock();
   }
 }
 
