@@ -157,12 +157,20 @@ int DeviceTypes::struct_size(const std::string& type) const {
   return offset == 0 ? 0 : (offset + align - 1) / align * align;
 }
 
+// rtwtypes' struct types that helper_runtime/device/gc2cl_device.h defines for every .cl: emitting
+// the export's copy (from its rtwtypes.h) again would be a redefinition.
+static bool defined_by_device_header(const std::string& name) {
+  static const std::set<std::string> k_names = {"creal32_T", "creal_T",  "creal64_T", "cint8_T",  "cuint8_T",
+                                                "cint16_T",  "cuint16_T", "cint32_T",  "cuint32_T"};
+  return k_names.count(name) != 0;
+}
+
 std::vector<const TypeDefinition*> DeviceTypes::needed(
     const std::set<std::string>& identifiers) const {
   std::set<std::string> wanted;
   std::vector<std::string> stack;
   for (const std::string& id : identifiers)
-    if (m_types.count(id) != 0) stack.push_back(id);
+    if (m_types.count(id) != 0 && !(defined_by_device_header(id) && !m_types.at(id).from_tu)) stack.push_back(id);
   while (!stack.empty()) {
     const std::string name = stack.back();
     stack.pop_back();
@@ -171,7 +179,9 @@ std::vector<const TypeDefinition*> DeviceTypes::needed(
     const std::string& body = m_types.at(name).body_code;
     collect_identifiers(body, Span{0, body.size()}, &ids);
     for (const std::string& id : ids)
-      if (m_types.count(id) != 0 && wanted.count(id) == 0) stack.push_back(id);
+      if (m_types.count(id) != 0 && wanted.count(id) == 0 &&
+          !(defined_by_device_header(id) && !m_types.at(id).from_tu))
+        stack.push_back(id);
   }
   std::vector<const TypeDefinition*> out;
   for (const std::string& name : m_order)
