@@ -102,6 +102,13 @@ cudaError_t DeviceMemory::check_host(const void* address, size_t bytes, const ch
 }
 
 cudaError_t DeviceMemory::copy(void* dst, const void* src, size_t bytes, cudaMemcpyKind kind) {
+  // CUDA accepts a 0-byte copy whatever the pointers (GPU Coder's gpuEmx* helpers copy empty and
+  // not-yet-allocated emxArrays this way); only the direction is still checked.
+  if (bytes == 0) {
+    if (kind >= cudaMemcpyHostToHost && kind <= cudaMemcpyDefault) return cudaSuccess;
+    return fail(cudaErrorInvalidMemcpyDirection,
+                "cudaMemcpy: kind " + std::to_string(static_cast<int>(kind)) + " is not a cudaMemcpyKind");
+  }
   if (kind == cudaMemcpyDefault) {
     const bool dst_dev = m_space.contains(addr(dst));
     const bool src_dev = m_space.contains(addr(src));
@@ -141,6 +148,7 @@ cudaError_t DeviceMemory::copy(void* dst, const void* src, size_t bytes, cudaMem
 }
 
 cudaError_t DeviceMemory::set(void* device_address, int value, size_t bytes) {
+  if (bytes == 0) return cudaSuccess;  // as CUDA: nothing to set, whatever the pointer
   const Allocation* a = nullptr;
   size_t off = 0;
   const cudaError_t e = find_device(device_address, bytes, "cudaMemset", &a, &off);

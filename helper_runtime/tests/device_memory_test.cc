@@ -155,6 +155,14 @@ TEST_CASE("zero-byte allocations and copies", "[device_memory]") {
   char host[4];
   CHECK(f.memory.copy(z, host, 0, cudaMemcpyHostToDevice) == cudaSuccess);
   CHECK(f.memory.copy(z, host, 1, cudaMemcpyHostToDevice) == cudaErrorInvalidValue);
+  // 0 bytes: success whatever the pointers (an empty or not yet allocated emxArray), as in CUDA.
+  CHECK(f.memory.copy(nullptr, nullptr, 0, cudaMemcpyDeviceToDevice) == cudaSuccess);
+  CHECK(f.memory.copy(z, nullptr, 0, cudaMemcpyHostToDevice) == cudaSuccess);
+  CHECK(f.memory.copy(nullptr, z, 0, cudaMemcpyDeviceToHost) == cudaSuccess);
+  CHECK(f.memory.set(nullptr, 0, 0) == cudaSuccess);
+  CHECK(f.memory.copy(host, host, 0, static_cast<cudaMemcpyKind>(9)) == cudaErrorInvalidMemcpyDirection);
+  CHECK(gc2cl::take_last_error() == cudaErrorInvalidMemcpyDirection);
+  CHECK(gc2cl::take_last_error() == cudaSuccess);
   CHECK(f.memory.release(z) == cudaSuccess);
   CHECK(f.backend.live() == 0);
 }
