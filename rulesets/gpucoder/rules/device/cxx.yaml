@@ -7,6 +7,8 @@ rules:
     pattern: '\bstatic_cast\s*${t:angles}\s*${e:parens}'
     replace: '((${t})(${e}))'
     repeat: true
+    where:
+      t: {not_matches: '\s*boolean_T\s*'}
     examples:
       - input: "o = static_cast<int32_T>(mwGetGlobalThreadIndex());"
         expect: "o = ((int32_T)(mwGetGlobalThreadIndex()));"
@@ -18,6 +20,24 @@ rules:
       - "// static_cast<int>(x)"
       - "my_static_cast<int>(x);"
       - "printf(\"static_cast<int>(x)\");"
+  - id: cxx/static-cast-boolean
+    phase: casts
+    scope: device
+    status: supported
+    description: static_cast<boolean_T>(e) -> ((boolean_T)((e) != 0)), C++'s conversion to bool
+    note: boolean_T is uchar in OpenCL C (bool cannot cross the kernel boundary), and a plain cast truncates (0.75 -> 0, 2 -> 2)
+    pattern: '\bstatic_cast\s*${t:angles}\s*${e:parens}'
+    replace: '((boolean_T)((${e}) != 0))'
+    repeat: true
+    where:
+      t: {matches: '\s*boolean_T\s*'}
+    examples:
+      - input: "b[i] = static_cast<boolean_T>(u[i]);"
+        expect: "b[i] = ((boolean_T)((u[i]) != 0));"
+      - input: "f = static_cast<boolean_T>(static_cast<boolean_T>(x) && (y > 0.5));"
+        expect: "f = ((boolean_T)((((boolean_T)((x) != 0)) && (y > 0.5)) != 0));"
+    untouched:
+      - "b = static_cast<int32_T>(x);"
   - id: cxx/reinterpret-cast
     phase: cxx-lowering
     scope: device
@@ -62,6 +82,21 @@ rules:
     untouched:
       - "// real_T acc{0.0};"
       - "creal_T z{0.0, 1.0};"
+  - id: cxx/brace-init-array
+    phase: types
+    scope: device
+    status: supported
+    description: 'T x[N]{a, b, ...}; -> T x[N] = {a, b, ...}; (OpenCL C has no list-initialisation)'
+    pattern: '\b${t:type}\s+${x}\s*${n:brackets}\s*${v:braces}\s*;'
+    replace: '${t} ${x}[${n}] = {${v}};'
+    examples:
+      - input: "  real_T tmp[3]{0.0, 1.0, 2.0};"
+        expect: "  real_T tmp[3] = {0.0, 1.0, 2.0};"
+      - input: "int32_T idx[2]{};"
+        expect: "int32_T idx[2] = {};"
+    untouched:
+      - "real_T tmp[3] = {0.0, 1.0, 2.0};"
+      - "// real_T tmp[3]{0.0};"
   - id: cxx/nullptr
     phase: cxx-lowering
     scope: device
@@ -106,3 +141,21 @@ rules:
     untouched:
       - "  a = b & c;"
       - "// real_T &acc = y[0];"
+  - id: cxx/opencl-reserved-names
+    phase: includes
+    scope: device
+    status: supported
+    description: identifiers that are OpenCL C keywords (kernel, local, constant, half, ...) -> NAME_
+    note: GPU Coder keeps MATLAB's variable names, and a convolution's `kernel` or a `half` width is valid C++ but not OpenCL C. In the first phase, so that no later rule sees the old name.
+    pattern: '\b(?P<w>kernel|global|local|constant|private|half|complex|imaginary|read_only|write_only|read_write|sampler_t|event_t|image1d_t|image2d_t|image3d_t)\b'
+    replace: '${w}_'
+    examples:
+      - input: "void conv(const real32_T kernel[9], const int32_T half, real32_T local[4096])"
+        expect: "void conv(const real32_T kernel_[9], const int32_T half_, real32_T local_[4096])"
+      - input: "acc += img[j] * kernel[k];"
+        expect: "acc += img[j] * kernel_[k];"
+    untouched:
+      - "__kernel void k(__global real_T *y, __local real_T *s, __constant real_T *c)"
+      - "i = get_local_id(0); j = get_global_id(0);"
+      - "// the kernel in local memory"
+      - "real_T kernel_size;"
