@@ -3,6 +3,7 @@
 // through the pointer table, sub-buffers for offsets, packed structs staged into a cached buffer)
 // and one non-blocking enqueue: no synchronisation.
 #include <string>
+#include <vector>
 
 #include "cl_errors.h"
 #include "error_state.h"
@@ -21,7 +22,44 @@ cudaError_t arg_fail(cudaError_t code, const KernelEntry& k, unsigned index, con
   return fail(code, "kernel '" + k.name + "' argument " + std::to_string(index) + ": " + what);
 }
 
-cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelArg> args) {
+// The argument-owned buffer at `index`, at least `bytes` large.
+cudaError_t owned_buffer(Runtime& rt, KernelEntry& k, unsigned index, size_t bytes, cl_mem* out) {
+  if (k.packed_size[index] < bytes) {
+    if (k.packed[index]) clReleaseMemObject(k.packed[index]);
+    k.packed[index] = nullptr;
+    k.packed_size[index] = 0;
+    BufferHandle b = nullptr;
+    const cudaError_t e = rt.stream().create_buffer(bytes, &b);
+    if (e != cudaSuccess) return e;
+    k.packed[index] = static_cast<cl_mem>(b);
+    k.packed_size[index] = bytes;
+  }
+  *out = k.packed[index];
+  return cudaSuccess;
+}
+
+// A sub-array argument whose offset no sub-buffer can start at (below the device's base address
+// alignment, e.g. GPU Coder's `&(*gpu_x)[100 * k]` slices of doubles): the kernel gets a copy of the
+// allocation's tail in an argument-owned buffer, copied back after the launch. Ordered like every
+// other command of the stream, so the kernel sees and leaves exactly what it would in place.
+struct StagedArg {
+  cl_mem parent = nullptr;
+  size_t offset = 0;
+  size_t bytes = 0;
+  cl_mem copy = nullptr;
+};
+
+cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelArg> args,
+                     std::vector<StagedArg>* staged) {
+  // A staged copy is only equivalent to the original when no other argument reaches the same
+  // allocation (the kernel would see two diverging copies of it).
+  std::vector<uintptr_t> bases;
+  for (const KernelArg& a : args) {
+    const Allocation* alloc = a.kind == KernelArg::Kind::global && a.pointer
+                                  ? rt.memory().table().find(reinterpret_cast<uintptr_t>(a.pointer))
+                                  : nullptr;
+    bases.push_back(alloc ? alloc->base : 0);
+  }
   unsigned index = 0;
   for (const KernelArg& a : args) {
     cl_int err = CL_SUCCESS;
@@ -39,7 +77,23 @@ cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelAr
           }
           const size_t offset = address - alloc->base;
           m = static_cast<cl_mem>(alloc->buffer);
-          if (offset != 0) {
+          if (offset != 0 && offset % rt.stream().base_address_align() != 0) {
+            for (unsigned j = 0; j < bases.size(); ++j) {
+              if (j != index && bases[j] == alloc->base) {
+                return arg_fail(cudaErrorMisalignedAddress, k, index,
+                                "offset " + std::to_string(offset) + " into its allocation is not a multiple of the "
+                                "device's " + std::to_string(rt.stream().base_address_align()) +
+                                "-byte base address alignment, and argument " + std::to_string(j) +
+                                " reaches the same allocation, so it cannot be passed as a copy either");
+              }
+            }
+            StagedArg st{m, offset, alloc->size - offset, nullptr};
+            cudaError_t e = owned_buffer(rt, k, index, st.bytes, &st.copy);
+            if (e == cudaSuccess) e = rt.stream().copy(st.parent, st.offset, st.copy, 0, st.bytes);
+            if (e != cudaSuccess) return e;
+            staged->push_back(st);
+            m = st.copy;
+          } else if (offset != 0) {
             const cudaError_t e = rt.stream().sub_buffer(m, alloc->size, offset, &m);
             if (e != cudaSuccess) {
               const std::string detail = last_error_detail();
@@ -55,17 +109,9 @@ cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelAr
         break;
       case KernelArg::Kind::packed: {
         if (!a.pointer || a.size == 0) return arg_fail(cudaErrorInvalidValue, k, index, "packed_arg without bytes");
-        if (k.packed_size[index] < a.size) {
-          if (k.packed[index]) clReleaseMemObject(k.packed[index]);
-          k.packed[index] = nullptr;
-          k.packed_size[index] = 0;
-          BufferHandle b = nullptr;
-          const cudaError_t e = rt.stream().create_buffer(a.size, &b);
-          if (e != cudaSuccess) return e;
-          k.packed[index] = static_cast<cl_mem>(b);
-          k.packed_size[index] = a.size;
-        }
-        const cudaError_t e = rt.stream().write_args(k.packed[index], a.pointer, a.size);
+        cl_mem buffer = nullptr;
+        cudaError_t e = owned_buffer(rt, k, index, a.size, &buffer);
+        if (e == cudaSuccess) e = rt.stream().write_args(buffer, a.pointer, a.size);
         if (e != cudaSuccess) return e;
         err = clSetKernelArg(k.kernel, index, sizeof(cl_mem), &k.packed[index]);
         break;
@@ -100,8 +146,12 @@ void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block
                                     " arguments given, the kernel takes " + std::to_string(k->num_args));
     return;
   }
-  if (set_args(rt, *k, args) != cudaSuccess) return;
-  rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str());
+  std::vector<StagedArg> staged;
+  if (set_args(rt, *k, args, &staged) != cudaSuccess) return;
+  if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str()) != cudaSuccess) return;
+  for (const StagedArg& st : staged) {
+    if (rt.stream().copy(st.copy, 0, st.parent, st.offset, st.bytes) != cudaSuccess) return;
+  }
 }
 
 }  // namespace gc2cl

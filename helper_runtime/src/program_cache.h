@@ -20,7 +20,8 @@ struct KernelEntry {
   cl_kernel kernel = nullptr;
   std::string name;
   cl_uint num_args = 0;
-  // Packed-argument device buffers by argument position (created on first use, grown if needed).
+  // Runtime-owned device buffers by argument position, created on first use and grown if needed:
+  // a packed struct's bytes, or the staged copy of a sub-array at a misaligned offset (launch.cc).
   std::vector<cl_mem> packed;
   std::vector<size_t> packed_size;
 };

@@ -165,13 +165,27 @@ TEST_CASE("pointer arguments inside an allocation", "[cl][launch][offsets]") {
   REQUIRE(cudaGetLastError() == cudaSuccess);
   cudaMemcpy(x.data(), *gpu_x, sizeof(double[64]), cudaMemcpyDeviceToHost);
   for (int i = 0; i < 64; ++i) REQUIRE(x[i] == ((i >= 16 && i < 32) ? 4.0 : 1.0));
-  // 1 double = 8 bytes: no sub-buffer can start there
-  gc2cl::launch(k_test_program, "scale", 1U, 32U,
-                {gc2cl::global_arg(*gpu_x + 1), gc2cl::scalar_arg<double>(2.0), gc2cl::scalar_arg<int>(1)});
-  CHECK(cudaGetLastError() == cudaErrorMisalignedAddress);
-  CHECK(detail().find("cudaErrorMisalignedAddress: kernel 'scale' argument 0: offset 8 into its allocation") == 0);
+  // 1 double = 8 bytes: no sub-buffer can start there; the kernel works on a staged copy of the
+  // allocation's tail, copied back in order (GPU Coder's `&(*gpu_x)[100 * k]` slices).
+  for (int k = 1; k < 4; ++k) {  // slices 1..3 of 3 doubles, back to back, without synchronising
+    gc2cl::launch(k_test_program, "scale", 1U, 32U,
+                  {gc2cl::global_arg(*gpu_x + 3 * k - 2), gc2cl::scalar_arg<double>(3.0), gc2cl::scalar_arg<int>(3)});
+  }
+  REQUIRE(cudaGetLastError() == cudaSuccess);
   cudaMemcpy(x.data(), *gpu_x, sizeof(double[64]), cudaMemcpyDeviceToHost);
-  CHECK(x[1] == 1.0);  // the failed launch did not run
+  CHECK(x[0] == 1.0);
+  for (int i = 1; i < 10; ++i) CHECK(x[i] == 3.0);
+  CHECK(x[10] == 1.0);
+  for (int i = 16; i < 32; ++i) CHECK(x[i] == 4.0);  // the rest of the allocation is unchanged
+  // Two arguments reaching the same allocation cannot be given diverging copies: refused.
+  gc2cl::launch(k_test_program, "grid_stride_add", 1U, 32U,
+                {gc2cl::global_arg(*gpu_x + 1), gc2cl::global_arg(*gpu_x + 2), gc2cl::global_arg(*gpu_x + 40),
+                 gc2cl::scalar_arg<int>(4)});
+  CHECK(cudaGetLastError() == cudaErrorMisalignedAddress);
+  CHECK(detail().find("cudaErrorMisalignedAddress: kernel 'grid_stride_add' argument 0: offset 8 into its "
+                      "allocation is not a multiple") == 0);
+  cudaMemcpy(x.data(), *gpu_x, sizeof(double[64]), cudaMemcpyDeviceToHost);
+  CHECK(x[40] == 1.0);  // the refused launch did not run
   cudaFree(*gpu_x);
   // the sub-buffer died with its parent: a new allocation at an offset works again
   double* fresh = nullptr;
