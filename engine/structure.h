@@ -42,7 +42,8 @@ struct Function {
   Span name_span;
   Span params_span;            // between '(' and ')' of the parameter list, exclusive
   Span signature;              // decl.begin .. ')' of the parameter list, inclusive
-  Span body;                   // '{' .. '}' inclusive; empty for prototypes
+  Span body;                   // '{' .. '}' inclusive (an unclosed body: '{' .. end of file,
+                               // reported E101); empty for prototypes
 };
 
 struct GlobalVar {
