@@ -111,6 +111,9 @@ cudaError_t create_cl_setup(const RuntimeConfig& config, ClSetup* out) {
   cl_uint align_bits = 1024;
   clGetDeviceInfo(s.root_device, CL_DEVICE_MEM_BASE_ADDR_ALIGN, sizeof align_bits, &align_bits, nullptr);
   s.base_address_align = align_bits / 8 ? align_bits / 8 : 1;
+  cl_uint address_bits = 64;
+  clGetDeviceInfo(s.root_device, CL_DEVICE_ADDRESS_BITS, sizeof address_bits, &address_bits, nullptr);
+  s.address_bits = address_bits == 32 ? 32U : 64U;
   cl_int err = CL_SUCCESS;
 
   if (config.clusters > 1) {

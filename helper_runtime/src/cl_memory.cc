@@ -16,7 +16,7 @@ constexpr size_t k_staging_cap = 64 * 1024 * 1024;  // synchronise rather than s
 }  // namespace
 
 ClStream::ClStream(cl_context context, std::vector<cl_command_queue> queues, WaitStrategy wait,
-                   bool profiling, size_t base_address_align, bool flush_launches)
+                   bool profiling, size_t base_address_align, bool flush_launches, unsigned address_bits)
     : m_context(context),
       m_queues(std::move(queues)),
       m_q0(m_queues.front()),
@@ -25,7 +25,8 @@ ClStream::ClStream(cl_context context, std::vector<cl_command_queue> queues, Wai
       m_multi(m_queues.size() > 1),
       m_align(base_address_align ? base_address_align : 1),
       m_flush_launches(flush_launches),
-      m_chunks(m_queues.size()) {}
+      m_chunks(m_queues.size()),
+      m_address_bits(address_bits) {}
 
 ClStream::~ClStream() {
   synchronize();
@@ -227,6 +228,12 @@ cudaError_t ClStream::enqueue_kernel(cl_kernel kernel, const NdRange& range, con
     return cudaSuccess;
   }
   split_dim0(range, static_cast<unsigned>(m_queues.size()), m_chunks.data());
+  if (!chunks_fit_size_t(m_chunks.data(), static_cast<unsigned>(m_chunks.size()), m_address_bits)) {
+    return fail(cudaErrorInvalidConfiguration,
+                std::string("launch of kernel '") + name + "' over " + std::to_string(m_queues.size()) +
+                    " sub-devices: its global offsets (which carry the split's geometry) pass the device's " +
+                    std::to_string(m_address_bits) + "-bit size_t; use fewer clusters or a smaller grid");
+  }
   std::vector<cl_event> events;
   events.reserve(m_queues.size());
   for (size_t i = 0; i < m_queues.size(); ++i) {

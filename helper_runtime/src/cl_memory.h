@@ -28,8 +28,10 @@ class ClStream : public MemoryBackend {
   // flush_launches: clFlush after each single-queue launch so the device starts at once (CUDA
   // semantics). PoCL starts commands on enqueue, so the runtime passes false there: the flush
   // measurably cost ~1.5 us per cycle in bench/ and bought nothing.
+  // address_bits: the device's size_t width (32 or 64), which bounds the global offsets that carry
+  // a split launch's geometry (launch_geometry.h).
   ClStream(cl_context context, std::vector<cl_command_queue> queues, WaitStrategy wait, bool profiling,
-           size_t base_address_align, bool flush_launches);
+           size_t base_address_align, bool flush_launches, unsigned address_bits = 64);
   ~ClStream() override;
   ClStream(const ClStream&) = delete;
   ClStream& operator=(const ClStream&) = delete;
@@ -102,6 +104,7 @@ class ClStream : public MemoryBackend {
   // parent -> (offset, sub-buffer)
   std::unordered_map<cl_mem, std::vector<std::pair<size_t, cl_mem>>> m_sub_buffers;
   std::vector<Chunk> m_chunks;
+  unsigned m_address_bits;
 };
 
 }  // namespace gc2cl

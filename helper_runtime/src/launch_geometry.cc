@@ -1,5 +1,7 @@
 #include "launch_geometry.h"
 
+#include <cstdint>
+
 namespace gc2cl {
 
 cudaError_t make_ndrange(dim3 grid, dim3 block, NdRange* out) {
@@ -25,6 +27,15 @@ void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks) {
     chunks[i].offset0 = (static_cast<size_t>(i) + static_cast<size_t>(parts) * groups) * local;
     chunks[i].global0 = mine * local;
   }
+}
+
+bool chunks_fit_size_t(const Chunk* chunks, unsigned parts, unsigned address_bits) {
+  if (address_bits >= 64) return true;
+  const uint64_t limit = (uint64_t(1) << address_bits) - 1;
+  for (unsigned i = 0; i < parts; ++i) {
+    if (chunks[i].global0 != 0 && uint64_t(chunks[i].offset0) + chunks[i].global0 - 1 > limit) return false;
+  }
+  return true;
 }
 
 }  // namespace gc2cl

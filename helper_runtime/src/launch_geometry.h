@@ -35,6 +35,10 @@ struct Chunk {
 // Writes `parts` chunks to `chunks` (capacity >= parts).
 void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks);
 
+// Whether every enqueued chunk's offset + size stays within a device size_t of `address_bits` (32 or
+// 64): the encoded offsets grow with (sub-devices x work-groups x block size).
+bool chunks_fit_size_t(const Chunk* chunks, unsigned parts, unsigned address_bits);
+
 }  // namespace gc2cl
 
 #endif  // GC2CL_RUNTIME_LAUNCH_GEOMETRY_H

@@ -135,4 +135,13 @@ TEST_CASE("splitting a launch over sub-devices", "[launch_geometry]") {
   CHECK(c[0].offset0 == 4 * 32);
   CHECK(c[1].global0 == 0);
   CHECK(c[3].global0 == 0);
+  CHECK(gc2cl::chunks_fit_size_t(c, 4, 32));
+  // A 32-bit device: (chunk + N * G) * block must stay below 2^32.
+  REQUIRE(gc2cl::make_ndrange(dim3(1U << 20), dim3(1024U), &r) == cudaSuccess);
+  gc2cl::split_dim0(r, 4, c);  // offsets reach (3 + 4 * 2^20) * 1024 > 2^32
+  CHECK_FALSE(gc2cl::chunks_fit_size_t(c, 4, 32));
+  CHECK(gc2cl::chunks_fit_size_t(c, 4, 64));
+  REQUIRE(gc2cl::make_ndrange(dim3(1000U), dim3(512U), &r) == cudaSuccess);
+  gc2cl::split_dim0(r, 4, c);
+  CHECK(gc2cl::chunks_fit_size_t(c, 4, 32));
 }
