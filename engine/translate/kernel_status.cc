@@ -103,8 +103,21 @@ DowngradeResult downgrade_kernels(const std::vector<Diagnostic>& diagnostics,
                                   const std::string& cl_text,
                                   const std::vector<DeviceFunctionRecord>& functions,
                                   std::vector<KernelRecord>* kernels) {
+  DowngradeResult result;
+  // Most TUs have no finding at all: then nothing is cut and the .cl is not scanned again (the
+  // scan re-masks the whole text, ~5% of a translation's instructions).
+  bool any = false, any_in_cl = false;
+  for (const Diagnostic& d : diagnostics) {
+    if (!means_untranslated(d)) continue;
+    any = true;
+    any_in_cl = any_in_cl || d.file == cl_path;
+  }
+  if (!any) {
+    result.cl_text = cl_text;
+    return result;
+  }
   std::map<std::string, const Diagnostic*> finding;  // function -> first finding
-  const std::vector<FoundFunction> found = find_definitions(cl_text);
+  const std::vector<FoundFunction> found = any_in_cl ? find_definitions(cl_text) : std::vector<FoundFunction>{};
   for (const Diagnostic& d : diagnostics) {
     if (!means_untranslated(d)) continue;
     if (d.file == source_path) {
@@ -118,7 +131,6 @@ DowngradeResult downgrade_kernels(const std::vector<Diagnostic>& diagnostics,
           finding[f.name] = &d;
     }
   }
-  DowngradeResult result;
   std::map<std::string, std::string> reasons;
   for (const DeviceFunctionRecord& f : functions) {
     auto own = finding.find(f.name);
@@ -145,7 +157,7 @@ DowngradeResult downgrade_kernels(const std::vector<Diagnostic>& diagnostics,
   }
   for (const DeviceFunctionRecord& f : functions)
     if (reasons.count(f.name) != 0) result.omitted.push_back(f.name);
-  result.cl_text = omit_device_functions(cl_text, result.omitted, "see the report");
+  result.cl_text = result.omitted.empty() ? cl_text : omit_device_functions(cl_text, result.omitted, "see the report");
   return result;
 }
 
