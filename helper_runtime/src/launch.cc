@@ -49,17 +49,21 @@ struct StagedArg {
   cl_mem copy = nullptr;
 };
 
+// The position of another global argument than `index` inside the allocation at `base`, or -1.
+int other_arg_in(Runtime& rt, std::initializer_list<KernelArg> args, unsigned index, uintptr_t base) {
+  int j = 0;
+  for (const KernelArg& a : args) {
+    if (static_cast<unsigned>(j) != index && a.kind == KernelArg::Kind::global && a.pointer) {
+      const Allocation* alloc = rt.memory().table().find(reinterpret_cast<uintptr_t>(a.pointer));
+      if (alloc && alloc->base == base) return j;
+    }
+    ++j;
+  }
+  return -1;
+}
+
 cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelArg> args,
                      std::vector<StagedArg>* staged) {
-  // A staged copy is only equivalent to the original when no other argument reaches the same
-  // allocation (the kernel would see two diverging copies of it).
-  std::vector<uintptr_t> bases;
-  for (const KernelArg& a : args) {
-    const Allocation* alloc = a.kind == KernelArg::Kind::global && a.pointer
-                                  ? rt.memory().table().find(reinterpret_cast<uintptr_t>(a.pointer))
-                                  : nullptr;
-    bases.push_back(alloc ? alloc->base : 0);
-  }
   unsigned index = 0;
   for (const KernelArg& a : args) {
     cl_int err = CL_SUCCESS;
@@ -78,14 +82,15 @@ cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelAr
           const size_t offset = address - alloc->base;
           m = static_cast<cl_mem>(alloc->buffer);
           if (offset != 0 && offset % rt.stream().base_address_align() != 0) {
-            for (unsigned j = 0; j < bases.size(); ++j) {
-              if (j != index && bases[j] == alloc->base) {
-                return arg_fail(cudaErrorMisalignedAddress, k, index,
-                                "offset " + std::to_string(offset) + " into its allocation is not a multiple of the "
-                                "device's " + std::to_string(rt.stream().base_address_align()) +
-                                "-byte base address alignment, and argument " + std::to_string(j) +
-                                " reaches the same allocation, so it cannot be passed as a copy either");
-              }
+            // A staged copy is only equivalent to the original when no other argument reaches the
+            // same allocation (the kernel would see two diverging copies of it).
+            const int other = other_arg_in(rt, args, index, alloc->base);
+            if (other >= 0) {
+              return arg_fail(cudaErrorMisalignedAddress, k, index,
+                              "offset " + std::to_string(offset) + " into its allocation is not a multiple of the "
+                              "device's " + std::to_string(rt.stream().base_address_align()) +
+                              "-byte base address alignment, and argument " + std::to_string(other) +
+                              " reaches the same allocation, so it cannot be passed as a copy either");
             }
             StagedArg st{m, offset, alloc->size - offset, nullptr};
             cudaError_t e = owned_buffer(rt, k, index, st.bytes, &st.copy);
