@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "rules/error_codes.h"
-#include "rules/runaway_quote.h"
+#include "rules/runaway_quote_yaml.h"
 
 namespace gc2cl {
 namespace {
@@ -317,38 +317,17 @@ bool is_profile_name(const std::string& name) {
   return name.find("..") == std::string::npos;
 }
 
-// The first quoted scalar below `node` that yaml-cpp let run past its line (runaway_quote.h).
-bool report_runaway_quote(const std::string& file, const std::string& text, const YAML::Node& node,
-                          std::vector<Diagnostic>* errors) {
-  if (node.IsMap() || node.IsSequence()) {
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      if (node.IsMap()) {
-        if (report_runaway_quote(file, text, it->first, errors)) return true;
-        if (report_runaway_quote(file, text, it->second, errors)) return true;
-      } else if (report_runaway_quote(file, text, *it, errors)) {
-        return true;
-      }
-    }
-    return false;
-  }
-  if (!node.IsScalar() || node.Tag() != "!" || node.Mark().pos < 0) return false;
-  const RunawayQuote r = find_runaway_quote(text, static_cast<std::size_t>(node.Mark().pos));
-  if (!r.found) return false;
-  const std::string where = r.swallowed_line > 0
-                                ? "it runs on into '" + r.swallowed_key + ":' on line " +
-                                      std::to_string(r.swallowed_line)
-                                : "it runs on to the end of the file";
-  errors->push_back(error_at(location_of(file, node), codes::k_yaml_syntax, "",
-                             "YAML syntax error: quoted string not closed on its line; " + where,
-                             "add the closing quote (a multi-line text wants a block scalar: |)"));
-  return true;
-}
-
 bool parse_yaml(const std::string& file, const std::string& text, YAML::Node* root,
                 std::vector<Diagnostic>* errors) {
   try {
     *root = YAML::Load(text);
-    return !report_runaway_quote(file, text, *root, errors);
+    if (const auto open = runaway_quote_below(text, *root)) {
+      const SpecLocation at{file, open->mark.line >= 0 ? open->mark.line + 1 : 0,
+                            open->mark.column >= 0 ? open->mark.column + 1 : 0};
+      errors->push_back(error_at(at, codes::k_yaml_syntax, "", open->message, open->hint));
+      return false;
+    }
+    return true;
   } catch (const YAML::ParserException& e) {
     SpecLocation loc{file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
                      e.mark.column >= 0 ? e.mark.column + 1 : 0};

@@ -1,10 +1,13 @@
-// Loads rulesets/targets/*.yaml into a TargetProfile. yaml-cpp stays inside this file; every error
-// is a Diagnostic naming file:line of the offending key.
+// Loads rulesets/targets/*.yaml into a TargetProfile. Every error is a Diagnostic naming file:line
+// of the offending key (or of a quoted string left open).
 #include "target_profile.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <set>
+
+#include "file_bytes.h"
+#include "rules/runaway_quote_yaml.h"
 
 namespace gc2cl {
 namespace {
@@ -140,16 +143,24 @@ void parse(const std::string& path, const YAML::Node& root, TargetLoadResult* re
 
 TargetLoadResult load_target_profile(const std::string& path) {
   TargetLoadResult result;
-  try {
-    const YAML::Node root = YAML::LoadFile(path);
-    parse(path, root, &result);
-  } catch (const YAML::BadFile&) {
+  std::string text;
+  if (!read_file(path, &text)) {
     Diagnostic d;
     d.code = k_code;
     d.file = path;
     d.rule = k_rule;
     d.message = "cannot read target profile";
     result.errors.push_back(d);
+    result.ok = false;
+    return result;
+  }
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (const auto open = runaway_quote_below(text, root)) {
+      result.errors.push_back(error_at(path, open->mark, open->message, open->hint));
+    } else {
+      parse(path, root, &result);
+    }
   } catch (const YAML::Exception& e) {
     result.errors.push_back(error_at(path, e.mark, "invalid YAML: " + e.msg));
   }
