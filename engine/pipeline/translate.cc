@@ -1,8 +1,6 @@
 // The gc2cl commands: translate, scan and rules, as library calls returning exit codes.
 #include "pipeline/translate.h"
 
-#include "file_bytes.h"
-
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
@@ -16,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "file_bytes.h"
 #include "pipeline/build_check.h"
 #include "pipeline/inventory.h"
 #include "pipeline/json_writer.h"
@@ -41,7 +40,6 @@ namespace gc2cl {
 namespace {
 
 namespace fs = std::filesystem;
-
 
 Diagnostic error_diag(const char* code, std::string file, std::string message,
                       std::string hint = {}) {

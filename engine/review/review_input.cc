@@ -2,14 +2,12 @@
 // sarif.cc; every exception it can throw is caught here and becomes a Diagnostic.
 #include "review/review_input.h"
 
-#include "file_bytes.h"
-
 #include <algorithm>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "file_bytes.h"
 
 namespace gc2cl {
 namespace {

@@ -2,16 +2,13 @@
 // diagnostics; nothing yaml-cpp-shaped leaves this file.
 #include "rules/rule_yaml.h"
 
-#include "file_bytes.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "file_bytes.h"
 #include "rules/error_codes.h"
 #include "rules/runaway_quote_yaml.h"
 
@@ -20,15 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-SpecLocation location_of(const std::string& file, const YAML::Node& node) {
-  YAML::Mark mark = node.Mark();
-  SpecLocation loc;
-  loc.file = file;
-  loc.line = mark.line >= 0 ? mark.line + 1 : 0;
-  loc.col = mark.column >= 0 ? mark.column + 1 : 0;
-  return loc;
+SpecLocation location_at(const std::string& file, const YAML::Mark& mark) {
+  return SpecLocation{file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
 }
 
+SpecLocation location_of(const std::string& file, const YAML::Node& node) {
+  return location_at(file, node.Mark());
+}
 
 // Reads a scalar as a string; reports a shape error otherwise.
 bool read_string(const std::string& file, const std::string& rule, const std::string& key,
@@ -322,23 +317,19 @@ bool parse_yaml(const std::string& file, const std::string& text, YAML::Node* ro
   try {
     *root = YAML::Load(text);
     if (const auto open = runaway_quote_below(text, *root)) {
-      const SpecLocation at{file, open->mark.line >= 0 ? open->mark.line + 1 : 0,
-                            open->mark.column >= 0 ? open->mark.column + 1 : 0};
-      errors->push_back(error_at(at, codes::k_yaml_syntax, "", open->message, open->hint));
+      errors->push_back(error_at(location_at(file, open->mark), codes::k_yaml_syntax, "", open->message,
+                                 open->hint));
       return false;
     }
     return true;
   } catch (const YAML::ParserException& e) {
-    SpecLocation loc{file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                     e.mark.column >= 0 ? e.mark.column + 1 : 0};
-    errors->push_back(error_at(loc, codes::k_yaml_syntax, "", "YAML syntax error: " + e.msg));
+    errors->push_back(error_at(location_at(file, e.mark), codes::k_yaml_syntax, "", "YAML syntax error: " + e.msg));
   } catch (const YAML::Exception& e) {
     errors->push_back(error_at(SpecLocation{file, 0, 0}, codes::k_yaml_syntax, "",
                                std::string("YAML error: ") + e.what()));
   }
   return false;
 }
-
 
 // Every *.yaml below `root`, relative to it, '/'-separated, sorted. Symlinked folders are not
 // followed, so a loop cannot hang the loader.
