@@ -573,8 +573,15 @@ void Splitter::emit_device() {
 
   std::vector<const TypeDefinition*> types = m_types.needed(ids);
   std::string header_types;
-  for (const TypeDefinition* t : types)
-    if (!t->from_tu) header_types += "\n/* from " + t->origin + " */\n" + t->text + "\n";
+  for (const TypeDefinition* t : types) {
+    if (t->from_tu) continue;
+    header_types += "\n/* from " + t->origin + " */\n";
+    // A header macro may also be one gc2cl_device.h defines (rtwtypes' limits, CUDART_*).
+    if (t->kind == TypeDefinition::Kind::Macro)
+      header_types += "#ifndef " + t->name + "\n" + t->text + "\n#endif\n";
+    else
+      header_types += t->text + "\n";
+  }
   out.push_back(Piece::generated(Span{0, 0}, head + header_types, "generator/device-document"));
 
   struct Item {
@@ -592,34 +599,6 @@ void Splitter::emit_device() {
                                            "generator/device-types"));
     it.pieces.push_back(sep(t->tu_span.end));
     items.push_back(it);
-  }
-  // File-scope #define lines whose macro device code uses.
-  for (std::size_t pos = 0; pos < m_bytes.size();) {
-    std::size_t eol = m_bytes.find('\n', pos);
-    if (eol == std::string::npos) eol = m_bytes.size();
-    std::size_t p = pos;
-    while (p < eol && (m_bytes[p] == ' ' || m_bytes[p] == '\t')) ++p;
-    if (p < eol && m_src.kind(p) == ByteKind::Preprocessor && m_bytes[p] == '#') {
-      std::size_t end = eol;  // continuation lines
-      while (end < m_bytes.size() && m_src.kind(end) == ByteKind::Preprocessor) {
-        std::size_t next = m_bytes.find('\n', end + 1);
-        end = next == std::string::npos ? m_bytes.size() : next;
-      }
-      std::size_t d = skip_space(m_bytes, p + 1);
-      bool inside_function = false;
-      for (const Function& f : m_st.functions)
-        if (f.is_definition && f.body.begin <= p && p < f.body.end) inside_function = true;
-      if (!inside_function && m_bytes.compare(d, 6, "define") == 0) {
-        std::size_t n = skip_space(m_bytes, d + 6);
-        std::size_t ne = n;
-        while (ne < m_bytes.size() && is_ident_char(m_bytes[ne])) ++ne;
-        if (ids.count(m_bytes.substr(n, ne - n)) != 0)
-          items.push_back(Item{pos, {sep(pos), Piece::copy(Span{pos, end})}});
-      }
-      pos = end < m_bytes.size() ? end + 1 : end;
-      continue;
-    }
-    pos = eol + 1;
   }
   for (int gi : m_const_init) {
     const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];

@@ -77,6 +77,12 @@ DeviceTypes::DeviceTypes(const SourceText& tu, const Structure& structure,
   add_file(tu, structure, true, options.relative_path, ++rank);
 }
 
+void DeviceTypes::add(TypeDefinition def) {
+  if (def.name.empty() || m_types.count(def.name) != 0) return;
+  m_order.push_back(def.name);
+  m_types[def.name] = std::move(def);
+}
+
 void DeviceTypes::add_file(const SourceText& text, const Structure& structure, bool from_tu,
                            const std::string& origin, std::size_t file_rank) {
   const std::string& code = text.code_view();
@@ -97,18 +103,138 @@ void DeviceTypes::add_file(const SourceText& text, const Structure& structure, b
     def.tu_span = block.decl;
     def.origin = origin;
     def.order = file_rank * 100000000 + block.decl.begin;
-    m_types[block.name] = def;
-    m_order.push_back(block.name);
+    add(std::move(def));
+  }
+  // gc2cl_device.h is OpenCL C's rtwtypes: the export's scalar typedefs and limits would clash.
+  const std::string base = origin.substr(origin.rfind('/') == std::string::npos ? 0 : origin.rfind('/') + 1);
+  if (base == "rtwtypes.h" || base == "tmwtypes.h") return;
+  add_aliases(text, structure, from_tu, origin, file_rank);
+  add_macros(text, structure, from_tu, origin, file_rank);
+}
+
+namespace {
+bool inside_any_body(const Structure& structure, std::size_t pos) {
+  for (const Function& f : structure.functions)
+    if (f.is_definition && f.body.begin <= pos && pos < f.body.end) return true;
+  return false;
+}
+
+bool inside_any_block(const Structure& structure, std::size_t pos) {
+  for (const TypeBlock& b : structure.types)
+    if (b.decl.begin <= pos && pos < b.decl.end) return true;
+  return inside_any_body(structure, pos);
+}
+}  // namespace
+
+// `typedef OLD NEW;` (GPU Coder's `typedef struct X_tag X;` forward declarations and its
+// `typedef sHASH struct_T;` renames): no braces, no function-pointer parentheses.
+void DeviceTypes::add_aliases(const SourceText& text, const Structure& structure, bool from_tu,
+                              const std::string& origin, std::size_t file_rank) {
+  const std::string& code = text.code_view();
+  for (std::size_t at = code.find("typedef"); at != std::string::npos;
+       at = code.find("typedef", at + 7)) {
+    if ((at > 0 && is_ident_char(code[at - 1])) ||
+        (at + 7 < code.size() && is_ident_char(code[at + 7])))
+      continue;
+    const std::size_t semi = code.find(';', at);
+    if (semi == std::string::npos) break;
+    const std::string stmt = code.substr(at + 7, semi - at - 7);
+    if (stmt.find_first_of("{}()") != std::string::npos || inside_any_block(structure, at))
+      continue;
+    std::string decl = stmt;
+    const std::size_t bracket = decl.find('[');
+    if (bracket != std::string::npos) decl = decl.substr(0, bracket);
+    std::size_t e = decl.find_last_not_of(" \t\r\n");
+    if (e == std::string::npos || !is_ident_char(decl[e])) continue;
+    std::size_t b = e;
+    while (b > 0 && is_ident_char(decl[b - 1])) --b;
+    TypeDefinition def;
+    def.kind = TypeDefinition::Kind::Alias;
+    def.name = decl.substr(b, e + 1 - b);
+    std::string old = normalise_space(decl.substr(0, b));
+    for (const char* lead : {"const ", "struct ", "union ", "enum "})
+      if (old.compare(0, std::string(lead).size(), lead) == 0) old = old.substr(std::string(lead).size());
+    if (old.empty() || old == def.name || classify_scalar(def.name).bytes > 0) continue;
+    def.aliased = old;
+    def.body_code = stmt.substr(0, b) + (bracket != std::string::npos ? stmt.substr(bracket) : "");
+    def.text = text.bytes().substr(at, semi + 1 - at);
+    def.from_tu = from_tu;
+    def.tu_span = Span{at, semi + 1};
+    def.origin = origin;
+    def.order = file_rank * 100000000 + at;
+    add(std::move(def));
   }
 }
 
-bool DeviceTypes::is_known_struct(const std::string& type) const {
-  return m_types.count(type) != 0 || builtin_struct_size(type) > 0;
+// File-scope `#define NAME ...` and `#define NAME(args) ...` (rt_defines.h's RT_PI, a chart
+// header's sizes, the TU's own constants); continuation lines included.
+void DeviceTypes::add_macros(const SourceText& text, const Structure& structure, bool from_tu,
+                             const std::string& origin, std::size_t file_rank) {
+  const std::string& bytes = text.bytes();
+  const std::string& pp = text.code_and_preprocessor_view();
+  for (std::size_t pos = 0; pos < bytes.size();) {
+    std::size_t eol = bytes.find('\n', pos);
+    if (eol == std::string::npos) eol = bytes.size();
+    std::size_t p = pos;
+    while (p < eol && (bytes[p] == ' ' || bytes[p] == '\t')) ++p;
+    if (!(p < eol && text.kind(p) == ByteKind::Preprocessor && bytes[p] == '#')) {
+      pos = eol + 1;
+      continue;
+    }
+    std::size_t end = eol;  // continuation lines
+    while (end < bytes.size() && text.kind(end) == ByteKind::Preprocessor) {
+      const std::size_t next = bytes.find('\n', end + 1);
+      end = next == std::string::npos ? bytes.size() : next;
+    }
+    const std::size_t d = skip_space(pp, p + 1);
+    if (pp.compare(d, 6, "define") == 0 && d + 6 < pp.size() && !is_ident_char(pp[d + 6]) &&
+        !inside_any_body(structure, p)) {
+      const std::size_t n = skip_space(pp, d + 6);
+      std::size_t ne = n;
+      while (ne < end && is_ident_char(pp[ne])) ++ne;
+      TypeDefinition def;
+      def.kind = TypeDefinition::Kind::Macro;
+      def.name = pp.substr(n, ne - n);
+      std::size_t value = ne;
+      if (value < end && pp[value] == '(') {
+        const std::size_t close = pp.find(')', value);
+        value = close == std::string::npos || close > end ? end : close + 1;
+      }
+      def.body_code = pp.substr(value, end - value);
+      std::string t = bytes.substr(pos, end - pos);
+      if (!t.empty() && t.back() == '\r') t.pop_back();
+      def.text = t;
+      def.from_tu = from_tu;
+      def.tu_span = Span{pos, end};
+      def.origin = origin;
+      def.order = file_rank * 100000000 + pos;
+      if (!def.name.empty() && def.name.compare(0, 2, "__") != 0) add(std::move(def));
+    }
+    pos = end < bytes.size() ? end + 1 : end;
+  }
 }
 
-bool DeviceTypes::struct_has_pointers(const std::string& type) const {
+std::string DeviceTypes::resolve(const std::string& type) const {
+  std::string t = type;
+  for (int hops = 0; hops < 16; ++hops) {
+    auto it = m_types.find(t);
+    if (it == m_types.end() || it->second.kind != TypeDefinition::Kind::Alias) return t;
+    t = it->second.aliased;
+  }
+  return t;
+}
+
+bool DeviceTypes::is_known_struct(const std::string& alias) const {
+  const std::string type = resolve(alias);
   auto it = m_types.find(type);
-  if (it == m_types.end()) return false;
+  return (it != m_types.end() && it->second.kind == TypeDefinition::Kind::Block) ||
+         builtin_struct_size(type) > 0;
+}
+
+bool DeviceTypes::struct_has_pointers(const std::string& alias) const {
+  const std::string type = resolve(alias);
+  auto it = m_types.find(type);
+  if (it == m_types.end() || it->second.kind != TypeDefinition::Kind::Block) return false;
   if (it->second.body_code.find('*') != std::string::npos) return true;
   // A member of another struct type that holds pointers.
   std::set<std::string> ids;
@@ -118,11 +244,12 @@ bool DeviceTypes::struct_has_pointers(const std::string& type) const {
   return false;
 }
 
-int DeviceTypes::struct_size(const std::string& type) const {
+int DeviceTypes::struct_size(const std::string& alias) const {
+  const std::string type = resolve(alias);
   const int builtin = builtin_struct_size(type);
   if (builtin > 0) return builtin;
   auto it = m_types.find(type);
-  if (it == m_types.end()) return 0;
+  if (it == m_types.end() || it->second.kind != TypeDefinition::Kind::Block) return 0;
   // Members `T a;` or `T a[N];` of known scalars or structs, natural alignment.
   int offset = 0;
   int align = 1;
@@ -144,7 +271,7 @@ int DeviceTypes::struct_size(const std::string& type) const {
     const std::size_t space = member.rfind(' ');
     if (space == std::string::npos) return 0;
     const std::string member_type = member.substr(0, space);
-    int size = classify_scalar(member_type).bytes;
+    int size = classify_scalar(resolve(member_type)).bytes;
     int member_align = size;
     if (size == 0) {
       size = struct_size(member_type);
