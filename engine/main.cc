@@ -20,7 +20,10 @@ const char* k_usage =
     "usage:\n"
     "  gc2cl translate EXPORT -o OUT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "                  [--report FILE] [--diff FILE] [--sarif FILE] [--strict] [--dry-run] [--force]\n"
-    "                  [--check] [--jobs N] [--quiet | --verbose]\n"
+    "                  [--check | --no-check] [--jobs N] [--quiet | --verbose]\n"
+    "      every .cl is built on the OpenCL device and every .cpp compiled (kernels that do not\n"
+    "      build are cut and reported); --no-check skips it (kernels are then \"unverified\"),\n"
+    "      --check makes a missing OpenCL platform an error\n"
     "  gc2cl diff EXPORT [--annotate] [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
@@ -31,7 +34,7 @@ const char* k_usage =
     "\n"
     "exit codes: 0 ok, 1 usage, 2 invalid ruleset/target/input or refused out-dir,\n"
     "            3 --strict and unsupported constructs or leftovers remain, or --check found\n"
-    "              build errors in the emitted code, 4 write failure\n"
+    "              build errors in the emitted code or no OpenCL platform, 4 write failure\n"
     "The rule language and report format: rulesets/README.md\n";
 
 int usage_error(const std::string& message) {
@@ -52,6 +55,7 @@ struct Args {
   std::string out, ruleset, target, report, diff, sarif;
   std::vector<std::string> extra_rules;
   bool strict = false, dry_run = false, force = false, annotate = false, check = false;
+  bool no_check = false;
   bool quiet = false, verbose = false;
   std::string jobs;
 };
@@ -76,6 +80,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       if (a == "--dry-run") { args->dry_run = true; continue; }
       if (a == "--force") { args->force = true; continue; }
       if (a == "--check") { args->check = true; continue; }
+      if (a == "--no-check") { args->no_check = true; continue; }
       if (a == "--quiet" || a == "-q") { args->quiet = true; continue; }
       if (a == "--verbose" || a == "-v") { args->verbose = true; continue; }
       if (a == "--annotate") { args->annotate = true; continue; }
@@ -115,8 +120,8 @@ int run(int argc, char** argv) {
   if (command == "translate") {
     if (!parse(argc, argv, 2,
                {"-o", "--ruleset", "--extra-rules", "--target", "--report", "--diff", "--sarif",
-                "--strict", "--dry-run", "--force", "--check", "--jobs", "-j", "--quiet", "-q",
-                "--verbose", "-v"},
+                "--strict", "--dry-run", "--force", "--check", "--no-check", "--jobs", "-j", "--quiet",
+                "-q", "--verbose", "-v"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -132,7 +137,10 @@ int run(int argc, char** argv) {
     options.strict = args.strict;
     options.dry_run = args.dry_run;
     options.force = args.force;
-    options.check = args.check;
+    if (args.check && args.no_check) return usage_error("--check and --no-check exclude each other");
+    options.check = args.check      ? gc2cl::TranslateOptions::Check::Required
+                    : args.no_check ? gc2cl::TranslateOptions::Check::Off
+                                    : gc2cl::TranslateOptions::Check::Auto;
     if (args.quiet && args.verbose) return usage_error("--quiet and --verbose exclude each other");
     options.noise = args.quiet     ? gc2cl::TranslateOptions::Noise::Quiet
                     : args.verbose ? gc2cl::TranslateOptions::Noise::Verbose

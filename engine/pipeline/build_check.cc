@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 
 #define CL_TARGET_OPENCL_VERSION 120
@@ -295,6 +296,24 @@ bool LineMap::map(int line, int col, int* source_line, int* source_col) const {
   *source_line = lc.line;
   *source_col = lc.col;
   return true;
+}
+
+std::vector<std::string> export_header_dirs(const std::string& export_dir) {
+  std::vector<std::string> dirs = {"."};
+  std::error_code ec;
+  std::vector<std::string> found;
+  for (auto it = fs::recursive_directory_iterator(export_dir, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    const std::string ext = it->path().extension().string();
+    if (ext != ".h" && ext != ".hpp" && ext != ".cuh") continue;
+    const std::string rel = fs::relative(it->path().parent_path(), export_dir, ec).generic_string();
+    if (!rel.empty() && rel != ".") found.push_back(rel);
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  dirs.insert(dirs.end(), found.begin(), found.end());
+  return dirs;
 }
 
 std::string helper_runtime_dir(const std::string& which) {

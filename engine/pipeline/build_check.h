@@ -72,6 +72,10 @@ class LineMap {
   Document m_doc;
 };
 
+// The folders of an export (relative, "." for the top) that hold headers, the top first: what
+// its own build passes as include paths (an export split into src/ and include/ needs both).
+std::vector<std::string> export_header_dirs(const std::string& export_dir);
+
 // helper_runtime/<which> ("include" or "device") of the source tree, or of the install
 // (../include/gc2cl, ../share/gc2cl/device beside the executable).
 std::string helper_runtime_dir(const std::string& which);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pipeline/mathworks_runtime.h"
 #include "rules/error_codes.h"
 
 namespace gc2cl {
@@ -44,6 +45,7 @@ const char* file_kind_name(FileKind kind) {
     case FileKind::Header: return "header";
     case FileKind::ExampleMain: return "example_main";
     case FileKind::PtxBlob: return "ptx_blob";
+    case FileKind::MathWorksRuntime: return "mathworks_runtime";
     case FileKind::Copied: return "copied";
     case FileKind::Symlink: return "symlink";
   }
@@ -55,6 +57,7 @@ FileKind classify_path(const std::string& rel) {
       ends_with(rel, ".fatbin")) {
     return FileKind::PtxBlob;
   }
+  if (classify_runtime_file(rel, "").is_runtime) return FileKind::MathWorksRuntime;
   if (ends_with(rel, ".cu")) {
     const std::string name = fs::path(rel).filename().string();
     if (name == "main.cu" && (rel == "examples/main.cu" || ends_with(rel, "/examples/main.cu"))) {

@@ -8,7 +8,8 @@
 
 namespace gc2cl {
 
-enum class FileKind { CudaTu, Header, ExampleMain, PtxBlob, Copied, Symlink };
+// MathWorksRuntime: MW*.cu/.cpp/.hpp/.h runtime sources (pipeline/mathworks_runtime.h).
+enum class FileKind { CudaTu, Header, ExampleMain, PtxBlob, MathWorksRuntime, Copied, Symlink };
 
 struct InventoryEntry {
   std::string relative_path;  // '/'-separated, relative to the export root

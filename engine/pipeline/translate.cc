@@ -16,6 +16,8 @@
 
 #include "file_bytes.h"
 #include "pipeline/build_check.h"
+#include "pipeline/mathworks_runtime.h"
+#include "pipeline/sdk_headers.h"
 #include "pipeline/inventory.h"
 #include "pipeline/json_writer.h"
 #include "pipeline/out_dir.h"
@@ -183,13 +185,24 @@ void check_device_build(const BuildCheck& check, const std::string& cl_rel, Docu
 }
 
 // --check, host half: compiles one emitted .cpp and charges its errors to the .cu lines.
+// A TU stopped by a missing MATLAB/SDK header is recorded in `sdk_needed` (SDK -> header) instead.
 void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, const LineMap& map,
-                        std::vector<Diagnostic>* diags) {
+                        std::vector<Diagnostic>* diags,
+                        std::map<std::string, std::string>* sdk_needed) {
   std::string output;
   if (check.compile_cpp(cpp_rel, &output)) return;
   const std::string prefix = check.out_prefix.empty() ? "" : check.out_prefix + "/";
+  const std::vector<CompilerMessage> messages = parse_compiler_messages(output);
+  for (const CompilerMessage& m : messages) {
+    if (m.severity != "fatal error") continue;
+    const std::string header = missing_header(m.message);
+    const std::string sdk = header.empty() ? "" : sdk_of_header(header);
+    if (sdk.empty()) continue;
+    sdk_needed->emplace(sdk, header);
+    return;
+  }
   bool any = false;
-  for (CompilerMessage m : parse_compiler_messages(output)) {
+  for (CompilerMessage m : messages) {
     if (!is_error_message(m)) continue;
     if (!prefix.empty() && m.file.compare(0, prefix.size(), prefix) == 0) {
       m.file = m.file.substr(prefix.size());
@@ -208,6 +221,15 @@ void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, con
     diags->push_back(Diagnostic{codes::k_cpp_compile_failed, Severity::Error, cpp_rel, 0, 0, "",
                                 "C++ compile fails: " + first_line_of(output), ""});
   }
+}
+
+// "a.cu, b.hpp and 3 more": file lists in one-line diagnostics.
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  const std::size_t shown = std::min<std::size_t>(names.size(), 4);
+  for (std::size_t i = 0; i < shown; ++i) out += (i == 0 ? "" : ", ") + names[i];
+  if (names.size() > shown) out += " and " + std::to_string(names.size() - shown) + " more";
+  return out;
 }
 
 // Appends a decimal number without a temporary string: six per provenance record, and a large
@@ -272,9 +294,10 @@ std::string build_report(const std::string& export_name, const Ruleset& ruleset,
   w.field("gc2cl_version", gc2cl_version());
   w.key("kernels");
   w.begin_array();
-  int unsupported = 0;
+  int unsupported = 0, unverified = 0;
   for (const KernelRecord& k : kernels) {
-    if (k.status != "translated") ++unsupported;
+    if (k.status == "unverified") ++unverified;
+    else if (k.status != "translated") ++unsupported;
     w.begin_object();
     w.field("cl_file", k.cl_file);
     w.field("cuda_name", k.cuda_name);
@@ -349,6 +372,7 @@ std::string build_report(const std::string& export_name, const Ruleset& ruleset,
   w.field("files", files.size());
   w.field("kernels", kernels.size());
   w.field("kernels_unsupported", unsupported);
+  w.field("kernels_unverified", unverified);
   w.field("notes", notes);
   w.field("translation_units", translation_units);
   w.field("warnings", warnings);
@@ -444,14 +468,18 @@ std::string summary_line(const Translation& t, const std::string& verb) {
     if (d.severity == Severity::Error) ++errors;
     if (d.severity == Severity::Warning) ++warnings;
   }
+  std::size_t unverified = 0;
   for (const KernelRecord& k : t.kernels) {
-    if (k.status != "translated") ++unsupported;
+    if (k.status == "unverified") ++unverified;
+    else if (k.status != "translated") ++unsupported;
   }
   std::ostringstream o;
   o << "gc2cl: " << verb << " " << t.translation_units << " translation unit"
     << (t.translation_units == 1 ? "" : "s") << ", " << t.kernels.size() << " kernel"
-    << (t.kernels.size() == 1 ? "" : "s") << " (" << (t.kernels.size() - unsupported)
-    << " translated, " << unsupported << " unsupported); " << errors << " error"
+    << (t.kernels.size() == 1 ? "" : "s") << " (" << (t.kernels.size() - unsupported - unverified)
+    << " translated, ";
+  if (unverified > 0) o << unverified << " unverified (" << t.unverified_reason << "), ";
+  o << unsupported << " unsupported); " << errors << " error"
     << (errors == 1 ? "" : "s") << ", " << warnings << " warning" << (warnings == 1 ? "" : "s");
   return o.str();
 }
@@ -651,6 +679,8 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     worker();
     for (std::thread& th : threads) th.join();
   };
+  const std::string helper_include = helper_runtime_dir("include");
+  std::map<std::string, std::vector<std::string>> runtime_replaced, runtime_unsupported;
   std::size_t index = 0;
   for (const InventoryEntry& e : inv.files) {
     const std::size_t i = index++;
@@ -682,6 +712,15 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       tus.push_back(tu);
       records.push_back(std::move(rec));
       continue;
+    }
+    if (e.kind == FileKind::MathWorksRuntime) {
+      const RuntimeFile rf = classify_runtime_file(e.relative_path, helper_include);
+      if (rf.replaced) {  // helper_runtime's header of that name is found instead
+        runtime_replaced[rf.family].push_back(e.relative_path);
+        records.push_back(std::move(rec));
+        continue;
+      }
+      runtime_unsupported[rf.family].push_back(e.relative_path);
     }
     std::shared_ptr<const SourceText> src;
     if (e.kind == FileKind::Header) {
@@ -719,14 +758,46 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     records.push_back(std::move(rec));
   }
   if (control.progress) control.progress(inv.files.size(), inv.files.size());
+  // One line per MathWorks runtime family: what stands for it, or why it stays untranslated.
+  for (const auto& [family, files] : runtime_replaced) {
+    Diagnostic d{codes::k_runtime_replaced, Severity::Note, files.front(), 0, 0, "",
+                 "MathWorks runtime (" + family + "): " + join_names(files) +
+                     " replaced by helper_runtime's own, not emitted", ""};
+    t.diagnostics.push_back(std::move(d));
+  }
+  for (const auto& [family, files] : runtime_unsupported) {
+    Diagnostic d{codes::k_runtime_unsupported, Severity::Warning, files.front(), 0, 0, "",
+                 "MathWorks runtime (" + family + "): " + join_names(files) +
+                     " is a library gc2cl does not map to OpenCL; copied unchanged, not translated",
+                 "the generated code that calls it needs that library on the host"};
+    t.diagnostics.push_back(std::move(d));
+  }
   // Build files, after the copies: a generated file replaces an export file of the same name.
   for (OutputFile& f : generate_build_files(tus, other_sources, target, export_name_of(export_dir))) {
     put(std::move(f));
   }
   if (check && check->compile_cpp && !t.failed && !t.write_failed) {
+    std::map<std::string, std::string> sdk_needed;
     for (const auto& [cpp_rel, map] : host_maps) {
-      check_host_compile(*check, cpp_rel, map, &t.diagnostics);
+      check_host_compile(*check, cpp_rel, map, &t.diagnostics, &sdk_needed);
     }
+    // Once per export: not gc2cl's to provide, and the kernels were verified all the same.
+    for (const auto& [sdk, header] : sdk_needed) {
+      Diagnostic d;
+      d.code = codes::k_host_needs_sdk;
+      d.severity = Severity::Note;
+      d.message = sdk + ": host code needs " + header + " from that SDK, which gc2cl does not "
+                  "provide; the TUs that include it were not compile-checked" +
+                  (check->build_cl ? ", the kernels were verified" : "");
+      t.diagnostics.push_back(std::move(d));
+    }
+  }
+  // "translated" promises an OpenCL build: without one, kernels are "unverified".
+  if (!check || !check->build_cl) {
+    t.unverified_reason = check && !check->no_device_reason.empty() ? check->no_device_reason
+                                                                     : "not built";
+    for (KernelRecord& k : t.kernels)
+      if (k.status == "translated") k.status = "unverified";
   }
   sort_diagnostics(&t.diagnostics);
   // The split and the structure scan may both report one problem: keep one copy.
@@ -794,17 +865,22 @@ CommandResult run_translate(const TranslateOptions& options) {
       return write_error.empty();
     };
   }
-  // --check: the OpenCL device (if any) and the system C++ compiler.
+  // Verification: the OpenCL device (if any) and the system C++ compiler.
+  const bool verify = options.check != TranslateOptions::Check::Off;
+  const bool required = options.check == TranslateOptions::Check::Required;
   std::unique_ptr<ClDeviceCompiler> device;
   BuildCheck check;
-  if (options.check) {
-    auto skipped = [&](const std::string& message) {
+  bool missing_platform = false;
+  if (!verify) check.no_device_reason = "--no-check";
+  if (verify) {
+    auto skipped = [&](const std::string& message, Severity severity = Severity::Warning) {
       Diagnostic d;
-      d.code = codes::k_check_skipped;
-      d.severity = Severity::Warning;
+      d.code = severity == Severity::Error ? codes::k_check_no_platform : codes::k_check_skipped;
+      d.severity = severity;
       d.message = message;
       check.notes.push_back(std::move(d));
     };
+    const std::string flag = required ? "--check: " : "verification: ";
     device = std::make_unique<ClDeviceCompiler>();
     if (device->available()) {
       std::string cl_options = "-cl-std=CL1.2 -I " + helper_runtime_dir("device");
@@ -812,37 +888,52 @@ CommandResult run_translate(const TranslateOptions& options) {
         if (o != "-cl-std=CL1.2") cl_options += " " + o;
       }
       const fs::path export_root(options.export_dir);
-      check.build_cl = [&device, cl_options, export_root](const std::string& text,
-                                                          const std::string& cl_rel,
-                                                          std::string* log) {
+      std::string header_dirs;  // an export split into src/ and include/ finds both
+      for (const std::string& d : export_header_dirs(options.export_dir))
+        header_dirs += " -I " + (export_root / d).string();
+      check.build_cl = [&device, cl_options, export_root, header_dirs](const std::string& text,
+                                                                       const std::string& cl_rel,
+                                                                       std::string* log) {
         const fs::path dir = (export_root / cl_rel).parent_path();
-        const bool ok = device->build(text, cl_options + " -I " + dir.string(), log);
+        const bool ok = device->build(text, cl_options + " -I " + dir.string() + header_dirs, log);
         *log = normalize_build_log(*log, fs::path(cl_rel).filename().string());
         return ok;
       };
     } else {
-      skipped("--check: " + device->unavailable_reason() + ": the OpenCL build of the .cl files was skipped");
+      missing_platform = true;
+      check.no_device_reason = device->unavailable_reason();
+      skipped(flag + device->unavailable_reason() + ": the .cl files were not built, kernels are unverified",
+              required ? Severity::Error : Severity::Warning);
     }
     const char* env_cxx = std::getenv("CXX");
     const std::string cxx = env_cxx != nullptr && *env_cxx != '\0' ? env_cxx : "c++";
     if (options.dry_run) {
-      skipped("--check with --dry-run: the .cpp files are not written, their compile was skipped");
+      if (required) skipped("--check with --dry-run: the .cpp files are not written, their compile was skipped");
     } else if (!run_process({cxx, "--version"}).ran) {
-      skipped("--check: no C++ compiler '" + cxx + "' (set CXX): the compile of the .cpp files was skipped");
+      skipped(flag + "no C++ compiler '" + cxx + "' (set CXX): the compile of the .cpp files was skipped");
     } else {
       check.out_prefix = writer.tmp_dir();
       const std::string include = helper_runtime_dir("include");
-      check.compile_cpp = [&writer, cxx, include](const std::string& cpp_rel, std::string* output) {
+      const std::vector<std::string> header_dirs = export_header_dirs(options.export_dir);
+      check.compile_cpp = [&writer, cxx, include, header_dirs](const std::string& cpp_rel,
+                                                               std::string* output) {
         const std::string tmp = writer.tmp_dir();
-        ProcessResult p = run_process({cxx, "-std=c++17", "-fsyntax-only", "-I", tmp, "-I", include,
-                                       tmp + "/" + cpp_rel});
+        std::vector<std::string> argv = {cxx, "-std=c++17", "-fsyntax-only", "-I", tmp};
+        for (const std::string& d : header_dirs) {
+          argv.push_back("-I");
+          argv.push_back(d == "." ? tmp : tmp + "/" + d);
+        }
+        argv.push_back("-I");
+        argv.push_back(include);
+        argv.push_back(tmp + "/" + cpp_rel);
+        ProcessResult p = run_process(argv);
         *output = p.output;
         return p.ran && p.status == 0;
       };
     }
   }
   RunControl control;
-  control.check = options.check ? &check : nullptr;
+  control.check = &check;
   control.jobs = options.jobs;
   std::mutex device_mutex;  // one OpenCL build at a time (the stderr silencing is process-wide)
   if (check.build_cl) {
@@ -869,6 +960,14 @@ CommandResult run_translate(const TranslateOptions& options) {
                       ? translate_export(options.export_dir, *loaded.ruleset, loaded.target,
                                          !options.diff_path.empty(), sink, control)
                       : Translation{};
+  if (t.failed) {  // nothing was emitted, so nothing went unverified
+    t.diagnostics.erase(std::remove_if(t.diagnostics.begin(), t.diagnostics.end(),
+                                       [](const Diagnostic& d) {
+                                         return d.code == codes::k_check_skipped ||
+                                                d.code == codes::k_check_no_platform;
+                                       }),
+                        t.diagnostics.end());
+  }
   result.diagnostics = t.diagnostics;
   if (t.failed) {
     writer.abort();
@@ -900,10 +999,15 @@ CommandResult run_translate(const TranslateOptions& options) {
   }
   const auto build_failures =
       std::count_if(t.diagnostics.begin(), t.diagnostics.end(), is_build_failure);
-  if (build_failures > 0) {
-    result.out += "gc2cl: --check: " + std::to_string(build_failures) + " build error" +
-                  (build_failures == 1 ? "" : "s") + " in the emitted code\n";
+  if (required && missing_platform) {
+    result.out += "gc2cl: --check: " + check.no_device_reason + ": nothing could be verified\n";
     result.exit_code = k_exit_strict;
+  } else if (build_failures > 0) {
+    // The failing kernels are cut and reported either way; --check also fails the run.
+    result.out += std::string("gc2cl: ") + (required ? "--check" : "verification") + ": " +
+                  std::to_string(build_failures) + " build error" +
+                  (build_failures == 1 ? "" : "s") + " in the emitted code\n";
+    if (required || options.strict) result.exit_code = k_exit_strict;
   } else if (options.strict &&
       std::any_of(t.diagnostics.begin(), t.diagnostics.end(), counts_as_untranslated)) {
     result.out += "gc2cl: --strict: unsupported constructs or leftovers remain\n";

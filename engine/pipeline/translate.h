@@ -36,7 +36,10 @@ struct TranslateOptions {
   bool strict = false;
   bool dry_run = false;
   bool force = false;
-  bool check = false;        // build every emitted .cl (OpenCL device) and .cpp (system compiler)
+  // Verification: build every emitted .cl (OpenCL device) and compile every .cpp (system C++
+  // compiler). Auto (the default): when a platform is there, kernels without one are
+  // "unverified"; Required (--check): a missing platform is an error; Off (--no-check).
+  enum class Check { Auto, Required, Off } check = Check::Auto;
   int jobs = 1;              // translation units translated in parallel
   enum class Noise { Quiet, Normal, Verbose } noise = Noise::Normal;
   bool progress = false;     // a progress line on stderr (main.cc sets it for a terminal)
@@ -58,6 +61,7 @@ struct Translation {
   std::string diff;                      // unified diff of every translated file
   std::vector<Diagnostic> diagnostics;   // sorted by file, line, col
   std::vector<KernelRecord> kernels;
+  std::string unverified_reason;         // why kernels are "unverified" ("" when they were built)
   int translation_units = 0;
   std::map<std::string, int> rule_hits;  // every rule id, 0 when it never fired
   std::vector<std::pair<std::string, std::vector<std::string>>> file_outputs;  // source -> outputs
@@ -73,6 +77,7 @@ struct BuildCheck {
   std::function<bool(const std::string& cpp_rel, std::string* output)> compile_cpp;
   std::string out_prefix;             // the folder the compiler sees OUT as ("<prefix>/a.cpp")
   std::vector<Diagnostic> notes;      // e.g. "device check skipped"; go into the report
+  std::string no_device_reason;       // why build_cl is empty: kernels are then "unverified"
 };
 
 // How translate_export runs: the --check hooks, parallel jobs, a progress callback.

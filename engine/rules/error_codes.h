@@ -38,6 +38,10 @@ inline constexpr const char* k_no_examples = "GC2CL-E044";
 inline constexpr const char* k_cl_build_failed = "GC2CL-E060";     // an emitted .cl does not build
 inline constexpr const char* k_cpp_compile_failed = "GC2CL-E061";  // an emitted .cpp does not compile
 inline constexpr const char* k_check_skipped = "GC2CL-W062";       // no OpenCL device / compiler
+inline constexpr const char* k_check_no_platform = "GC2CL-E064";   // --check and no OpenCL platform
+inline constexpr const char* k_runtime_replaced = "GC2CL-N065";    // MathWorks runtime file replaced
+inline constexpr const char* k_runtime_unsupported = "GC2CL-W066"; // MathWorks runtime library not mapped
+inline constexpr const char* k_host_needs_sdk = "GC2CL-N063";      // host TUs need MATLAB/SDK headers
 
 // Findings.
 inline constexpr const char* k_report_rule_default = "GC2CL-W100";

@@ -532,4 +532,24 @@ static inline GC2CL_OVL float gc2cl_cos(float x) { return cos(x); }
 #define cos(x) gc2cl_cos(x)
 #endif
 
+/* GPU Coder's device helper for MATLAB's sign(): -1, 0 or 1 of the argument's type; NaN stays NaN
+   (x is returned when it compares neither above nor below nor equal to 0). */
+#define GC2CL_SIGN(T)                                                                   \
+  static inline __attribute__((overloadable, always_inline)) T mwGpuSign(T x) {         \
+    return x > (T)0 ? (T)1 : (x < (T)0 ? (T)-1 : (x == (T)0 ? (T)0 : x));              \
+  }
+GC2CL_SIGN(float)
+GC2CL_SIGN(char)
+GC2CL_SIGN(short)
+GC2CL_SIGN(int)
+GC2CL_SIGN(long)
+GC2CL_SIGN(uchar)
+GC2CL_SIGN(ushort)
+GC2CL_SIGN(uint)
+GC2CL_SIGN(ulong)
+#ifdef GC2CL_HAS_FP64
+GC2CL_SIGN(double)
+#endif
+#undef GC2CL_SIGN
+
 #endif /* GC2CL_DEVICE_H */

@@ -84,4 +84,92 @@ inline bool mwValidateLaunchParameters(dim3 grid, dim3 block) {
   return threads <= 1024ULL && block.z <= 64U && grid.y <= 65535U && grid.z <= 65535U;
 }
 
+// The pointer-based utilities of MathWorks' launch-parameter runtime (R2019b+ exports ship it as
+// MWLaunchParametersUtilities.cu/.h). Behaviour written from their documented contracts.
+#ifndef MW_LAUNCH_UNSIGNED_TYPE
+#define MW_LAUNCH_UNSIGNED_TYPE unsigned long long
+#endif
+#ifndef MW_HOST_DEVICE
+#define MW_HOST_DEVICE
+#endif
+#ifndef MW_STATIC_HOST_DEVICE_INLINE
+#define MW_STATIC_HOST_DEVICE_INLINE static inline
+#endif
+
+inline double mwTotalThreads(const dim3* d) {
+  return static_cast<double>(d->x) * static_cast<double>(d->y) * static_cast<double>(d->z);
+}
+inline bool mwValidDim3(const dim3* d) { return d->x > 0U && d->y > 0U && d->z > 0U; }
+inline void mwResetDim3(dim3* d) { *d = dim3(1U, 1U, 1U); }
+inline void mwResetDim3ToZeros(dim3* d) { d->x = 0U; d->y = 0U; d->z = 0U; }
+inline MW_LAUNCH_UNSIGNED_TYPE mwRoundToMultipleOf32(MW_LAUNCH_UNSIGNED_TYPE v) {
+  return (v + 31ULL) / 32ULL * 32ULL;
+}
+// A block whose thread count is not a multiple of 32 becomes 32 x ceil(total / 32) x 1.
+inline void mwWrapToMultipleOf32(dim3* d) {
+  const auto total = static_cast<MW_LAUNCH_UNSIGNED_TYPE>(mwTotalThreads(d));
+  if (total % 32ULL == 0ULL) return;
+  *d = dim3(32U, static_cast<unsigned int>(mwRoundToMultipleOf32(total) / 32ULL), 1U);
+}
+inline bool mwWithBlockSizeLimits(const dim3* d) { return mwTotalThreads(d) <= 1024.0; }
+
+// 3-D: 32x32x1 blocks, a cubic grid of ceil(cbrt(n / 1024)) per side, n capped at
+// maxThreadsPerBlock * maxBlocksPerGridDim.
+inline bool mwGetLaunchParameters3D(double numberOfThreads, dim3* grid, dim3* block,
+                                    MW_LAUNCH_UNSIGNED_TYPE maxThreadsPerBlock,
+                                    MW_LAUNCH_UNSIGNED_TYPE maxBlocksPerGridDim) {
+  const double cap = static_cast<double>(maxThreadsPerBlock) * static_cast<double>(maxBlocksPerGridDim);
+  const double n = numberOfThreads < cap ? numberOfThreads : cap;
+  *block = dim3(32U, 32U, 1U);
+  const double side = n > 0.0 ? std::ceil(std::cbrt(n / 1024.0)) : 0.0;
+  const unsigned int g = side >= 4294967295.0 ? 4294967295U : static_cast<unsigned int>(side);
+  *grid = dim3(g, g, g);
+  return mwValidDim3(block) && mwValidDim3(grid);
+}
+
+// The five-argument chooser: nothing to do -> all zeros and false; 1-D below
+// maxThreadsPerBlock * maxBlocksPerGridDim threads, 2-D up to maxThreadsPerBlock * maxBlocks^2,
+// 3-D beyond.
+inline bool mwGetLaunchParameters(double numberOfThreads, dim3* grid, dim3* block,
+                                  MW_LAUNCH_UNSIGNED_TYPE maxThreadsPerBlock,
+                                  MW_LAUNCH_UNSIGNED_TYPE maxBlocksPerGridDim) {
+  if (!(numberOfThreads > 0.0)) {
+    mwResetDim3ToZeros(grid);
+    mwResetDim3ToZeros(block);
+    return false;
+  }
+  const double t = static_cast<double>(maxThreadsPerBlock);
+  const double b = static_cast<double>(maxBlocksPerGridDim);
+  const auto clamp = [](MW_LAUNCH_UNSIGNED_TYPE v) {
+    return v > 4294967295ULL ? 4294967295U : static_cast<unsigned int>(v);
+  };
+  if (numberOfThreads < t * b) {
+    return mwGetLaunchParameters1D(numberOfThreads, grid, block, clamp(maxThreadsPerBlock),
+                                   clamp(maxBlocksPerGridDim));
+  }
+  if (numberOfThreads <= t * b * b) return mwGetLaunchParameters2D(numberOfThreads, grid, block);
+  return mwGetLaunchParameters3D(numberOfThreads, grid, block, maxThreadsPerBlock, maxBlocksPerGridDim);
+}
+
+// The pointer form: the generator's grid/block when both are valid and the block within 1024
+// threads (the block wrapped to a multiple of 32), else the default chooser.
+inline bool mwApplyLaunchParameters(double numberOfThreads, const dim3* ingrid, const dim3* inblock,
+                                    dim3* outgrid, dim3* outblock,
+                                    MW_LAUNCH_UNSIGNED_TYPE maxThreadsPerBlock,
+                                    MW_LAUNCH_UNSIGNED_TYPE maxBlocksPerGridDim) {
+  if (!(numberOfThreads > 0.0)) {
+    mwResetDim3ToZeros(outgrid);
+    mwResetDim3ToZeros(outblock);
+    return false;
+  }
+  if (!mwValidDim3(ingrid) || !mwValidDim3(inblock) || !mwWithBlockSizeLimits(inblock)) {
+    return mwGetLaunchParameters(numberOfThreads, outgrid, outblock, maxThreadsPerBlock,
+                                 maxBlocksPerGridDim);
+  }
+  *outgrid = *ingrid;
+  *outblock = *inblock;
+  mwWrapToMultipleOf32(outblock);
+  return true;
+}
+
 #endif  // GC2CL_MW_LAUNCH_PARAMETERS_UTILITIES_HPP

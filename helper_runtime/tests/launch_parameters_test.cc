@@ -96,6 +96,58 @@ TEST_CASE("mwApplyLaunchParameters + mwValidateLaunchParameters", "[launch_param
   CHECK(mwValidateLaunchParameters(dim3(100000U), dim3(1024U)));
 }
 
+TEST_CASE("pointer-form utilities of the launch-parameter runtime", "[launch_parameters]") {
+  dim3 d(5U, 3U, 1U);
+  CHECK(mwTotalThreads(&d) == 15.0);
+  mwWrapToMultipleOf32(&d);  // 15 threads -> one warp's worth, 32 x 1 x 1
+  CHECK(str(d) == "(32,1,1)");
+  dim3 e(48U, 3U, 1U);       // 144 -> 160 = 32 x 5
+  mwWrapToMultipleOf32(&e);
+  CHECK(str(e) == "(32,5,1)");
+  dim3 f(64U, 2U, 1U);       // already a multiple of 32: unchanged
+  mwWrapToMultipleOf32(&f);
+  CHECK(str(f) == "(64,2,1)");
+  CHECK(mwRoundToMultipleOf32(33ULL) == 64ULL);
+  CHECK(mwRoundToMultipleOf32(0ULL) == 0ULL);
+  dim3 big(1024U, 2U, 1U);
+  CHECK_FALSE(mwWithBlockSizeLimits(&big));
+  CHECK(mwWithBlockSizeLimits(&f));
+  mwResetDim3ToZeros(&f);
+  CHECK_FALSE(mwValidDim3(&f));
+  mwResetDim3(&f);
+  CHECK(str(f) == "(1,1,1)");
+}
+
+TEST_CASE("five-argument mwGetLaunchParameters picks 1-D, 2-D or 3-D", "[launch_parameters]") {
+  dim3 g, b;
+  CHECK_FALSE(mwGetLaunchParameters(0.0, &g, &b, 1024ULL, 65535ULL));
+  CHECK(str(g) == "(0,0,0)");
+  CHECK(mwGetLaunchParameters(1000.0, &g, &b, 1024ULL, 65535ULL));
+  CHECK(str(g) == "(2,1,1)");
+  CHECK(str(b) == "(512,1,1)");
+  // 1024 threads x 4 blocks = 4096: 5000 threads need the 2-D chooser (32x32 blocks).
+  CHECK(mwGetLaunchParameters(5000.0, &g, &b, 1024ULL, 4ULL));
+  CHECK(str(b) == "(32,32,1)");
+  CHECK(str(g) == "(3,3,1)");
+  // beyond 1024 x 4 x 4 = 16384: 3-D, n capped at 4096, ceil(cbrt(4)) = 2 per side
+  CHECK(mwGetLaunchParameters(20000.0, &g, &b, 1024ULL, 4ULL));
+  CHECK(str(g) == "(2,2,2)");
+  CHECK(str(b) == "(32,32,1)");
+}
+
+TEST_CASE("pointer-form mwApplyLaunchParameters", "[launch_parameters]") {
+  const dim3 hint_grid(4U, 1U, 1U), hint_block(100U, 1U, 1U);
+  dim3 g, b;
+  CHECK(mwApplyLaunchParameters(400.0, &hint_grid, &hint_block, &g, &b, 1024ULL, 65535ULL));
+  CHECK(str(g) == "(4,1,1)");
+  CHECK(str(b) == "(32,4,1)");  // 100 threads wrapped to 128 = 32 x 4
+  const dim3 bad_block(0U, 1U, 1U);
+  CHECK(mwApplyLaunchParameters(400.0, &hint_grid, &bad_block, &g, &b, 1024ULL, 65535ULL));
+  CHECK(str(b) == "(512,1,1)");  // invalid hint: the default chooser
+  CHECK_FALSE(mwApplyLaunchParameters(0.0, &hint_grid, &hint_block, &g, &b, 1024ULL, 65535ULL));
+  CHECK(str(b) == "(0,0,0)");
+}
+
 TEST_CASE("NDRange from grid and block", "[launch_geometry]") {
   gc2cl::NdRange r;
   REQUIRE(gc2cl::make_ndrange(dim3(8U), dim3(512U), &r) == cudaSuccess);

@@ -19,24 +19,42 @@ command -v c++ >/dev/null || { echo "no c++: skipped"; exit 77; }
 cp -r "$root/tests/cli/data/check_export" "$work/export"
 cd "$work"
 
-# --- no OpenCL platform: the device half is skipped with a warning, the host half still runs
+# --- --check and no OpenCL platform: an error (exit 3); the host half still runs
 OCL_ICD_VENDORS=$work/no-vendors "$gc2cl" translate export -o out0 --check >got0.out 2>got0.err
 rc=$?
-[ $rc -eq 3 ] && pass "no platform: host error still exits 3" || fail "no platform: exit $rc"
+[ $rc -eq 3 ] && pass "--check, no platform: exit 3" || fail "--check, no platform: exit $rc"
 cat >want0.err <<'X'
-warning[GC2CL-W062]: --check: no OpenCL platform: the OpenCL build of the .cl files was skipped
+error[GC2CL-E064]: --check: no OpenCL platform: the .cl files were not built, kernels are unverified
 scale.cu:48:3: error[GC2CL-E061]: C++ compile fails at scale.cpp:33: 'undeclared_host_counter' was not declared in this scope
 X
-same "no platform: stderr" want0.err got0.err
+same "--check, no platform: stderr" want0.err got0.err
+grep -q 'no OpenCL platform: nothing could be verified' got0.out && pass "--check, no platform: stdout says so" || fail "--check, no platform: stdout"
 
-# --- without --check nothing is built
-"$gc2cl" translate export -o out1 >/dev/null 2>got1.err
-[ $? -eq 0 ] && pass "without --check: exit 0" || fail "without --check: exit"
-[ -s got1.err ] && fail "without --check: no diagnostics expected" || pass "without --check: quiet"
+# --- default, no OpenCL platform: one warning, kernels "unverified", exit 0
+OCL_ICD_VENDORS=$work/no-vendors "$gc2cl" translate export -o out0b >got0b.out 2>got0b.err
+rc=$?
+[ $rc -eq 0 ] && pass "default, no platform: exit 0" || fail "default, no platform: exit $rc"
+grep -q '^warning\[GC2CL-W062\]: verification: no OpenCL platform: the .cl files were not built, kernels are unverified$' got0b.err \
+  && pass "default, no platform: one warning" || { fail "default, no platform: warning"; cat got0b.err; }
+grep -q '(0 translated, 2 unverified (no OpenCL platform), 0 unsupported)' got0b.out \
+  && pass "default, no platform: summary says unverified" || { fail "default, no platform: summary"; cat got0b.out; }
+
+# --- --no-check: nothing is built, nothing is claimed
+"$gc2cl" translate export -o out1 --no-check >got1.out 2>got1.err
+[ $? -eq 0 ] && pass "--no-check: exit 0" || fail "--no-check: exit"
+[ -s got1.err ] && fail "--no-check: no diagnostics expected" || pass "--no-check: quiet"
+grep -q '(0 translated, 2 unverified (--no-check), 0 unsupported)' got1.out \
+  && pass "--no-check: summary says unverified" || { fail "--no-check: summary"; cat got1.out; }
+python3 - out1/gc2cl-report.json <<'PY' && pass "--no-check: report statuses unverified" || fail "--no-check: report"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert [k["status"] for k in r["kernels"]] == ["unverified", "unverified"], r["kernels"]
+assert r["summary"]["kernels_unverified"] == 2
+PY
 
 # --- with a device
 "$gc2cl" translate export -o probe --check >/dev/null 2>probe.err
-if grep -q 'GC2CL-W062' probe.err; then
+if grep -q 'GC2CL-E064' probe.err; then
   echo "no OpenCL device: the device half is skipped ($(head -1 probe.err))"
   [ $failures -eq 0 ] && exit 77 || exit 1
 fi
@@ -78,6 +96,15 @@ grep -q '/\* gc2cl: kernel scale_kernel2 is not translated (see the report) \*/'
 # Deterministic: a second run gives the same bytes (no temporary file names in the report).
 "$gc2cl" translate export -o out3 --check >/dev/null 2>&1
 diff -r out2 out3 >/dev/null && pass "--check output is deterministic" || fail "--check output differs between runs"
+
+# --- the default verifies as --check does, but build errors do not fail the run
+"$gc2cl" translate export -o out5 >got5.out 2>got5.err
+rc=$?
+[ $rc -eq 0 ] && pass "default with build errors: exit 0" || fail "default: exit $rc"
+same "default: stderr as with --check" want2.err got5.err
+sed -e 's/out2/out5/' -e 's/--check: 2 build errors/verification: 2 build errors/' want2.out >want5.out
+same "default: stdout" want5.out got5.out
+diff -r -x gc2cl-report.json out2 out5 >/dev/null && pass "default: same files as --check" || fail "default: files differ from --check"
 
 # --- a clean export builds: exit 0, no diagnostics
 "$gc2cl" translate "$root/frenet_case/gpucoder_export" -o out4 --check >got4.out 2>got4.err

@@ -145,7 +145,8 @@ expect_rc "leftovers with --strict" 3 "$gc2cl" translate "$work/leftover" -o "$w
 # --- scan writes nothing; rules list/lint/test
 expect_rc "scan" 0 "$gc2cl" scan "$work/export"
 grep -q '^cuda_tu	small.cu' "$work/last.out" || fail "scan lists the inventory"
-grep -q 'kernel	small.cu:11	small_kernel1	translated' "$work/last.out" || fail "scan lists kernels"
+# scan builds nothing: its kernels are unverified
+grep -q 'kernel	small.cu:11	small_kernel1	unverified' "$work/last.out" || fail "scan lists kernels"
 expect_rc "scan --strict with leftovers" 3 "$gc2cl" scan "$work/leftover" --ruleset "$mini" --strict
 expect_rc "rules list" 0 "$gc2cl" rules list --ruleset "$mini"
 grep -q '^builtins/thread-idx	builtins	device	supported' "$work/last.out" || fail "rules list columns"

@@ -122,6 +122,9 @@ before=$(manifest)
 
 # --- run gc2cl
 read -r -a argv <<< "$args"
+# These cases pin input handling; verification (OpenCL builds, host compiles) has its own tests
+# (tests/cli/check_test.sh) and would depend on the machine's OpenCL platform here.
+if [ "${argv[0]}" = translate ] && [[ " $args " != *" --check "* ]]; then argv+=(--no-check); fi
 runner=()
 [ "$run_as" = nobody ] && runner=(setpriv --reuid=65534 --regid=65534 --clear-groups)
 (
