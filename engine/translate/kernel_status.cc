@@ -8,15 +8,7 @@
 #include "translate/code_search.h"
 
 namespace gc2cl {
-namespace {
 
-struct FoundFunction {
-  std::string name;
-  std::size_t decl_begin = 0;  // first byte of the declaration (after comments)
-  std::size_t body_end = 0;    // one past the closing '}'
-};
-
-// Top-level function definitions of an OpenCL C text: NAME(...) { ... } at brace depth 0.
 std::vector<FoundFunction> find_definitions(const std::string& text) {
   SourceText src("", text);
   const std::string& code = src.code_view();
@@ -74,8 +66,6 @@ int line_at(const std::string& text, std::size_t offset) {
                                                                         std::min(offset, text.size())),
                                          '\n'));
 }
-
-}  // namespace
 
 bool means_untranslated(const Diagnostic& d) {
   if (d.severity == Severity::Note) return false;

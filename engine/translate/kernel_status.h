@@ -29,6 +29,16 @@ DowngradeResult downgrade_kernels(const std::vector<Diagnostic>& diagnostics,
                                   const std::vector<DeviceFunctionRecord>& functions,
                                   std::vector<KernelRecord>* kernels);
 
+struct FoundFunction {
+  std::string name;
+  std::size_t decl_begin = 0;  // first byte of the declaration (after comments)
+  std::size_t body_end = 0;    // one past the closing '}'
+};
+// Top-level function definitions of an OpenCL C text: NAME(...) { ... } at brace depth 0.
+std::vector<FoundFunction> find_definitions(const std::string& text);
+// 1-based line of a byte offset.
+int line_at(const std::string& text, std::size_t offset);
+
 // Removes the definitions of `names` from an OpenCL C text (each replaced by a one-line comment
 // naming `reason`); prototypes and everything else stay.
 std::string omit_device_functions(const std::string& cl_text, const std::vector<std::string>& names,

@@ -393,5 +393,32 @@ TEST_CASE("build isolation: only the kernels that break the build are cut", "[st
         "the OpenCL build fails: t.cl:7:3: error: no matching function for call to 'atomic_add'");
   CHECK(r.cl_text.find("__kernel void good") != std::string::npos);
   CHECK(r.cl_text.find("__kernel void bad") == std::string::npos);
-  CHECK(builds == 4);  // whole file, each kernel alone, the result
+  CHECK(builds == 2);  // whole file, then the file without the function the error line is in
+}
+
+TEST_CASE("build isolation: a helper that does not build takes its callers, not the file", "[status]") {
+  const std::string cl = "int helper(int v)\n{\n  return ns::f(v);\n}\n"
+                         "__kernel void uses(__global int *y)\n{\n  y[0] = helper(y[0]);\n}\n"
+                         "__kernel void plain(__global int *y)\n{\n  y[0] = 2;\n}\n";
+  int builds = 0;
+  const ClBuilder fake = [&](const std::string& text, std::string* log) {
+    ++builds;
+    if (text.find("ns::f") == std::string::npos) return true;
+    *log = "t.cl:3:10: error: use of undeclared identifier 'ns'";
+    return false;
+  };
+  std::vector<KernelRecord> kernels(2);
+  kernels[0].name = "uses";
+  kernels[0].status = "translated";
+  kernels[1].name = "plain";
+  kernels[1].status = "translated";
+  const IsolationResult r = isolate_unbuildable_kernels(cl, fake, &kernels);
+  CHECK(r.built);
+  CHECK(r.failing == std::vector<std::string>{"uses"});
+  CHECK(kernels[0].reason ==
+        "calls 'helper', whose OpenCL build fails: t.cl:3:10: error: use of undeclared identifier 'ns'");
+  CHECK(kernels[1].status == "translated");
+  CHECK(r.cl_text.find("__kernel void plain") != std::string::npos);
+  CHECK(r.cl_text.find("ns::f") == std::string::npos);
+  CHECK(builds == 2);
 }

@@ -143,7 +143,7 @@ TEST_CASE("pointer-form mwApplyLaunchParameters", "[launch_parameters]") {
   CHECK(str(b) == "(32,4,1)");  // 100 threads wrapped to 128 = 32 x 4
   const dim3 bad_block(0U, 1U, 1U);
   CHECK(mwApplyLaunchParameters(400.0, &hint_grid, &bad_block, &g, &b, 1024ULL, 65535ULL));
-  CHECK(str(b) == "(512,1,1)");  // invalid hint: the default chooser
+  CHECK(str(b) == "(416,1,1)");  // invalid hint: the default chooser (400 rounded up to 32s)
   CHECK_FALSE(mwApplyLaunchParameters(0.0, &hint_grid, &hint_block, &g, &b, 1024ULL, 65535ULL));
   CHECK(str(b) == "(0,0,0)");
 }
