@@ -29,7 +29,10 @@ TEST_CASE("files are classified by name") {
       {"planner_mw_ptx.cu", FileKind::PtxBlob},
       {"k.ptx", FileKind::PtxBlob},
       {"planner.h", FileKind::Header},
-      {"MWCudaDimUtility.hpp", FileKind::Header},
+      {"MWCudaDimUtility.hpp", FileKind::MathWorksRuntime},
+      {"MWLaunchParametersUtilities.cu", FileKind::MathWorksRuntime},
+      {"MWConvLayerImpl.cu", FileKind::MathWorksRuntime},
+      {"MW_target_hardware_resources.h", FileKind::Header},  // generated per model
       {"util.cuh", FileKind::Header},
       {"planner.c", FileKind::Copied},
       {"buildInfo.mat", FileKind::Copied},

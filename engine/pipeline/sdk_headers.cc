@@ -7,7 +7,7 @@ namespace gc2cl {
 
 std::string sdk_of_header(const std::string& header) {
   // Prefix match: "sf_runtime/" covers the whole Stateflow runtime folder.
-  static const std::array<std::pair<const char*, const char*>, 26> k_sdk = {{
+  static const std::array<std::pair<const char*, const char*>, 29> k_sdk = {{
       {"mex.h", "MATLAB (MEX target)"},         {"emlrt.h", "MATLAB (MEX target)"},
       {"matrix.h", "MATLAB (MEX target)"},      {"mwmathutil.h", "MATLAB (MEX target)"},
       {"covrt.h", "MATLAB (coverage runtime)"}, {"blas.h", "MATLAB (MEX BLAS)"},
@@ -30,6 +30,9 @@ std::string sdk_of_header(const std::string& header) {
       {"ros/", "ROS"},
       {"thrust/", "Thrust (not mapped)"},
       {"cub/", "CUB (not mapped)"},
+      {"cuda.h", "CUDA driver API (not mapped)"},
+      {"cnn_exec.hpp", "deep-learning runtime (cuDNN/TensorRT)"},
+      {"cnn_api.hpp", "deep-learning runtime (cuDNN/TensorRT)"},
   }};
   for (const auto& [prefix, sdk] : k_sdk) {
     const std::string p = prefix;

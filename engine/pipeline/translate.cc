@@ -29,6 +29,7 @@
 #include "structure.h"
 #include "target_profile.h"
 #include "translate/build_isolation.h"
+#include "translate/code_search.h"
 #include "translate/kernel_status.h"
 
 #ifndef GC2CL_VERSION
@@ -221,6 +222,21 @@ void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, con
     diags->push_back(Diagnostic{codes::k_cpp_compile_failed, Severity::Error, cpp_rel, 0, 0, "",
                                 "C++ compile fails: " + first_line_of(output), ""});
   }
+}
+
+// `int main(` in code (not in a comment or string).
+bool defines_main(const SourceText& src) {
+  const std::string& code = src.code_view();
+  for (std::size_t at = code.find("main"); at != std::string::npos; at = code.find("main", at + 4)) {
+    if (at > 0 && is_ident_char(code[at - 1])) continue;
+    std::size_t p = at + 4;
+    while (p < code.size() && (code[p] == ' ' || code[p] == '\t' || code[p] == '\n')) ++p;
+    if (p >= code.size() || code[p] != '(') continue;
+    std::size_t b = at;
+    while (b > 0 && (code[b - 1] == ' ' || code[b - 1] == '\t' || code[b - 1] == '\n')) --b;
+    if (b >= 3 && code.compare(b - 3, 3, "int") == 0) return true;
+  }
+  return false;
 }
 
 // "a.cu, b.hpp and 3 more": file lists in one-line diagnostics.
@@ -751,7 +767,9 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       put(OutputFile{e.relative_path, src->bytes()});
       rec.outputs.push_back(e.relative_path);
       const std::string ext = fs::path(e.relative_path).extension().string();
-      if (e.kind == FileKind::Copied && (ext == ".c" || ext == ".cpp")) {
+      // A copied source with its own main() is a program of the user's (a webcam demo), not
+      // part of the export's library: linking it in would clash with examples/main.
+      if (e.kind == FileKind::Copied && (ext == ".c" || ext == ".cpp") && !defines_main(*src)) {
         other_sources.push_back(e.relative_path);
       }
     }

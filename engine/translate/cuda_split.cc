@@ -288,6 +288,26 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{Span{hit, member_end}, emx + "_data", "generator/emx-flatten"});
       }
     }
+    // A device-resident emxArray (R2019b): NAME->data and NAME->size become the two buffers.
+    for (const std::string& emx : plan.resident_emx_names) {
+      for (std::size_t hit : find_identifier(m_code, f.body, emx)) {
+        const std::size_t p = skip_space(m_code, hit + emx.size());
+        std::size_t member_end = p;
+        std::string member;
+        if (m_code.compare(p, 2, "->") == 0) {
+          const std::size_t m = skip_space(m_code, p + 2);
+          member_end = m;
+          while (member_end < m_code.size() && is_ident_char(m_code[member_end])) ++member_end;
+          member = m_code.substr(m, member_end - m);
+        }
+        if (member != "data" && member != "size") {
+          plan.unsupported.push_back("device-resident emxArray '" + emx + "' is used other than through " +
+                                     emx + "->data and " + emx + "->size");
+          break;
+        }
+        edits.push_back(TextEdit{Span{hit, member_end}, emx + "_" + member, "generator/emx-flatten"});
+      }
+    }
     // __shared__ declared in a nested block: hoist to kernel scope, as OpenCL requires.
     std::set<std::string> shared_names;
     for (std::size_t hit : find_identifier(m_code, f.body, "__shared__")) {

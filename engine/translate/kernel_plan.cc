@@ -113,15 +113,28 @@ KernelPlan plan_kernel(const Function& kernel, int function_index, const std::st
     }
     const std::string emx = emx_element_type(p.type);
     if (!emx.empty()) {
-      if (p.pointer_depth > 0 || p.is_array) {
-        plan.unsupported.push_back(
-            "parameter '" + p.name + "' is a pointer to a device-resident " + p.type +
-            " struct (R2019b style); its data and size pointers live in device memory and "
-            "cannot be flattened into OpenCL kernel arguments");
+      if (p.pointer_depth > 1 || p.is_array) {
+        plan.unsupported.push_back("parameter '" + p.name + "' is an array of or pointer to pointers to " +
+                                   p.type + " structs");
         continue;
       }
       if (classify_scalar(emx).cls == ScalarClass::Half) {
         plan.unsupported.push_back("parameter '" + p.name + "' is an emxArray of half precision");
+        continue;
+      }
+      if (p.pointer_depth == 1) {
+        // R2019b: a device-resident copy of the struct; its two device pointers become buffers
+        // (the host reads them from the struct at launch, gc2cl::resident_emx_data/_size).
+        BoundaryParam data = b, size = b;
+        data.role = ParamRole::ResidentEmxData;
+        data.name = p.name + "_data";
+        data.cl_decl = "__global " + const_prefix(p.is_const) + cl_boundary_type(emx) + " *" + data.name;
+        size.role = ParamRole::ResidentEmxSize;
+        size.name = p.name + "_size";
+        size.cl_decl = "__global const int *" + size.name;
+        plan.resident_emx_names.push_back(p.name);
+        plan.params.push_back(data);
+        plan.params.push_back(size);
         continue;
       }
       b.role = ParamRole::EmxData;

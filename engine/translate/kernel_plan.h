@@ -17,6 +17,8 @@ enum class ParamRole {
   Scalar,         // by value
   StructByValue,  // a struct without pointers, by value (type inlined into the .cl)
   EmxData,        // emxArray by value: only its data pointer crosses, as NAME_data
+  ResidentEmxData,  // pointer to a device-resident emxArray (R2019b): its data pointer, NAME_data
+  ResidentEmxSize,  // ... and its size pointer, NAME_size
   PackedSlot,     // the one __global const K_args *gc2cl_args parameter
   ConstantTable,  // a __constant__ table filled at run time: __constant T *NAME
 };
@@ -50,6 +52,7 @@ struct KernelPlan {
   bool packed = false;
   PackedLayout layout;
   std::vector<std::string> emx_names;  // emxArray params flattened to NAME_data
+  std::vector<std::string> resident_emx_names;  // NAME->data / NAME->size -> NAME_data / NAME_size
   std::string reqd_work_group_size;    // "32, 1, 1" or ""
   int cuda_param_count = 0;
   std::vector<std::string> unsupported;  // reasons this kernel cannot be translated

@@ -97,6 +97,12 @@ std::string launch_call_text(const KernelPlan& plan, const Launch& launch, const
       case ParamRole::EmxData:
         args.push_back("gc2cl::global_arg((" + arg + ").data)");
         break;
+      case ParamRole::ResidentEmxData:
+        args.push_back("gc2cl::global_arg(gc2cl::resident_emx_data(" + arg + "))");
+        break;
+      case ParamRole::ResidentEmxSize:
+        args.push_back("gc2cl::global_arg(gc2cl::resident_emx_size(" + arg + "))");
+        break;
       case ParamRole::PackedSlot:
         args.push_back("gc2cl::packed_arg(&gc2cl_args_v, sizeof gc2cl_args_v)");
         break;

@@ -227,11 +227,11 @@ TEST_CASE("split: packing on the Kalray target", "[split][packing]") {
 }
 
 TEST_CASE("split: problems are reported with file:line and code", "[split]") {
-  const Split s = split(R"(static __global__ __launch_bounds__(32, 1) void k(emxArray_real_T *x)
+  const Split s = split(R"(static __global__ __launch_bounds__(32, 1) void k(emxArray_real_T **x)
 {
-  x->data[0] = 0.0;
+  (*x)->data[0] = 0.0;
 }
-void host(emxArray_real_T *x)
+void host(emxArray_real_T **x)
 {
   k<<<1U, 32U>>>(x);
   missing<<<1U, 32U>>>(x);

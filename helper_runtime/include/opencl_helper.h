@@ -185,6 +185,14 @@ std::string program_origin(const ProgramRef& program);
 // `bytes` on first use; pass it to kernels with global_arg. nullptr on failure.
 void* symbol_address(const char* symbol, size_t bytes);
 
+// GPU Coder's R2019b emxArrays live in device memory as a whole struct ({T *data; int *size; ...}
+// copied there with cudaMemcpy); kernels get its data and size pointers as two buffers. These
+// read the pointer at `field` (0 = data, 1 = size) from the struct at `device_struct`, in stream
+// order; nullptr (and a recorded error) when that read fails.
+void* resident_emx_field(const void* device_struct, int field);
+inline void* resident_emx_data(const void* device_struct) { return resident_emx_field(device_struct, 0); }
+inline void* resident_emx_size(const void* device_struct) { return resident_emx_field(device_struct, 1); }
+
 // True if `p` lies inside a live allocation.
 bool is_device_pointer(const void* p);
 

@@ -165,6 +165,14 @@ void* symbol_address(const char* symbol, size_t bytes) {
   return rt.memory().symbol_address(symbol, bytes);
 }
 
+void* resident_emx_field(const void* device_struct, int field) {
+  void* value = nullptr;
+  // cudaMemcpy is ordered after every launch and copy before it, as the kernel's view would be.
+  const cudaError_t e = cudaMemcpy(&value, static_cast<const char*>(device_struct) + field * sizeof(void*),
+                                   sizeof value, cudaMemcpyDeviceToHost);
+  return e == cudaSuccess ? value : nullptr;
+}
+
 bool is_device_pointer(const void* p) {
   Runtime& rt = Runtime::instance();
   Lock lock(rt.mutex());

@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "cuda_split.h"
+#include "pipeline/build_check.h"
+#include "pipeline/mathworks_runtime.h"
 #include "rules/apply.h"
 #include "rules/document.h"
 #include "rules/ruleset.h"
@@ -55,6 +57,14 @@ bool translate_case(const fs::path& case_dir, const Ruleset& ruleset, const Targ
   for (const auto& e : fs::recursive_directory_iterator(input))
     if (e.is_regular_file()) files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  // MathWorks runtime files that helper_runtime replaces are not emitted, as in translate.
+  const std::string helper_include = helper_runtime_dir("include");
+  files.erase(std::remove_if(files.begin(), files.end(),
+                             [&](const fs::path& f) {
+                               return classify_runtime_file(fs::relative(f, input).generic_string(),
+                                                            helper_include).replaced;
+                             }),
+              files.end());
   std::vector<std::shared_ptr<SourceText>> headers;
   for (const fs::path& f : files) {
     const std::string ext = f.extension().string();

@@ -26,3 +26,17 @@ __kernel void emx_kernel1(__global const real_T *x_data, const int32_T x_dim0, c
     y_data[i] = x_data[i] * p.gain + p.offset;
   }
 }
+
+//
+// Arguments    : dim3 blockArg
+//                dim3 gridArg
+//                emxArray_real_T *x
+// Return Type  : void
+//
+__kernel __attribute__((reqd_work_group_size(32, 1, 1)))
+void emx_kernel2(__global real_T *x_data, __global const int *x_size)
+{
+  if (((int32_T)(mwGetGlobalThreadIndex())) < 1) {
+    x_data[0] = ((real_T)(x_size[0]));
+  }
+}

@@ -38,6 +38,7 @@ void emx(emxArray_real_T *gpu_x, const struct0_T *p, emxArray_real_T *gpu_y,
         gc2cl::global_arg((*gpu_y).data)});
   }
 
-  /* gc2cl: kernel emx_kernel2 is not translated (see the report) */
-  gc2cl::launch(gc2cl_program, "emx_kernel2", dim3(1U, 1U, 1U), dim3(32U, 1U, 1U), {});
+  gc2cl::launch(gc2cl_program, "emx_kernel2", dim3(1U, 1U, 1U), dim3(32U, 1U, 1U),
+      {gc2cl::global_arg(gc2cl::resident_emx_data(gpu_dx)),
+      gc2cl::global_arg(gc2cl::resident_emx_size(gpu_dx))});
 }
