@@ -186,14 +186,17 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
       active.swap(possible);
     }
     if (active.empty()) continue;
+    bool rerun_all = false;  // the previous pass deferred an outer edit around an inner one
     for (int pass = 1;; ++pass) {
       if (!subject) subject = std::make_unique<Subject>(document.current());
       const std::string& bytes = subject->text().bytes();
       std::vector<Candidate> candidates;
       bool unmapped = false;
+      const bool all_rules = pass == 1 || rerun_all;
+      rerun_all = false;
       for (std::size_t r = 0; r < active.size(); ++r) {
         const CompiledRule& rule = *active[r];
-        if (pass > 1 && !rule.spec.repeat) continue;
+        if (!all_rules && !rule.spec.repeat) continue;
         if (pass > 1 && rule.report_only) continue;
         const MatchSubject view = subject->for_rule(rule.sees);
         std::size_t from = 0;
@@ -276,6 +279,18 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
       edits.reserve(candidates.size());
       const Candidate* last = nullptr;  // the kept edit reaching furthest
       for (const Candidate& c : candidates) {
+        if (last && c.span.begin < last->span.end && c.span.end <= last->span.end &&
+            c.span.size() < last->span.size()) {
+          // Nesting (a cast inside a cast): the inner edit goes first; the outer one is found
+          // again when the phase re-runs on the result.
+          --(*hits)[last->rule->id()];
+          edits.pop_back();
+          ++(*hits)[c.rule->id()];
+          edits.push_back(Edit{c.span, c.text, c.rule->id()});
+          last = &c;
+          rerun_all = true;
+          continue;
+        }
         if (last && c.span.begin < last->span.end) {
           if (c.rule != last->rule) {
             Diagnostic d;
@@ -297,7 +312,7 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
       }
       subject.reset();
       document = document.with_edits(edits);
-      if (!phase.any_repeat) break;
+      if (!phase.any_repeat && !rerun_all) break;
     }
   }
   outcome.document = std::move(document);

@@ -47,6 +47,32 @@ TEST_CASE("two rules editing overlapping spans: an error naming both") {
         "'p'\n  hint: make the patterns disjoint, or move one rule to another phase");
 }
 
+TEST_CASE("nested matches of two rules of one phase: inner first, then the outer on the result") {
+  // A boolean cast around an int cast, each its own rule (neither repeats).
+  auto rs = ruleset_from(
+      "rules:\n" +
+          rule("n/bool", "p", "\\bstatic_cast<boolean_T>${e:parens}", "((boolean_T)((${e}) != 0))") +
+          rule("n/cast", "p", "\\bstatic_cast${t:angles}${e:parens}", "((${t})(${e}))",
+               "    where: {t: {not_matches: 'boolean_T'}}\n"),
+      {"p"});
+  RuleHits hits;
+  ApplyOutcome out = RuleEngine(*rs).apply(
+      doc_of("b = static_cast<boolean_T>(static_cast<int32_T>(x)); c = static_cast<int32_T>(y);"),
+      Scope::Device, &hits);
+  CHECK_FALSE(out.failed);
+  CHECK(out.diagnostics.empty());
+  CHECK(out.document.text() ==
+        "b = ((boolean_T)((((int32_T)(x))) != 0)); c = ((int32_T)(y));");
+  CHECK(hits["n/bool"] == 1);
+  CHECK(hits["n/cast"] == 2);
+  // Three deep, the same rule twice: inner to outer.
+  out = RuleEngine(*rs).apply(
+      doc_of("static_cast<boolean_T>(static_cast<int32_T>(static_cast<real_T>(x)))"), Scope::Device,
+      &hits);
+  CHECK_FALSE(out.failed);
+  CHECK(out.document.text() == "((boolean_T)((((int32_T)(((real_T)(x))))) != 0))");
+}
+
 TEST_CASE("provenance composes across two phases") {
   // Phase 1 rewrites threadIdx.x; phase 2 rewrites what phase 1 wrote and a copied token.
   auto rs = ruleset_from(
