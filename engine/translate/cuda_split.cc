@@ -763,7 +763,13 @@ void Splitter::emit_host() {
     for (const Include& inc : m_st.includes)
       if (inc.span.begin < first_removed) last_include_end = std::max(last_include_end, inc.span.end);
     bool merged = false;
-    if (first_is_prototype && first_removed >= last_include_end) {
+    // Only at file scope: a prototype inside `namespace coder { ... }` would hide the reference.
+    int depth_at_first = 0;
+    for (std::size_t i = 0; i < first_removed && i < m_code.size(); ++i) {
+      if (m_code[i] == '{') ++depth_at_first;
+      if (m_code[i] == '}') --depth_at_first;
+    }
+    if (first_is_prototype && first_removed >= last_include_end && depth_at_first == 0) {
       for (TextEdit& e : edits)
         if (e.span.begin == first_removed) {
           e.text = anchor + "\n\n";

@@ -110,6 +110,25 @@ rules:
     untouched:
       - "// nullptr"
       - "int nullptr_count;"
+  - id: cxx/namespace-qualifiers
+    phase: cxx-lowering
+    scope: device
+    status: partial
+    description: 'ns::f in device code (coder::gpucoder::internal::minFunc_device, R2021+) -> f, the plain name the helper is emitted under'
+    note: 'helpers inside namespace blocks are emitted under their plain names; two same-named helpers from different namespaces would collide, which the OpenCL build reports (std:: stays reported by cxx/std-qualified)'
+    pattern: '\b(?P<ns>(?:[A-Za-z_]\w*\s*::\s*)+)(?P<name>[A-Za-z_]\w*)'
+    replace: '${name}'
+    where:
+      ns: {not_matches: '\s*std\s*::.*'}
+    examples:
+      - input: "output = atomicCAS(address, output, coder::gpucoder::internal::\n                       minFunc_device(value, output));"
+        expect: "output = atomicCAS(address, output, minFunc_device(value, output));"
+      - input: "y[i] = coder::internal::twice(x[i]) + coder::b_sum(x[i]);"
+        expect: "y[i] = twice(x[i]) + b_sum(x[i]);"
+    untouched:
+      - "y = std::abs(x);"
+      - "// coder::internal::twice(x)"
+      - "x = a ? b : c;"
   - id: cxx/std-qualified
     phase: report
     scope: device
