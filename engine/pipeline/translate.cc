@@ -791,7 +791,11 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     t.diagnostics.push_back(std::move(d));
   }
   // Build files, after the copies: a generated file replaces an export file of the same name.
-  for (OutputFile& f : generate_build_files(tus, other_sources, target, export_name_of(export_dir))) {
+  std::vector<std::string> library_header_dirs;  // examples/ belongs to the example programs
+  for (const std::string& d : export_header_dirs(export_dir))
+    if (d != "examples" && d.rfind("examples/", 0) != 0) library_header_dirs.push_back(d);
+  for (OutputFile& f : generate_build_files(tus, other_sources, target, export_name_of(export_dir),
+                                            library_header_dirs)) {
     put(std::move(f));
   }
   if (check && check->compile_cpp && !t.failed && !t.write_failed) {

@@ -23,9 +23,11 @@ struct TranslatedTu {
 
 // `other_sources` are plain C/C++ sources of the export copied unchanged (.c/.cpp), which the
 // library must compile too. `export_name` names the library (the export folder's name).
+// `header_dirs`: the export's folders holding headers besides its top (include/, src/), relative.
 std::vector<OutputFile> generate_build_files(const std::vector<TranslatedTu>& tus,
                                              const std::vector<std::string>& other_sources,
                                              const TargetProfile& target,
-                                             const std::string& export_name);
+                                             const std::string& export_name,
+                                             const std::vector<std::string>& header_dirs = {});
 
 }  // namespace gc2cl

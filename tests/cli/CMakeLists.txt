@@ -16,6 +16,11 @@ add_test(NAME cli:translate-check
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:translate-check PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+add_test(NAME cli:export-shapes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_shapes_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:export-shapes PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 add_test(NAME cli:rules-tools
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rules_tools_test.sh $<TARGET_FILE:gc2cl>
                  ${PROJECT_SOURCE_DIR})
