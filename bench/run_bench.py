@@ -10,6 +10,7 @@ gc2cl is single-threaded, so on an idle machine wall time ~= CPU time + file I/O
 
   bench/run_bench.py --gc2cl build/engine/gc2cl [--sizes 10000,100000,1000000] [--runs 5]
                      [--work /tmp/gc2cl-bench] [--ruleset DIR] [--markdown]
+                     [--translate-arg=--no-check]   (gc2cl verifies by default: builds every .cl)
 """
 import argparse
 import os
@@ -41,6 +42,8 @@ def main():
     ap.add_argument("--ruleset", default="")
     ap.add_argument("--lines-per-file", type=int, default=5000)
     ap.add_argument("--markdown", action="store_true", help="print a Markdown table too")
+    ap.add_argument("--translate-arg", action="append", default=[],
+                    help="extra argument for translate (repeatable), e.g. --translate-arg=--no-check")
     args = ap.parse_args()
     gc2cl = os.path.abspath(args.gc2cl)
     os.makedirs(args.work, exist_ok=True)
@@ -59,6 +62,7 @@ def main():
             cmd = [gc2cl, "translate", export, "-o", out]
             if args.ruleset:
                 cmd += ["--ruleset", args.ruleset]
+            cmd += args.translate_arg
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
             t0 = time.perf_counter()
             with open(os.path.join(args.work, "diagnostics.txt"), "wb") as err:

@@ -52,8 +52,8 @@ constructs:
     description: 'emxArray structs passed by value (R2021b+): only NAME.data crosses, as __global T *NAME_data; any other member use reported'
   - id: generator/emx-device-pointer
     area: structs
-    status: unsupported
-    description: 'pointers to device-resident emxArray structs (R2019b) are reported'
+    status: supported
+    description: 'pointers to device-resident emxArray structs (R2019b): NAME->data and NAME->size become two __global buffers, read from the device struct at launch (gc2cl::resident_emx_data/_size); other members reported'
   - id: generator/struct-by-value
     area: structs
     status: supported
@@ -101,4 +101,12 @@ constructs:
   - id: generator/build-isolation
     area: reporting
     status: supported
-    description: 'with --check: when a .cl fails to build, each kernel is built alone; the ones that fail are reported unsupported and cut (engine/translate/build_isolation.h)'
+    description: 'verification (default): when a .cl fails to build, the kernels and helpers the build errors fall in are cut with every caller and the file rebuilt (one build per round; each kernel alone as the fallback); cut kernels are reported unsupported, launches stubbed (engine/translate/build_isolation.h)'
+  - id: generator/device-type-closure
+    area: structs
+    status: supported
+    description: 'the .cl gets every struct, typedef alias (typedef sHASH struct_T; typedef struct X_tag X) and file-scope macro (rt_defines.h RT_PI, chart-header sizes) its kernels and helpers use, from the TU or the headers it includes, closed over what those use; rtwtypes/tmwtypes come from gc2cl_device.h'
+  - id: generator/mathworks-runtime
+    area: reporting
+    status: partial
+    description: 'MathWorks runtime files in the export (MW*.cu/.cpp/.hpp/.h) are replaced by helper_runtime headers of the same name (launch utilities, memory manager, error codes) or, for libraries gc2cl does not map (deep-learning layers, Thrust sorts), copied unchanged and reported (W066)'
