@@ -33,6 +33,7 @@ add_library(gc2cl_runtime STATIC
   src/launch.cc
   src/program_cache.cc
   src/runtime.cc
+  src/streams_events.cc
   src/wait.cc
 )
 add_library(gc2cl::runtime ALIAS gc2cl_runtime)

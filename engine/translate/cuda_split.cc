@@ -421,11 +421,7 @@ void Splitter::resolve_launches() {
         m_plans[k].unsupported.push_back("launched with dynamic shared memory");
       }
     }
-    if (l.config.size() == 4) {
-      diag("GC2CL-W206", Severity::Warning, l.config_spans[3].begin, "generator/launch",
-           "launch on stream '" + l.config[3] + "' is not translated (streams are unsupported)",
-           "the launch is issued on the runtime's one in-order queue");
-    }
+    // A stream (config[3]) needs nothing: every stream is the runtime's one in-order queue.
     m_launch_plan[static_cast<int>(li)] = static_cast<int>(k);
     m_plan_launches[k].push_back(static_cast<int>(li));
   }

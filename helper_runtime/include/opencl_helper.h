@@ -88,6 +88,40 @@ cudaError_t cudaMemcpyToSymbol(const char* symbol, const void* src, size_t count
                                size_t offset = 0, enum cudaMemcpyKind kind = cudaMemcpyHostToDevice);
 cudaError_t cudaMemcpyFromSymbol(void* dst, const char* symbol, size_t count, size_t offset = 0,
                                  enum cudaMemcpyKind kind = cudaMemcpyDeviceToHost);
+// Streams and events. Every stream is the runtime's one in-order queue, so stream order always
+// holds (stronger than CUDA's, never weaker). An event is recorded once the work queued before
+// it has finished (cudaEventRecord waits for the queue), so cudaEventElapsedTime measures the
+// wall time between two such points, in milliseconds.
+struct CUstream_st;
+typedef CUstream_st* cudaStream_t;
+struct CUevent_st;
+typedef CUevent_st* cudaEvent_t;
+enum : unsigned int { cudaStreamDefault = 0x00U, cudaStreamNonBlocking = 0x01U };
+enum : unsigned int {
+  cudaEventDefault = 0x00U,
+  cudaEventBlockingSync = 0x01U,
+  cudaEventDisableTiming = 0x02U,
+  cudaEventInterprocess = 0x04U
+};
+cudaError_t cudaStreamCreate(cudaStream_t* stream);
+cudaError_t cudaStreamCreateWithFlags(cudaStream_t* stream, unsigned int flags);
+cudaError_t cudaStreamDestroy(cudaStream_t stream);
+cudaError_t cudaStreamSynchronize(cudaStream_t stream);
+cudaError_t cudaStreamQuery(cudaStream_t stream);  // cudaSuccess once the queue is idle
+cudaError_t cudaStreamWaitEvent(cudaStream_t stream, cudaEvent_t event, unsigned int flags = 0U);
+cudaError_t cudaEventCreate(cudaEvent_t* event);
+cudaError_t cudaEventCreateWithFlags(cudaEvent_t* event, unsigned int flags);
+cudaError_t cudaEventDestroy(cudaEvent_t event);
+cudaError_t cudaEventRecord(cudaEvent_t event, cudaStream_t stream = nullptr);
+cudaError_t cudaEventSynchronize(cudaEvent_t event);
+cudaError_t cudaEventQuery(cudaEvent_t event);  // cudaErrorNotReady until recorded
+cudaError_t cudaEventElapsedTime(float* ms, cudaEvent_t start, cudaEvent_t end);
+// The asynchronous copies complete before they return (allowed: CUDA only promises they are
+// ordered in their stream).
+cudaError_t cudaMemcpyAsync(void* dst, const void* src, size_t count, enum cudaMemcpyKind kind,
+                            cudaStream_t stream = nullptr);
+cudaError_t cudaMemsetAsync(void* devPtr, int value, size_t count, cudaStream_t stream = nullptr);
+
 // Returns the last error and resets it to cudaSuccess / returns it without resetting.
 cudaError_t cudaGetLastError(void);
 cudaError_t cudaPeekAtLastError(void);

@@ -29,6 +29,7 @@ add_executable(gc2cl_runtime_cl_tests
   cl_runtime_test.cc
   cl_launch_test.cc
   cl_modes_test.cc
+  cl_streams_test.cc
   mathworks_host_test.cc
 )
 target_include_directories(gc2cl_runtime_cl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kernels)

@@ -49,20 +49,22 @@ rules:
     phase: report
     scope: host
     status: unsupported
-    description: CUDA streams and events (cudaStream*, cudaEvent*) are reported; the runtime has one in-order queue
-    note: GPU Coder never generates them; they come from author-added timing code
-    pattern: '\b(?P<f>cudaStream[A-Z]\w*|cudaEvent[A-Z]\w*)\s*\('
-    message: 'CUDA stream/event call is not translated'
-    hint: time with std::chrono around cudaDeviceSynchronize(), or use GC2CL_PROFILE=1
+    description: 'the CUDA stream/event calls helper_runtime does not emulate (callbacks, graph capture, priorities, host functions) are reported; cudaStream*/cudaEvent* creation, record, synchronize, query, elapsed time and the Async copies run on the one in-order queue'
+    note: GPU Coder never generates streams or events; they come from author-added timing code
+    pattern: '\b(?P<f>cudaStream(?:AddCallback|AttachMemAsync|BeginCapture|EndCapture|IsCapturing|GetPriority|GetFlags|CreateWithPriority)|cudaEventRecordWithFlags|cudaGraph[A-Z]\w*|cudaLaunchHostFunc)\s*\('
+    message: 'CUDA stream/event call is not emulated'
+    hint: the runtime has one in-order queue; time with cudaEventRecord/cudaEventElapsedTime or GC2CL_PROFILE=1
     code: GC2CL-W214
     examples:
-      - input: "cudaEventRecord(start, 0);"
-        expect: "cudaEventRecord(start, 0);"
-      - input: "cudaStreamCreate(&s);"
-        expect: "cudaStreamCreate(&s);"
+      - input: "cudaStreamAddCallback(s, cb, nullptr, 0);"
+        expect: "cudaStreamAddCallback(s, cb, nullptr, 0);"
+      - input: "cudaGraphLaunch(g, s);"
+        expect: "cudaGraphLaunch(g, s);"
     untouched:
-      - "// cudaEventRecord(start)"
-      - "cudaEvent_t start;"
+      - "cudaEventRecord(start, 0);"
+      - "cudaStreamCreate(&s);"
+      - "cudaEventElapsedTime(&ms, start, stop);"
+      - "// cudaStreamAddCallback(s)"
   - id: libraries/half-host
     phase: report
     scope: host
