@@ -31,6 +31,7 @@ add_library(gc2cl_runtime STATIC
   src/cl_memory.cc
   src/cuda_api.cc
   src/launch.cc
+  src/managed_memory.cc
   src/program_cache.cc
   src/runtime.cc
   src/streams_events.cc

@@ -799,9 +799,23 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     put(std::move(f));
   }
   if (check && check->compile_cpp && !t.failed && !t.write_failed) {
+    // One compiler process per TU, --jobs at once; results joined in TU order (deterministic).
+    std::vector<std::vector<Diagnostic>> tu_diags(host_maps.size());
+    std::vector<std::map<std::string, std::string>> tu_sdk(host_maps.size());
+    std::atomic<std::size_t> next_tu{0};
+    auto compile_worker = [&]() {
+      for (std::size_t k = next_tu++; k < host_maps.size(); k = next_tu++)
+        check_host_compile(*check, host_maps[k].first, host_maps[k].second, &tu_diags[k], &tu_sdk[k]);
+    };
+    std::vector<std::thread> compilers;
+    const std::size_t n_compilers = std::min(host_maps.size(), static_cast<std::size_t>(std::max(1, control.jobs)));
+    for (std::size_t k = 1; k < n_compilers; ++k) compilers.emplace_back(compile_worker);
+    compile_worker();
+    for (std::thread& th : compilers) th.join();
     std::map<std::string, std::string> sdk_needed;
-    for (const auto& [cpp_rel, map] : host_maps) {
-      check_host_compile(*check, cpp_rel, map, &t.diagnostics, &sdk_needed);
+    for (std::size_t k = 0; k < host_maps.size(); ++k) {
+      t.diagnostics.insert(t.diagnostics.end(), tu_diags[k].begin(), tu_diags[k].end());
+      for (const auto& [sdk, header] : tu_sdk[k]) sdk_needed.emplace(sdk, header);
     }
     // Once per export: not gc2cl's to provide, and the kernels were verified all the same.
     for (const auto& [sdk, header] : sdk_needed) {

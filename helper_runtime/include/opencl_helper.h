@@ -80,6 +80,15 @@ cudaError_t cudaFree(void* devPtr);
 cudaError_t cudaMemcpy(void* dst, const void* src, size_t count, enum cudaMemcpyKind kind);
 // Sets `count` bytes at a device address to the low byte of `value`.
 cudaError_t cudaMemset(void* devPtr, int value, size_t count);
+// Unified memory: host memory the host code uses directly, mirrored on the device for launches
+// (uploaded before a launch that takes it, brought back by cudaDeviceSynchronize; see
+// src/managed_memory.h). cudaFree and cudaMemcpy accept it.
+enum : unsigned int { cudaMemAttachGlobal = 0x01U, cudaMemAttachHost = 0x02U };
+cudaError_t cudaMallocManaged(void** devPtr, size_t size, unsigned int flags = cudaMemAttachGlobal);
+template <typename T>
+inline cudaError_t cudaMallocManaged(T** devPtr, size_t size, unsigned int flags = cudaMemAttachGlobal) {
+  return ::cudaMallocManaged(reinterpret_cast<void**>(static_cast<void*>(devPtr)), size, flags);
+}
 // Symbols: a CUDA `__constant__`/`__device__` global becomes, after translation, a named device
 // buffer the kernels take as a parameter (see helper_runtime/README.md, "Symbols"). The symbol is
 // named by a string; it is created on first use with offset + count bytes (or with the size given

@@ -22,10 +22,20 @@ cudaError_t cudaMalloc(void** devPtr, size_t size) {
   return e != cudaSuccess ? e : rt.memory().allocate(size, devPtr);
 }
 
+cudaError_t cudaMallocManaged(void** devPtr, size_t size, unsigned int) {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  if (devPtr) *devPtr = nullptr;
+  const cudaError_t e = rt.ready();
+  return e != cudaSuccess ? e : rt.managed().allocate(rt.memory(), size, devPtr);
+}
+
 cudaError_t cudaFree(void* devPtr) {
   Runtime& rt = Runtime::instance();
   Lock lock(rt.mutex());
   if (!devPtr) return cudaSuccess;
+  cudaError_t managed_result = cudaSuccess;
+  if (rt.initialised() && rt.managed().release(rt.memory(), devPtr, &managed_result)) return managed_result;
   if (!rt.initialised()) {
     return gc2cl::fail(cudaErrorInvalidDevicePointer, "cudaFree: unknown device pointer (the runtime holds no allocations)");
   }
@@ -35,8 +45,18 @@ cudaError_t cudaFree(void* devPtr) {
 cudaError_t cudaMemcpy(void* dst, const void* src, size_t count, enum cudaMemcpyKind kind) {
   Runtime& rt = Runtime::instance();
   Lock lock(rt.mutex());
-  const cudaError_t e = rt.ready();
-  return e != cudaSuccess ? e : rt.memory().copy(dst, src, count, kind);
+  cudaError_t e = rt.ready();
+  if (e != cudaSuccess) return e;
+  // Managed memory is host memory here: bring it up to date, then copy as host memory.
+  const bool dst_managed = rt.managed().contains(dst), src_managed = rt.managed().contains(src);
+  if (dst_managed || src_managed) {
+    if (dst_managed && (e = rt.managed().to_host(rt.memory(), dst)) != cudaSuccess) return e;
+    if (src_managed && (e = rt.managed().to_host(rt.memory(), src)) != cudaSuccess) return e;
+    const bool dst_device = !dst_managed && rt.memory().table().find(reinterpret_cast<uintptr_t>(dst));
+    const bool src_device = !src_managed && rt.memory().table().find(reinterpret_cast<uintptr_t>(src));
+    kind = dst_device ? cudaMemcpyHostToDevice : src_device ? cudaMemcpyDeviceToHost : cudaMemcpyHostToHost;
+  }
+  return rt.memory().copy(dst, src, count, kind);
 }
 
 cudaError_t cudaMemset(void* devPtr, int value, size_t count) {
@@ -68,8 +88,10 @@ cudaError_t cudaPeekAtLastError(void) { return gc2cl::peek_last_error(); }
 cudaError_t cudaDeviceSynchronize(void) {
   Runtime& rt = Runtime::instance();
   Lock lock(rt.mutex());
-  const cudaError_t e = rt.ready();
-  return e != cudaSuccess ? e : rt.stream().synchronize();
+  cudaError_t e = rt.ready();
+  if (e == cudaSuccess) e = rt.stream().synchronize();
+  // What kernels wrote to managed memory is the host's to read now.
+  return e != cudaSuccess ? e : rt.managed().after_synchronize(rt.memory());
 }
 
 cudaError_t cudaDeviceReset(void) {

@@ -71,8 +71,15 @@ cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelAr
       case KernelArg::Kind::global: {
         cl_mem m = nullptr;
         if (a.pointer) {
-          const uintptr_t address = reinterpret_cast<uintptr_t>(a.pointer);
+          uintptr_t address = reinterpret_cast<uintptr_t>(a.pointer);
           const Allocation* alloc = rt.memory().table().find(address);
+          if (!alloc && rt.managed().contains(a.pointer)) {  // cudaMallocManaged memory
+            const void* device = nullptr;
+            const cudaError_t e = rt.managed().device_address_for_launch(rt.memory(), a.pointer, &device);
+            if (e != cudaSuccess) return e;
+            address = reinterpret_cast<uintptr_t>(device);
+            alloc = rt.memory().table().find(address);
+          }
           if (!alloc) {
             char buf[32];
             std::snprintf(buf, sizeof buf, "%p", a.pointer);

@@ -59,6 +59,7 @@ cudaError_t Runtime::initialize() {
 void Runtime::shutdown() {
   if (m_ready) {
     m_stream->synchronize();
+    m_managed.clear();
     m_memory->release_all();
     m_programs.reset();
     m_memory.reset();

@@ -11,6 +11,7 @@
 #include "cl_context.h"
 #include "cl_memory.h"
 #include "device_memory.h"
+#include "managed_memory.h"
 #include "program_cache.h"
 #include "runtime_config.h"
 
@@ -28,6 +29,7 @@ class Runtime {
     return initialize();
   }
   DeviceMemory& memory() { return *m_memory; }
+  ManagedMemory& managed() { return m_managed; }
   ClStream& stream() { return *m_stream; }
   ProgramCache& programs() { return *m_programs; }
   const RuntimeConfig& config() const { return m_config; }
@@ -57,6 +59,7 @@ class Runtime {
   std::unique_ptr<ClStream> m_stream;
   std::unique_ptr<DeviceMemory> m_memory;
   std::unique_ptr<ProgramCache> m_programs;
+  ManagedMemory m_managed;
 };
 
 }  // namespace gc2cl

@@ -323,3 +323,40 @@ TEST_CASE("launch errors are recorded for cudaGetLastError", "[cl][launch][error
   CHECK(cudaGetLastError() == cudaSuccess);
   cudaFree(gpu);
 }
+
+TEST_CASE("managed memory: host writes, kernels read and write, synchronize brings it back",
+          "[cl][launch][managed]") {
+  ScopedEnv env({});
+  const int n = 777;
+  double* x = nullptr;
+  REQUIRE(cudaMallocManaged(&x, n * sizeof(double)) == cudaSuccess);
+  REQUIRE(x != nullptr);
+  CHECK_FALSE(gc2cl::is_device_pointer(x));  // real host memory
+  for (int i = 0; i < n; ++i) x[i] = i - 100;  // the host writes it directly
+  // Two launches in a row: the second must see the first's result, not the host's stale copy.
+  gc2cl::launch(k_test_program, "scale", dim3(4U, 1U, 1U), dim3(256U, 1U, 1U),
+                {gc2cl::global_arg(x), gc2cl::scalar_arg<double>(2.0), gc2cl::scalar_arg<int>(n)});
+  gc2cl::launch(k_test_program, "scale", dim3(4U, 1U, 1U), dim3(256U, 1U, 1U),
+                {gc2cl::global_arg(x + 1), gc2cl::scalar_arg<double>(-1.5), gc2cl::scalar_arg<int>(n - 1)});
+  REQUIRE(cudaGetLastError() == cudaSuccess);
+  REQUIRE(cudaDeviceSynchronize() == cudaSuccess);
+  int bad = 0;
+  for (int i = 0; i < n; ++i) bad += x[i] != (i == 0 ? 2.0 * (i - 100) : -3.0 * (i - 100));
+  CHECK(bad == 0);
+  // The host changes it again; a cudaMemcpy from it and a launch both see the change.
+  x[5] = 1234.0;
+  double* d = nullptr;
+  REQUIRE(cudaMalloc(&d, n * sizeof(double)) == cudaSuccess);
+  REQUIRE(cudaMemcpy(d, x, n * sizeof(double), cudaMemcpyDefault) == cudaSuccess);
+  double back = 0.0;
+  REQUIRE(cudaMemcpy(&back, d + 5, sizeof back, cudaMemcpyDeviceToHost) == cudaSuccess);
+  CHECK(back == 1234.0);
+  gc2cl::launch(k_test_program, "scale", dim3(1U, 1U, 1U), dim3(256U, 1U, 1U),
+                {gc2cl::global_arg(x), gc2cl::scalar_arg<double>(0.5), gc2cl::scalar_arg<int>(8)});
+  REQUIRE(cudaDeviceSynchronize() == cudaSuccess);
+  CHECK(x[5] == 617.0);
+  CHECK(cudaFree(d) == cudaSuccess);
+  CHECK(cudaFree(x) == cudaSuccess);
+  CHECK(cudaFree(x) == cudaErrorInvalidDevicePointer);  // freed once only
+  cudaGetLastError();
+}
