@@ -11,6 +11,7 @@ endif()
 add_executable(gc2cl_runtime_unit_tests
   cl_errors_test.cc
   device_memory_test.cc
+  fp16_host_test.cc
   launch_parameters_test.cc
   pointer_table_test.cc
   profile_stats_test.cc
