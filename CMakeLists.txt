@@ -29,6 +29,14 @@ endif()
 # Exit code a test uses to say "skipped" (no OpenCL platform, no nvcc, no browser): CTest reports
 # it as skipped, never as passed.
 set(GC2CL_SKIP_RETURN_CODE 77)
+# Tests that need an OpenCL device skip with 77 only where there is no OpenCL platform. With
+# GC2CL_REQUIRE_DEVICE=1 in the environment at configure time (.ci/run sets it: CI installs PoCL)
+# such a skip is a failure: a device test that did not run never passes as skipped.
+if("$ENV{GC2CL_REQUIRE_DEVICE}" STREQUAL "1")
+  set(GC2CL_DEVICE_SKIP_RETURN_CODE 1077)  # no test exits with it: 77 then fails
+else()
+  set(GC2CL_DEVICE_SKIP_RETURN_CODE 77)
+endif()
 
 # Components can be built alone while they are developed, e.g. -DGC2CL_COMPONENTS=helper_runtime.
 set(GC2CL_COMPONENTS "engine;helper_runtime;rulesets;tests;frenet_case" CACHE STRING

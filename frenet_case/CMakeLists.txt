@@ -151,7 +151,7 @@ function(frenet_diff_tests exe variant label)
     foreach(mode open closed)
       set(name frenet_diff_${label}_${mode}_${candidates})
       add_test(NAME ${name} COMMAND ${exe} ${variant} ${candidates} 45 ${mode})
-      set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE}
+      set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE}
                                               LABELS "frenet;differential")
     endforeach()
   endforeach()
@@ -215,7 +215,7 @@ add_test(NAME frenet_run_open_loop_trace_handwritten
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/trace_open_loop.sh $<TARGET_FILE:frenet_run>
                  handwritten 4000 ${CMAKE_CURRENT_BINARY_DIR}/trace_open_loop)
 set_tests_properties(frenet_run_open_loop_trace_handwritten PROPERTIES
-                     SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE} LABELS frenet)
+                     SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE} LABELS frenet)
 
 # frenet_run's trace format, checked on the baseline's first cycles.
 add_test(NAME frenet_run_trace_format COMMAND frenet_run --variant baseline --cycles 2 --trace)

@@ -40,7 +40,7 @@ target_compile_definitions(gc2cl_runtime_cl_tests PRIVATE CL_TARGET_OPENCL_VERSI
 target_link_libraries(gc2cl_runtime_cl_tests PRIVATE gc2cl_runtime Catch2::Catch2)
 gc2cl_warnings(gc2cl_runtime_cl_tests)
 catch_discover_tests(gc2cl_runtime_cl_tests TEST_PREFIX "runtime.cl."
-                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 
 # GC2CL_PROFILE=1 prints the summary at exit: run a tiny program and match its stderr.
 add_executable(gc2cl_runtime_profile_exit profile_exit_main.cc)
@@ -51,5 +51,5 @@ gc2cl_warnings(gc2cl_runtime_profile_exit)
 add_test(NAME runtime.cl.profile_summary_at_exit COMMAND gc2cl_runtime_profile_exit)
 set_tests_properties(runtime.cl.profile_summary_at_exit PROPERTIES
   ENVIRONMENT "GC2CL_PROFILE=1"
-  SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE}
+  SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE}
   PASS_REGULAR_EXPRESSION "kernel +scale +3 .*transfer +DtoH +1 .*total: 3 kernels")

@@ -14,12 +14,12 @@ set_tests_properties(cli:end-to-end PROPERTIES LABELS "cli" TIMEOUT 300)
 add_test(NAME cli:translate-check
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test.sh $<TARGET_FILE:gc2cl>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli:translate-check PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(cli:translate-check PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 
 add_test(NAME cli:export-shapes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_shapes_test.sh $<TARGET_FILE:gc2cl>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli:export-shapes PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(cli:export-shapes PROPERTIES LABELS "cli" TIMEOUT 300 SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 
 add_test(NAME cli:rules-tools
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rules_tools_test.sh $<TARGET_FILE:gc2cl>

@@ -33,7 +33,7 @@ foreach(case_dir IN LISTS golden_cases)
   if(case_cl)
     add_test(NAME golden-cl:${case}
              COMMAND cl_build_check ${golden_device_include} ${case_cl})
-    set_tests_properties(golden-cl:${case} PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+    set_tests_properties(golden-cl:${case} PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
   endif()
   file(GLOB case_cpp CONFIGURE_DEPENDS ${case_dir}/expected/*.cpp)
   foreach(cpp IN LISTS case_cpp)
@@ -65,7 +65,7 @@ target_include_directories(packing_layout_test PRIVATE ${packing_layout_dir})
 target_link_libraries(packing_layout_test PRIVATE OpenCL::OpenCL)
 add_test(NAME packing-layout-host-vs-device
          COMMAND packing_layout_test ${packing_layout_dir}/packing_layout.cl)
-set_tests_properties(packing-layout-host-vs-device PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+set_tests_properties(packing-layout-host-vs-device PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 
 # docs/supported-constructs.md is generated from the rules' status fields: it must be current.
 find_package(Python3 COMPONENTS Interpreter)
@@ -92,7 +92,7 @@ if(TARGET gc2cl_runtime)
     add_test(NAME golden-run:${case} COMMAND golden_run_${case})
     set_tests_properties(golden-run:${case} PROPERTIES
                          ENVIRONMENT "GC2CL_KERNEL_DIR=${case_dir}/expected"
-                         SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+                         SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
   endforeach()
 endif()
 
@@ -100,4 +100,4 @@ endif()
 add_executable(build_isolation_test build_isolation/build_isolation_test.cc)
 target_link_libraries(build_isolation_test PRIVATE gc2cl_engine OpenCL::OpenCL)
 add_test(NAME build-isolation-on-device COMMAND build_isolation_test ${golden_device_include})
-set_tests_properties(build-isolation-on-device PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+set_tests_properties(build-isolation-on-device PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
