@@ -137,8 +137,8 @@ add_test(NAME frenet_export_nvcc_compile
 set_tests_properties(frenet_export_nvcc_compile PROPERTIES
                      SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE} LABELS "frenet;nvcc")
 
-# Unit tests: the scenario data and the baseline's scenario facts (spec §2.4).
-add_executable(frenet_unit_tests tests/frenet_scenario_test.cc)
+# Unit tests: the scenario data and the baseline's scenario facts (spec §2.4), the comparison.
+add_executable(frenet_unit_tests tests/frenet_scenario_test.cc tests/frenet_compare_test.cc)
 gc2cl_link_catch_main(frenet_unit_tests)
 target_include_directories(frenet_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/run)
 target_link_libraries(frenet_unit_tests PRIVATE frenet_baseline frenet_common Catch2::Catch2)

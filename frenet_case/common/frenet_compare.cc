@@ -14,7 +14,15 @@ void problem(CompareReport& report, const std::string& line)
   if (report.problems.size() < k_max_problems) report.problems.push_back(line);
 }
 
-double rel_diff(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(a)); }
+// NaN equals NaN; a NaN on one side only, or different infinities, is an infinite difference, so
+// no comparison below can pass it as "within tolerance".
+double rel_diff(double a, double b)
+{
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0.0 : HUGE_VAL;
+  if (a == b) return 0.0;
+  if (std::isinf(a) || std::isinf(b)) return HUGE_VAL;
+  return std::abs(a - b) / std::max(1.0, std::abs(a));
+}
 
 double state_diff(const State& a, const State& b)
 {
@@ -44,7 +52,7 @@ CompareReport compare_runs(const RunResult& ref, const RunResult& var, const Com
     const std::string at = "cycle " + std::to_string(i) + ": ";
     const double in_diff = state_diff(ref.cycles[i].input, var.cycles[i].input);
     report.max_state_diff = std::max(report.max_state_diff, in_diff);
-    if (in_diff > opt.state_tol) problem(report, at + "input states differ");
+    if (!(in_diff <= opt.state_tol)) problem(report, at + "input states differ");
     if (a.winner != b.winner) {
       problem(report, at + "winner " + std::to_string(a.winner) + " vs " + std::to_string(b.winner));
     }
@@ -54,11 +62,11 @@ CompareReport compare_runs(const RunResult& ref, const RunResult& var, const Com
     }
     const double next_diff = state_diff(a.next, b.next);
     report.max_state_diff = std::max(report.max_state_diff, next_diff);
-    if (next_diff > opt.state_tol) problem(report, at + "next states differ");
+    if (!(next_diff <= opt.state_tol)) problem(report, at + "next states differ");
     if (a.winner >= 0 && b.winner >= 0) {
       const double d = rel_diff(a.winner_cost, b.winner_cost);
       report.max_cost_rel_diff = std::max(report.max_cost_rel_diff, d);
-      if (d > opt.cost_rel_tol) problem(report, at + "winner costs differ");
+      if (!(d <= opt.cost_rel_tol)) problem(report, at + "winner costs differ");
     }
     if (!opt.compare_arrays) continue;
     if (a.feasible.size() != b.feasible.size() || a.cost.size() != b.cost.size() ||
