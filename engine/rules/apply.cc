@@ -186,17 +186,25 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
       active.swap(possible);
     }
     if (active.empty()) continue;
-    bool rerun_all = false;  // the previous pass deferred an outer edit around an inner one
+    // Outer edits deferred around an inner one: the rule and the span (in the current text) it
+    // must cover again. Only those rules, and only around those spans, re-run for them, so a rule
+    // that is not `repeat` never applies twice anywhere else.
+    std::vector<std::pair<const CompiledRule*, Span>> deferred;
     for (int pass = 1;; ++pass) {
       if (!subject) subject = std::make_unique<Subject>(document.current());
       const std::string& bytes = subject->text().bytes();
       std::vector<Candidate> candidates;
       bool unmapped = false;
-      const bool all_rules = pass == 1 || rerun_all;
-      rerun_all = false;
+      auto deferred_at = [&](const CompiledRule* rule, Span span) {
+        for (const auto& [r, inner] : deferred)
+          if (r == rule && span.begin <= inner.begin && inner.end <= span.end) return true;
+        return false;
+      };
       for (std::size_t r = 0; r < active.size(); ++r) {
         const CompiledRule& rule = *active[r];
-        if (!all_rules && !rule.spec.repeat) continue;
+        const bool rerun = std::any_of(deferred.begin(), deferred.end(),
+                                       [&](const auto& d) { return d.first == &rule; });
+        if (pass > 1 && !rule.spec.repeat && !rerun) continue;
         if (pass > 1 && rule.report_only) continue;
         const MatchSubject view = subject->for_rule(rule.sees);
         std::size_t from = 0;
@@ -253,6 +261,7 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
             unmapped = true;
             continue;
           }
+          if (pass > 1 && !rule.spec.repeat && !deferred_at(&rule, m.span)) continue;
           candidates.push_back(Candidate{m.span, std::move(text), &rule, r});
         }
       }
@@ -277,6 +286,7 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
                        });
       std::vector<Edit> edits;
       edits.reserve(candidates.size());
+      std::vector<std::pair<const CompiledRule*, Span>> deferring;  // (outer rule, its old span)
       const Candidate* last = nullptr;  // the kept edit reaching furthest
       for (const Candidate& c : candidates) {
         if (last && c.span.begin < last->span.end && c.span.end <= last->span.end &&
@@ -285,10 +295,10 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
           // again when the phase re-runs on the result.
           --(*hits)[last->rule->id()];
           edits.pop_back();
+          deferring.emplace_back(last->rule, last->span);
           ++(*hits)[c.rule->id()];
           edits.push_back(Edit{c.span, c.text, c.rule->id()});
           last = &c;
-          rerun_all = true;
           continue;
         }
         if (last && c.span.begin < last->span.end) {
@@ -312,7 +322,20 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
       }
       subject.reset();
       document = document.with_edits(edits);
-      if (!phase.any_repeat && !rerun_all) break;
+      // Where each deferred outer match now stands: its old bounds moved by the edits before
+      // them (the edits it contained changed its inside only).
+      deferred.clear();
+      for (const auto& [rule, old] : deferring) {
+        auto moved = [&](std::size_t x) {
+          long long delta = 0;
+          for (const Edit& e : edits)
+            if (e.span.end <= x)
+              delta += static_cast<long long>(e.text.size()) - static_cast<long long>(e.span.size());
+          return static_cast<std::size_t>(static_cast<long long>(x) + delta);
+        };
+        deferred.emplace_back(rule, Span{moved(old.begin), moved(old.end)});
+      }
+      if (!phase.any_repeat && deferred.empty()) break;
     }
   }
   outcome.document = std::move(document);

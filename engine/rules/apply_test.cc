@@ -65,12 +65,32 @@ TEST_CASE("nested matches of two rules of one phase: inner first, then the outer
         "b = ((boolean_T)((((int32_T)(x))) != 0)); c = ((int32_T)(y));");
   CHECK(hits["n/bool"] == 1);
   CHECK(hits["n/cast"] == 2);
-  // Three deep, the same rule twice: inner to outer.
-  out = RuleEngine(*rs).apply(
+  // Three deep, the int and real casts by one rule: that rule must be `repeat` to reach its own
+  // nested match (as the GPU Coder ruleset's cast rules are); the boolean one still goes last.
+  auto rs3 = ruleset_from(
+      "rules:\n" +
+          rule("n/bool", "p", "\\bstatic_cast<boolean_T>${e:parens}", "((boolean_T)((${e}) != 0))") +
+          rule("n/cast", "p", "\\bstatic_cast${t:angles}${e:parens}", "((${t})(${e}))",
+               "    repeat: true\n    where: {t: {not_matches: 'boolean_T'}}\n"),
+      {"p"});
+  out = RuleEngine(*rs3).apply(
       doc_of("static_cast<boolean_T>(static_cast<int32_T>(static_cast<real_T>(x)))"), Scope::Device,
       &hits);
   CHECK_FALSE(out.failed);
   CHECK(out.document.text() == "((boolean_T)((((int32_T)(((real_T)(x))))) != 0))");
+}
+
+TEST_CASE("the re-run for a nested match touches nothing else: a rule that is not repeat applies once",
+          "[apply]") {
+  // n/wrap's output matches its own pattern: re-running it over the whole text would wrap twice.
+  auto rs = ruleset_from("rules:\n" + rule("n/wrap", "p", "\\bw${e:parens}", "w((${e}))") +
+                             rule("n/inner", "p", "\\bk${e:parens}", "K${e}"),
+                         {"p"});
+  RuleHits hits;
+  ApplyOutcome out = RuleEngine(*rs).apply(doc_of("a = w(1); b = w(k(2)); c = w(3);"), Scope::Device, &hits);
+  CHECK_FALSE(out.failed);
+  CHECK(out.document.text() == "a = w((1)); b = w((K2)); c = w((3));");
+  CHECK(hits["n/wrap"] == 3);
 }
 
 TEST_CASE("provenance composes across two phases") {
