@@ -54,3 +54,29 @@ if(GC2CL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+
+# The library emulations, one target each so that an export links only the libraries it calls:
+#   gc2cl::blas    cuBLAS over CLBlast          (cublas_v2.h, MWCUBLASUtils.hpp)
+#   gc2cl::fft     cuFFT over clFFT             (cufft.h, MWCUFFTPlanManager.hpp)
+#   gc2cl::solver  cuSOLVER dense over LAPACKE  (cusolverDn.h, MWCUSOLVERUtils.hpp)
+# All three reach the runtime through gc2cl_library_bridge (src/libs/library_bridge.h).
+add_library(gc2cl_library_bridge STATIC src/libs/library_bridge.cc)
+target_include_directories(gc2cl_library_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/libs
+                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(gc2cl_library_bridge PUBLIC CL_TARGET_OPENCL_VERSION=120)
+target_link_libraries(gc2cl_library_bridge PUBLIC gc2cl_runtime)
+set_target_properties(gc2cl_library_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_library_bridge)
+
+find_package(CLBlast REQUIRED)
+add_library(gc2cl_blas STATIC
+  src/libs/blas_call.cc
+  src/libs/blas_handle.cc
+  src/libs/blas_level1.cc
+  src/libs/blas_level23.cc
+  src/libs/mw_cublas_utils.cc
+)
+add_library(gc2cl::blas ALIAS gc2cl_blas)
+target_link_libraries(gc2cl_blas PUBLIC gc2cl_library_bridge PRIVATE clblast)
+set_target_properties(gc2cl_blas PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_blas)

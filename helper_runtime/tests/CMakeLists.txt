@@ -51,3 +51,13 @@ set_tests_properties(runtime.cl.profile_summary_at_exit PROPERTIES
   ENVIRONMENT "GC2CL_PROFILE=1"
   SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE}
   PASS_REGULAR_EXPRESSION "kernel +scale +3 .*transfer +DtoH +1 .*total: 3 kernels")
+
+# The library emulations on a real device (PoCL), each against a CPU reference; skipped (77)
+# without an OpenCL platform, like gc2cl_runtime_cl_tests.
+add_executable(gc2cl_blas_cl_tests cl_test_main.cc cl_blas_test.cc)
+target_compile_definitions(gc2cl_blas_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
+                           GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
+target_link_libraries(gc2cl_blas_cl_tests PRIVATE gc2cl::blas Catch2::Catch2)
+gc2cl_warnings(gc2cl_blas_cl_tests)
+catch_discover_tests(gc2cl_blas_cl_tests TEST_PREFIX "runtime.blas."
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
