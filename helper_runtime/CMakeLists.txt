@@ -80,3 +80,14 @@ add_library(gc2cl::blas ALIAS gc2cl_blas)
 target_link_libraries(gc2cl_blas PUBLIC gc2cl_library_bridge PRIVATE clblast)
 set_target_properties(gc2cl_blas PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gc2cl_warnings(gc2cl_blas)
+
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+add_library(gc2cl_solver STATIC
+  src/libs/cusolver_api.cc
+  src/libs/mw_cusolver_utils.cc
+  src/libs/solver_lapacke.cc
+)
+add_library(gc2cl::solver ALIAS gc2cl_solver)
+target_link_libraries(gc2cl_solver PUBLIC gc2cl_library_bridge PRIVATE PkgConfig::LAPACKE)
+set_target_properties(gc2cl_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_solver)
