@@ -50,9 +50,6 @@ target_link_libraries(gc2cl_runtime PUBLIC gc2cl_runtime_core OpenCL::OpenCL Thr
 set_target_properties(gc2cl_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gc2cl_warnings(gc2cl_runtime)
 
-if(GC2CL_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
 add_subdirectory(bench)
 
 # The library emulations, one target each so that an export links only the libraries it calls:
@@ -68,7 +65,11 @@ target_link_libraries(gc2cl_library_bridge PUBLIC gc2cl_runtime)
 set_target_properties(gc2cl_library_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gc2cl_warnings(gc2cl_library_bridge)
 
-find_package(CLBlast REQUIRED)
+# Each is built where its library is installed (tools/setup.sh installs all three); an out-dir that
+# calls a missing one fails at configure time, naming the target.
+find_package(PkgConfig REQUIRED)
+find_package(CLBlast QUIET)
+if(CLBlast_FOUND)
 add_library(gc2cl_blas STATIC
   src/libs/blas_call.cc
   src/libs/blas_handle.cc
@@ -80,8 +81,12 @@ add_library(gc2cl::blas ALIAS gc2cl_blas)
 target_link_libraries(gc2cl_blas PUBLIC gc2cl_library_bridge PRIVATE clblast)
 set_target_properties(gc2cl_blas PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gc2cl_warnings(gc2cl_blas)
+else()
+  message(STATUS "CLBlast not found: gc2cl::blas (cuBLAS emulation) is not built")
+endif()
 
-pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(LAPACKE QUIET IMPORTED_TARGET lapacke)
+if(LAPACKE_FOUND)
 add_library(gc2cl_solver STATIC
   src/libs/cusolver_api.cc
   src/libs/mw_cusolver_utils.cc
@@ -91,3 +96,11 @@ add_library(gc2cl::solver ALIAS gc2cl_solver)
 target_link_libraries(gc2cl_solver PUBLIC gc2cl_library_bridge PRIVATE PkgConfig::LAPACKE)
 set_target_properties(gc2cl_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gc2cl_warnings(gc2cl_solver)
+else()
+  message(STATUS "LAPACKE not found: gc2cl::solver (cuSOLVER emulation) is not built")
+endif()
+
+
+if(GC2CL_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -32,6 +32,25 @@ std::string target_name(const std::string& name) {
   return out;
 }
 
+// The cuBLAS / cuSOLVER / cuFFT emulations are libraries of their own (gc2cl::blas, gc2cl::solver,
+// gc2cl::fft), so that an export links only those it calls. Which ones a target needs is read
+// from its translated sources when the out-dir is configured: the generator sees paths only.
+std::string library_emulations(const std::string& target, const std::string& visibility,
+                               const std::vector<std::string>& sources) {
+  std::string s = "foreach(src";
+  for (const std::string& src : sources) s += " " + src;
+  s += ")\n";
+  s += "  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${src} gc2cl_text)\n";
+  s += "  if(gc2cl_text MATCHES \"(cublas[A-Z][A-Za-z0-9_]*|getCublasGlobalHandle)[ \\t\\r\\n]*\\\\(\")\n";
+  s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::blas)\n  endif()\n";
+  s += "  if(gc2cl_text MATCHES \"(cusolver[A-Z][A-Za-z0-9_]*|getCu[sS]olverGlobalHandle)[ \\t\\r\\n]*\\\\(\")\n";
+  s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::solver)\n  endif()\n";
+  s += "  if(gc2cl_text MATCHES \"(cufft[A-Z][A-Za-z0-9_]*|acquireCUFFTPlan)[ \\t\\r\\n]*\\\\(\")\n";
+  s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::fft)\n  endif()\n";
+  s += "endforeach()\n";
+  return s;
+}
+
 struct Parts {
   std::vector<std::string> library_sources;  // translated .cpp of non-example TUs + other sources
   std::vector<std::string> kernels;          // every .cl
@@ -92,6 +111,7 @@ std::string cmake_file(const Parts& p, const TargetProfile& target, const std::s
     s += "target_compile_definitions(" + lib +
          " PRIVATE GC2CL_KERNEL_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\")\n";
     s += "target_link_libraries(" + lib + " PUBLIC gc2cl::runtime)\n";
+    s += library_emulations(lib, "PUBLIC", p.library_sources);
   }
   std::set<std::string> names;
   for (const TranslatedTu* m : p.mains) {
@@ -106,6 +126,7 @@ std::string cmake_file(const Parts& p, const TargetProfile& target, const std::s
          " PRIVATE GC2CL_KERNEL_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\")\n";
     s += "target_link_libraries(" + exe + " PRIVATE " +
          (p.library_sources.empty() ? std::string("gc2cl::runtime") : lib) + ")\n";
+    s += library_emulations(exe, "PRIVATE", {m->cpp_path});
   }
   return s;
 }

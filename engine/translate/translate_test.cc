@@ -304,6 +304,12 @@ TEST_CASE("build files: CMake project and, for kalray-make, a Makefile", "[build
         std::string::npos);
   CHECK(cmake.find("configure_file(${cl} ${CMAKE_CURRENT_BINARY_DIR}/${cl_name} COPYONLY)") !=
         std::string::npos);
+  // The library emulations are linked where the translated sources call them (read at configure
+  // time), the library's PUBLIC so that its executables get them too.
+  CHECK(cmake.find("foreach(src a.cpp util.c)\n  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${src} gc2cl_text)") !=
+        std::string::npos);
+  CHECK(cmake.find("target_link_libraries(my_export PUBLIC gc2cl::blas)") != std::string::npos);
+  CHECK(cmake.find("target_link_libraries(main PRIVATE gc2cl::solver)") != std::string::npos);
   CHECK(files[1].relative_path == "Makefile");
   CHECK(files[1].bytes.find("KERNELS := a.pocl") != std::string::npos);
   CHECK(files[1].bytes.find("$(POCLCC) -b \"$(POCLCC_BUILD_OPTIONS)\" -o $@ $<") != std::string::npos);

@@ -54,6 +54,7 @@ set_tests_properties(runtime.cl.profile_summary_at_exit PROPERTIES
 
 # The library emulations on a real device (PoCL), each against a CPU reference; skipped (77)
 # without an OpenCL platform, like gc2cl_runtime_cl_tests.
+if(TARGET gc2cl_blas)
 add_executable(gc2cl_blas_cl_tests cl_test_main.cc cl_blas_test.cc)
 target_compile_definitions(gc2cl_blas_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
@@ -61,7 +62,9 @@ target_link_libraries(gc2cl_blas_cl_tests PRIVATE gc2cl::blas Catch2::Catch2)
 gc2cl_warnings(gc2cl_blas_cl_tests)
 catch_discover_tests(gc2cl_blas_cl_tests TEST_PREFIX "runtime.blas."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+endif()
 
+if(TARGET gc2cl_solver)
 add_executable(gc2cl_solver_cl_tests cl_test_main.cc cl_solver_test.cc)
 target_compile_definitions(gc2cl_solver_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
@@ -69,3 +72,4 @@ target_link_libraries(gc2cl_solver_cl_tests PRIVATE gc2cl::solver Catch2::Catch2
 gc2cl_warnings(gc2cl_solver_cl_tests)
 catch_discover_tests(gc2cl_solver_cl_tests TEST_PREFIX "runtime.solver."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+endif()

@@ -16,20 +16,39 @@ rules:
       - "// #include <cuda_runtime.h>\n"
       - "#include \"my_cuda_runtime.h\"\n"
       - "const char* s = \"#include <cuda.h>\";\n"
+  - id: includes/cuda-library-mapped
+    phase: includes
+    scope: host
+    status: supported
+    description: cublas_v2.h / cublas_api.h / cusolverDn.h / cusolver_common.h / cuComplex.h -> helper_runtime's headers of the same name (CLBlast, LAPACKE)
+    note: the out-dir links gc2cl::blas / gc2cl::solver when its code calls them
+    sees: [preprocessor]
+    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas_v2\.h|cublas_api\.h|cusolverDn\.h|cusolver_common\.h|cuComplex\.h)[>"]'
+    replace: '#include "${h}"'
+    examples:
+      - input: "#include \"cublas_v2.h\"\n"
+        expect: "#include \"cublas_v2.h\"\n"
+      - input: "#include <cusolverDn.h>\n#include <cuComplex.h>\n"
+        expect: "#include \"cusolverDn.h\"\n#include \"cuComplex.h\"\n"
+    untouched:
+      - "// #include <cublas_v2.h>\n"
+      - "#include \"mycublas_v2.h\"\n"
+      - "const char* s = \"#include <cusolverDn.h>\";\n"
   - id: includes/cuda-library-headers
     phase: includes
     scope: host
     status: unsupported
-    description: cuBLAS / cuSOLVER / cuFFT / cuda_fp16 headers are reported (no OpenCL counterpart)
+    description: legacy cuBLAS (cublas.h), cuFFT, cuRAND and cuda_fp16 headers are reported (no OpenCL counterpart)
     sees: [preprocessor]
-    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas(_v2)?\.h|cusolverDn\.h|cufft\.h|cuda_fp16\.h|cublas_api\.h|curand\.h)[>"]'
+    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas\.h|cufft\.h|cuda_fp16\.h|curand\.h)[>"]'
     message: 'CUDA library header included: its calls are not translated'
     hint: move this part to the host (a CPU BLAS/LAPACK/FFT) or to a hand-written OpenCL kernel
     severity: warning
     code: GC2CL-W210
     examples:
-      - input: "#include \"cublas_v2.h\"\n"
-        expect: "#include \"cublas_v2.h\"\n"
+      - input: "#include \"cufft.h\"\n"
+        expect: "#include \"cufft.h\"\n"
     untouched:
       - "// #include \"cufft.h\"\n"
       - "#include \"mycublas.h\"\n"
+      - "#include \"cublas_v2.h\"\n"

@@ -2,33 +2,49 @@ rules:
   - id: libraries/cublas
     phase: report
     scope: host
-    status: unsupported
-    description: cuBLAS calls (cublasSgemm, cublasZgemm, cublasCreate, getCublasGlobalHandle, cublasCheck) are reported
-    pattern: '\b(?P<f>cublas[A-Z]\w*|getCublasGlobalHandle|cublasCheck)\s*\('
-    message: 'cuBLAS call is not translated (unsupported library use)'
-    hint: replace it by a CPU BLAS call on host data, or regenerate without the cuBLAS option
+    status: partial
+    description: cuBLAS calls run on CLBlast (gc2cl::blas); entry points outside the emulated set (batched, symmetric, legacy API, ...) are reported
+    note: "emulated: handles, pointer modes, axpy/copy/swap/scal/dot/nrm2/asum/i?amax/i?amin, gemv, ger, gemm, trsm in S/D/C/Z; see helper_runtime/include/cublas_v2.h"
+    pattern: '\b(?P<f>cublas[A-Z]\w*|getCublasGlobalHandle)\s*\('
+    where:
+      f: {not_matches: 'cublas(Create|Destroy|[GS]etPointerMode|GetStatusName|GetStatusString|GetErrorName|GetErrorString|EnsureInitialization|EnsureDestruction|Check|[SDCZ](axpy|copy|swap|scal|gemv|gemm|trsm)|I[sdcz]am(ax|in)|[SD]dot|[CZ]dot[uc]|[SD]nrm2|Scnrm2|Dznrm2|[SD]asum|Scasum|Dzasum|[SD]ger|[CZ]ger[uc])|getCublasGlobalHandle'}
+    message: 'cuBLAS call is not emulated by gc2cl::blas'
+    hint: call an emulated routine (see cublas_v2.h in helper_runtime/include), or compute it in a kernel
     code: GC2CL-W211
     examples:
-      - input: "cublasCheck(cublasDgemm(getCublasGlobalHandle(), CUBLAS_OP_N, CUBLAS_OP_N, 3, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, (double *)&(*gpu_b)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
-        expect: "cublasCheck(cublasDgemm(getCublasGlobalHandle(), CUBLAS_OP_N, CUBLAS_OP_N, 3, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, (double *)&(*gpu_b)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+      - input: "cublasCheck(cublasDsyrk(getCublasGlobalHandle(), CUBLAS_FILL_MODE_LOWER, CUBLAS_OP_N, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+        expect: "cublasCheck(cublasDsyrk(getCublasGlobalHandle(), CUBLAS_FILL_MODE_LOWER, CUBLAS_OP_N, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+      - input: "cublasSgemmBatched(h, CUBLAS_OP_N, CUBLAS_OP_N, 2, 2, 2, &a, A, 2, B, 2, &b, C, 2, 4);"
+        expect: "cublasSgemmBatched(h, CUBLAS_OP_N, CUBLAS_OP_N, 2, 2, 2, &a, A, 2, B, 2, &b, C, 2, 4);"
     untouched:
-      - "// cublasSgemm(handle, ...)"
+      - "cublasCheck(cublasDgemm(getCublasGlobalHandle(), CUBLAS_OP_N, CUBLAS_OP_N, 3, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, (double *)&(*gpu_b)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+      - "cublasEnsureInitialization(CUBLAS_POINTER_MODE_HOST);"
+      - "cublasIsamin(getCublasGlobalHandle(), 8, (float *)&(*gpu_x)[0], 1, &idx);"
+      - "// cublasSsyrk(handle, ...)"
       - "int cublas_count = 0;"
-      - "printf(\"cublasSgemm(\");"
+      - "printf(\"cublasSsyrk(\");"
   - id: libraries/cusolver
     phase: report
     scope: host
-    status: unsupported
-    description: cuSOLVER calls (getrf/getrs/potrf/ormqr, bufferSize, cusolverInitWorkspace, cusolverCheck) are reported
+    status: partial
+    description: cuSOLVER dense LU / Cholesky / QR calls run on host LAPACKE (gc2cl::solver); other cusolver entry points are reported
+    note: "emulated: getrf/getrs/potrf/potrs/geqrf/ormqr and their _bufferSize in S/D, MWCUSOLVERUtils workspace; see helper_runtime/include/cusolverDn.h"
     pattern: '\b(?P<f>cusolver[A-Z]\w*|cusolverInitWorkspace|cusolverCheck|getCusolverGlobalHandle)\s*\('
-    message: 'cuSOLVER call is not translated (unsupported library use)'
-    hint: solve on the host with LAPACK(E), or regenerate without cuSOLVER
+    where:
+      f: {not_matches: 'cusolverDn(Create|Destroy|[SD](getrf|potrf|geqrf|ormqr)(_bufferSize)?|[SD](getrs|potrs))|cusolver(EnsureInitialization|EnsureDestruction|InitWorkspace|DestroyWorkspace|Check|GetErrorName|GetErrorString)|getCu[sS]olverGlobalHandle'}
+    message: 'cuSOLVER call is not emulated by gc2cl::solver'
+    hint: use an emulated routine (see cusolverDn.h in helper_runtime/include), or solve on the host with LAPACKE
     code: GC2CL-W212
     examples:
-      - input: "cusolverCheck(cusolverDnDgetrf(getCusolverGlobalHandle(), 4, 4, (double *)&(*gpu_A)[0], 4, (double *)cusolverWorkspaceBuff, &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
-        expect: "cusolverCheck(cusolverDnDgetrf(getCusolverGlobalHandle(), 4, 4, (double *)&(*gpu_A)[0], 4, (double *)cusolverWorkspaceBuff, &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - input: "cusolverCheck(cusolverDnZgetrf(getCuSolverGlobalHandle(), 4, 4, (cuDoubleComplex *)&(*gpu_A)[0], 4, (cuDoubleComplex *)getCuSolverWorkspaceBuff(), &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+        expect: "cusolverCheck(cusolverDnZgetrf(getCuSolverGlobalHandle(), 4, 4, (cuDoubleComplex *)&(*gpu_A)[0], 4, (cuDoubleComplex *)getCuSolverWorkspaceBuff(), &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - input: "cusolverDnDgesvd(h, 'A', 'A', 4, 4, A, 4, S, U, 4, VT, 4, work, lwork, rwork, info);"
+        expect: "cusolverDnDgesvd(h, 'A', 'A', 4, 4, A, 4, S, U, 4, VT, 4, work, lwork, rwork, info);"
     untouched:
-      - "/* cusolverDnDgetrf(h) */"
+      - "cusolverCheck(cusolverDnDgetrf(getCusolverGlobalHandle(), 4, 4, (double *)&(*gpu_A)[0], 4, (double *)cusolverWorkspaceBuff, &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - "cusolverDnSpotrf_bufferSize(getCuSolverGlobalHandle(), CUBLAS_FILL_MODE_UPPER, 5, (float *)&(*gpu_x)[0], 5, getCuSolverWorkspaceReq());"
+      - "cusolverInitWorkspace();"
+      - "/* cusolverDnDgesvd(h) */"
       - "int cusolver_ok;"
   - id: libraries/cufft
     phase: report
