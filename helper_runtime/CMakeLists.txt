@@ -100,6 +100,20 @@ else()
   message(STATUS "LAPACKE not found: gc2cl::solver (cuSOLVER emulation) is not built")
 endif()
 
+find_package(clFFT QUIET)
+if(clFFT_FOUND)
+add_library(gc2cl_fft STATIC
+  src/libs/fft_layout.cc
+  src/libs/fft_plans.cc
+)
+add_library(gc2cl::fft ALIAS gc2cl_fft)
+target_include_directories(gc2cl_fft PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gc2cl_fft PUBLIC gc2cl_library_bridge PRIVATE clFFT)
+set_target_properties(gc2cl_fft PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_fft)
+else()
+  message(STATUS "clFFT not found: gc2cl::fft (cuFFT emulation) is not built")
+endif()
 
 if(GC2CL_BUILD_TESTS)
   add_subdirectory(tests)

@@ -73,3 +73,13 @@ gc2cl_warnings(gc2cl_solver_cl_tests)
 catch_discover_tests(gc2cl_solver_cl_tests TEST_PREFIX "runtime.solver."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
 endif()
+
+if(TARGET gc2cl_fft)
+add_executable(gc2cl_fft_cl_tests cl_test_main.cc cl_fft_test.cc)
+target_compile_definitions(gc2cl_fft_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
+                           GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
+target_link_libraries(gc2cl_fft_cl_tests PRIVATE gc2cl::fft Catch2::Catch2)
+gc2cl_warnings(gc2cl_fft_cl_tests)
+catch_discover_tests(gc2cl_fft_cl_tests TEST_PREFIX "runtime.fft."
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+endif()
