@@ -11,7 +11,7 @@
 #include "gc2cl_library_detail.h"
 #include "opencl_helper.h"
 
-typedef enum {
+typedef enum cufftResult_t {
   CUFFT_SUCCESS = 0,
   CUFFT_INVALID_PLAN = 1,
   CUFFT_ALLOC_FAILED = 2,
@@ -25,7 +25,8 @@ typedef enum {
   CUFFT_NOT_SUPPORTED = 16
 } cufftResult;
 
-typedef enum {
+// Named cufftType_t too, as cuFFT does (older GPU Coder code spells it so).
+typedef enum cufftType_t {
   CUFFT_R2C = 0x2a,
   CUFFT_C2R = 0x2c,
   CUFFT_C2C = 0x29,

@@ -89,6 +89,12 @@ if(TARGET gc2cl_runtime)
     target_include_directories(golden_run_${case} PRIVATE ${case_dir}/expected
                                ${CMAKE_CURRENT_SOURCE_DIR}/common)
     target_link_libraries(golden_run_${case} PRIVATE gc2cl_runtime)
+    # The library emulations, where built: a case links only the archive members it calls.
+    foreach(lib gc2cl_blas gc2cl_solver gc2cl_fft)
+      if(TARGET ${lib})
+        target_link_libraries(golden_run_${case} PRIVATE ${lib})
+      endif()
+    endforeach()
     add_test(NAME golden-run:${case} COMMAND golden_run_${case})
     set_tests_properties(golden-run:${case} PROPERTIES
                          ENVIRONMENT "GC2CL_KERNEL_DIR=${case_dir}/expected"

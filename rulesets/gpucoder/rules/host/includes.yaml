@@ -20,16 +20,16 @@ rules:
     phase: includes
     scope: host
     status: supported
-    description: cublas_v2.h / cublas_api.h / cusolverDn.h / cusolver_common.h / cuComplex.h -> helper_runtime's headers of the same name (CLBlast, LAPACKE)
-    note: the out-dir links gc2cl::blas / gc2cl::solver when its code calls them
+    description: cublas_v2.h / cublas_api.h / cusolverDn.h / cusolver_common.h / cufft.h / cuComplex.h -> helper_runtime's headers of the same name (CLBlast, LAPACKE, clFFT)
+    note: the out-dir links gc2cl::blas / gc2cl::solver / gc2cl::fft when its code calls them
     sees: [preprocessor]
-    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas_v2\.h|cublas_api\.h|cusolverDn\.h|cusolver_common\.h|cuComplex\.h)[>"]'
+    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas_v2\.h|cublas_api\.h|cusolverDn\.h|cusolver_common\.h|cufft\.h|cuComplex\.h)[>"]'
     replace: '#include "${h}"'
     examples:
       - input: "#include \"cublas_v2.h\"\n"
         expect: "#include \"cublas_v2.h\"\n"
-      - input: "#include <cusolverDn.h>\n#include <cuComplex.h>\n"
-        expect: "#include \"cusolverDn.h\"\n#include \"cuComplex.h\"\n"
+      - input: "#include <cusolverDn.h>\n#include <cuComplex.h>\n#include <cufft.h>\n"
+        expect: "#include \"cusolverDn.h\"\n#include \"cuComplex.h\"\n#include \"cufft.h\"\n"
     untouched:
       - "// #include <cublas_v2.h>\n"
       - "#include \"mycublas_v2.h\"\n"
@@ -38,17 +38,18 @@ rules:
     phase: includes
     scope: host
     status: unsupported
-    description: legacy cuBLAS (cublas.h), cuFFT, cuRAND and cuda_fp16 headers are reported (no OpenCL counterpart)
+    description: legacy cuBLAS (cublas.h), cuRAND and cuda_fp16 headers are reported (no OpenCL counterpart)
     sees: [preprocessor]
-    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas\.h|cufft\.h|cuda_fp16\.h|curand\.h)[>"]'
+    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas\.h|cuda_fp16\.h|curand\.h)[>"]'
     message: 'CUDA library header included: its calls are not translated'
     hint: move this part to the host (a CPU BLAS/LAPACK/FFT) or to a hand-written OpenCL kernel
     severity: warning
     code: GC2CL-W210
     examples:
-      - input: "#include \"cufft.h\"\n"
-        expect: "#include \"cufft.h\"\n"
+      - input: "#include \"curand.h\"\n"
+        expect: "#include \"curand.h\"\n"
     untouched:
-      - "// #include \"cufft.h\"\n"
+      - "// #include \"curand.h\"\n"
+      - "#include \"cufft.h\"\n"
       - "#include \"mycublas.h\"\n"
       - "#include \"cublas_v2.h\"\n"

@@ -49,17 +49,25 @@ rules:
   - id: libraries/cufft
     phase: report
     scope: host
-    status: unsupported
-    description: cuFFT calls (cufftExec*, cufftPlanMany, cufftEnsureInitialization, acquireCUFFTPlan) are reported
-    pattern: '\b(?P<f>cufft[A-Z]\w*|cufftEnsureInitialization|acquireCUFFTPlan)\s*\('
-    message: 'cuFFT call is not translated (unsupported library use)'
-    hint: use an FFT library for OpenCL (clFFT/VkFFT) or the host
+    status: partial
+    description: cuFFT plans and transforms run on clFFT (gc2cl::fft); other cufft entry points (cufftCreate/MakePlan*, callbacks, streams, cufftXt) are reported
+    note: "emulated: cufftPlan1d/2d/3d/Many (packed and inembed layouts), all six cufftExec*, cufftDestroy, acquireCUFFTPlan; GPU Coder's own cufftEnsureInitialization is generated code over cufftPlanMany"
+    pattern: '\b(?P<f>cufft[A-Z]\w*|acquireCUFFTPlan)\s*\('
+    where:
+      f: {not_matches: 'cufft(Plan1d|Plan2d|Plan3d|PlanMany|Destroy|Exec(C2C|Z2Z|R2C|D2Z|C2R|Z2D)|GetErrorName|GetErrorString|Check|EnsureInitialization|EnsureDestruction)|acquireCUFFTPlan'}
+    message: 'cuFFT call is not emulated by gc2cl::fft'
+    hint: plan with cufftPlanMany / cufftPlan1d (see cufft.h in helper_runtime/include)
     code: GC2CL-W213
     examples:
-      - input: "cufftExecZ2Z(*cufftEnsureInitialization(8, 1, 1, 8, CUFFT_Z2Z), (cufftDoubleComplex *)&(*gpu_x)[0], (cufftDoubleComplex *)&(*gpu_y)[0], CUFFT_FORWARD);"
-        expect: "cufftExecZ2Z(*cufftEnsureInitialization(8, 1, 1, 8, CUFFT_Z2Z), (cufftDoubleComplex *)&(*gpu_x)[0], (cufftDoubleComplex *)&(*gpu_y)[0], CUFFT_FORWARD);"
+      - input: "cufftSetStream(plan, stream);"
+        expect: "cufftSetStream(plan, stream);"
+      - input: "cufftMakePlanMany(plan, 1, n, NULL, 1, 8, NULL, 1, 8, CUFFT_Z2Z, 1, &ws);"
+        expect: "cufftMakePlanMany(plan, 1, n, NULL, 1, 8, NULL, 1, 8, CUFFT_Z2Z, 1, &ws);"
     untouched:
-      - "// cufftExecC2C(plan, a, b, CUFFT_FORWARD)"
+      - "cufftExecZ2Z(*cufftEnsureInitialization(8, 1, 1, 8, CUFFT_Z2Z), (cufftDoubleComplex *)&(*gpu_x)[0], (cufftDoubleComplex *)&(*gpu_y)[0], CUFFT_FORWARD);"
+      - "fftPlanHandle = acquireCUFFTPlan(1, &N, &N, 1, 1, CUFFT_C2C, 1);"
+      - "cufftPlanMany(&plan, 1, &n, &n, 1, 8, &n, 1, 8, CUFFT_D2Z, 4);"
+      - "// cufftSetStream(plan, s)"
       - "int mycufftExec(int);"
   - id: libraries/streams-events
     phase: report

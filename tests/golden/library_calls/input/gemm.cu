@@ -37,11 +37,14 @@ static void cublasCheck(cublasStatus_t errCode, const char_T *file,
 //
 // Arguments    : const real_T a[15]
 //                const real_T b[10]
+//                const real32_T m[15]
+//                const real32_T x[5]
 //                real_T c[6]
 //                real32_T y[3]
 // Return Type  : void
 //
-void gemm(const real_T a[15], const real_T b[10], real_T c[6], real32_T y[3])
+void gemm(const real_T a[15], const real_T b[10], const real32_T m[15],
+          const real32_T x[5], real_T c[6], real32_T y[3])
 {
   real_T alpha1;
   real_T beta1;
@@ -70,6 +73,8 @@ void gemm(const real_T a[15], const real_T b[10], real_T c[6], real32_T y[3])
                           (double *)&(*gpu_c)[0], 3),
               __FILE__, __LINE__);
   cudaMemcpy(&c[0], *gpu_c, 48ULL, cudaMemcpyDeviceToHost);
+  cudaMemcpy(*gpu_m, &m[0], 60ULL, cudaMemcpyHostToDevice);
+  cudaMemcpy(*gpu_x, &x[0], 20ULL, cudaMemcpyHostToDevice);
   b_alpha1 = 2.0F;
   b_beta1 = 0.0F;
   cublasCheck(cublasSgemv(getCublasGlobalHandle(), CUBLAS_OP_T, 5, 3,
