@@ -50,7 +50,6 @@ target_link_libraries(gc2cl_runtime PUBLIC gc2cl_runtime_core OpenCL::OpenCL Thr
 set_target_properties(gc2cl_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gc2cl_warnings(gc2cl_runtime)
 
-add_subdirectory(bench)
 
 # The library emulations, one target each so that an export links only the libraries it calls:
 #   gc2cl::blas    cuBLAS over CLBlast          (cublas_v2.h, MWCUBLASUtils.hpp)
@@ -58,8 +57,7 @@ add_subdirectory(bench)
 #   gc2cl::solver  cuSOLVER dense over LAPACKE  (cusolverDn.h, MWCUSOLVERUtils.hpp)
 # All three reach the runtime through gc2cl_library_bridge (src/libs/library_bridge.h).
 add_library(gc2cl_library_bridge STATIC src/libs/library_bridge.cc)
-target_include_directories(gc2cl_library_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/libs
-                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(gc2cl_library_bridge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(gc2cl_library_bridge PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(gc2cl_library_bridge PUBLIC gc2cl_runtime)
 set_target_properties(gc2cl_library_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -115,6 +113,7 @@ else()
   message(STATUS "clFFT not found: gc2cl::fft (cuFFT emulation) is not built")
 endif()
 
+add_subdirectory(bench)
 if(GC2CL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -9,7 +9,7 @@ packages=(
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
   clang libclang-rt-14-dev
   python3 patch patchutils gnuplot-nox chromium valgrind
-  libclblast-dev libclfft-dev liblapacke-dev libfftw3-dev
+  libclblast-dev libclfft-dev liblapacke-dev libfftw3-dev libvkfft-dev
 )
 
 missing=()
