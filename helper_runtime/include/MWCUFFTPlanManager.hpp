@@ -7,6 +7,8 @@
 #include "cufft.h"
 
 cufftHandle acquireCUFFTPlan(int rank, int* n, int* inembed, int istride, int idist, cufftType type, int batch);
+// The older GPU Coder form: `batch` transforms of length nelem, idist apart, unit stride.
+cufftHandle acquireCUFFTPlan(int nelem, cufftType type, int batch, int idist);
 
 namespace mw {
 inline void cufftExecC2CInPlace(cufftHandle plan, cufftComplex* data, int direction) {

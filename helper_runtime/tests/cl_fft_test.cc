@@ -4,6 +4,7 @@
 // (sub-buffer), and the plan-handle rules.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <vector>
@@ -125,6 +126,19 @@ template <class C> void c2c_strided_rows() {
   REQUIRE(d.upload(x));
   REQUIRE(exec_c2c<C>(plan, d.get(), d.get(), CUFFT_FORWARD) == CUFFT_SUCCESS);
   CHECK(relative_error(d.download(), want) <= tolerance<C>());
+  // The older acquireCUFFTPlan(nelem, type, batch, idist): the columns, a packed batch.
+  std::vector<C> want_cols(x.size());
+  for (int c = 0; c < cols; ++c) {
+    const auto wide = widen(std::vector<C>(x.begin() + c * rows, x.begin() + (c + 1) * rows));
+    const auto f = narrow<C>(dft(wide, {rows}, CUFFT_FORWARD));
+    std::copy(f.begin(), f.end(), want_cols.begin() + c * rows);
+  }
+  const cufftHandle col_plan = acquireCUFFTPlan(rows, c2c_type<C>(), cols, rows);
+  REQUIRE(col_plan != 0);
+  CHECK(col_plan != plan);
+  REQUIRE(d.upload(x));
+  REQUIRE(exec_c2c<C>(col_plan, d.get(), d.get(), CUFFT_FORWARD) == CUFFT_SUCCESS);
+  CHECK(relative_error(d.download(), want_cols) <= tolerance<C>());
 }
 
 template <class R> void real_round_trip() {

@@ -272,6 +272,11 @@ cufftHandle acquireCUFFTPlan(int rank, int* n, int* inembed, int istride, int id
   return plan;
 }
 
+cufftHandle acquireCUFFTPlan(int nelem, cufftType type, int batch, int idist) {
+  int n = nelem;
+  return acquireCUFFTPlan(1, &n, &n, 1, idist, type, batch);
+}
+
 void cufftGetErrorName(cufftResult result, const char** name) {
   if (!name) return;
   switch (result) {

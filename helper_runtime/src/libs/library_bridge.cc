@@ -73,17 +73,6 @@ bool LibraryCall::write(const DeviceRange& dst, const void* src, size_t bytes) {
   return false;
 }
 
-bool LibraryCall::finish() {
-  Runtime& rt = Runtime::instance();
-  if (m_enqueued && clFinish(m_queue) != CL_SUCCESS) {
-    set_library_error("clFinish failed after a library call");
-    return false;
-  }
-  if (rt.stream().synchronize() == cudaSuccess) return true;
-  set_library_error(std::string("synchronising the stream failed: ") + last_error_detail());
-  return false;
-}
-
 bool ContextWatch::changed(cl_context now) {
   if (now == m_seen) return false;
   m_seen = now;

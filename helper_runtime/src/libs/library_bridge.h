@@ -43,8 +43,6 @@ class LibraryCall {
   // Blocking transfers in stream order (through the runtime's stream, so profiling sees them).
   bool read(const DeviceRange& src, void* dst, size_t bytes);
   bool write(const DeviceRange& dst, const void* src, size_t bytes);
-  // Waits for everything enqueued so far (library commands included).
-  bool finish();
 
  private:
   std::unique_lock<std::mutex> m_lock;
