@@ -63,8 +63,12 @@ cufftResult baked_plan(LibraryCall& call, const FftLayout& l, Placement placemen
       return failure(CUFFT_SETUP_FAILED, "clfftSetup failed");
     r.setup = true;
     // Registered after the OpenCL implementation is loaded, so it runs before that tears down;
-    // clFFT otherwise warns at exit that its resources were not freed.
+    // clFFT otherwise warns at exit that its resources were not freed. Not under AddressSanitizer:
+    // clFFT 2.12's teardown deletes its actions through a base pointer of another size, which ASan
+    // reports as new-delete-type-mismatch (a clFFT bug; the process is exiting anyway).
+#if !defined(__SANITIZE_ADDRESS__)
     std::atexit([] { clfftTeardown(); });
+#endif
   }
   // Plans belong to a context: after a runtime restart the old ones are of no use. (Contexts the
   // watch has seen stay alive, so destroying the old plans is safe.)
