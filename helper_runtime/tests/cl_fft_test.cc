@@ -175,7 +175,54 @@ template <class R> void real_round_trip() {
   cufftDestroy(fwd);
   cufftDestroy(inv);
 }
+// In place, cuFFT's packed real layout pads each real row to 2 (n / 2 + 1) elements, so that the
+// n / 2 + 1 complex outputs fit where the row was.
+template <class R> void real_in_place() {
+  using C = std::complex<R>;
+  const int n = 10, batch = 3, half = n / 2 + 1, padded = 2 * half;
+  const auto x = random_vector<R>(static_cast<size_t>(n) * batch, 34);
+  std::vector<R> rows(static_cast<size_t>(padded) * batch, R(0));
+  std::vector<C> want;
+  for (int b = 0; b < batch; ++b) {
+    std::vector<cl> row(n);
+    for (int i = 0; i < n; ++i) rows[b * padded + i] = x[b * n + i], row[i] = x[b * n + i];
+    const auto f = dft(row, {n}, CUFFT_FORWARD);
+    for (int k = 0; k < half; ++k) want.push_back(narrow<C>({f[k]})[0]);
+  }
+  const bool dbl = std::is_same_v<R, double>;
+  cufftHandle fwd = 0, inv = 0;
+  REQUIRE(cufftPlan1d(&fwd, n, dbl ? CUFFT_D2Z : CUFFT_R2C, batch) == CUFFT_SUCCESS);
+  REQUIRE(cufftPlan1d(&inv, n, dbl ? CUFFT_Z2D : CUFFT_C2R, batch) == CUFFT_SUCCESS);
+  DeviceArray<R> d(rows.size());
+  REQUIRE(d.upload(rows));
+  auto* spec = reinterpret_cast<std::conditional_t<dbl, cufftDoubleComplex, cufftComplex>*>(d.get());
+  if constexpr (dbl)
+    REQUIRE(cufftExecD2Z(fwd, d.get(), spec) == CUFFT_SUCCESS);
+  else
+    REQUIRE(cufftExecR2C(fwd, d.get(), spec) == CUFFT_SUCCESS);
+  const auto raw = d.download();
+  std::vector<C> got(want.size());
+  for (size_t i = 0; i < got.size(); ++i) got[i] = C(raw[2 * i], raw[2 * i + 1]);
+  CHECK(relative_error(got, want) <= tolerance<C>());
+  if constexpr (dbl)
+    REQUIRE(cufftExecZ2D(inv, spec, d.get()) == CUFFT_SUCCESS);
+  else
+    REQUIRE(cufftExecC2R(inv, spec, d.get()) == CUFFT_SUCCESS);
+  const auto back = d.download();
+  std::vector<R> got_rows, want_rows;
+  for (int b = 0; b < batch; ++b)
+    for (int i = 0; i < n; ++i) got_rows.push_back(back[b * padded + i]), want_rows.push_back(n * x[b * n + i]);
+  CHECK(relative_error(got_rows, want_rows) <= tolerance<C>());
+  cufftDestroy(fwd);
+  cufftDestroy(inv);
+}
 }  // namespace
+
+TEST_CASE("cuFFT in-place real transforms use cuFFT's padded rows", "[cl][fft]") {
+  ScopedEnv env({});
+  real_in_place<float>();
+  real_in_place<double>();
+}
 
 TEST_CASE("cuFFT strided row transforms (acquireCUFFTPlan) and real transforms R2C/C2R, D2Z/Z2D", "[cl][fft]") {
   ScopedEnv env({});
