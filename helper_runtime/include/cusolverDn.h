@@ -1,5 +1,5 @@
 // cuSOLVER dense (cusolverDn) for translated host code, library gc2cl::solver: LU (getrf/getrs),
-// Cholesky (potrf/potrs) and QR (geqrf/ormqr) in single and double precision, with their
+// Cholesky (potrf/potrs) and QR (geqrf, ormqr / unmqr for complex) in S/D/C/Z, with their
 // _bufferSize queries. Today the work is done by host LAPACKE on the device data, in stream order:
 // the call waits for the commands before it, reads its operands, factors, and writes the results
 // and devInfo back before returning. _bufferSize answers what the solver really needs in device
@@ -25,7 +25,7 @@ cusolverStatus_t cusolverDnDestroy(cusolverDnHandle_t handle);
 void cusolverGetErrorName(cusolverStatus_t status, const char** name);
 void cusolverGetErrorString(cusolverStatus_t status, const char** text);
 
-#define GC2CL_SOLVER_DN(P, T)                                                                               \
+#define GC2CL_SOLVER_DN(P, T, Q)                                                                             \
   cusolverStatus_t cusolverDn##P##getrf_bufferSize(cusolverDnHandle_t h, int m, int n, T* A, int lda,       \
                                                    int* Lwork);                                             \
   cusolverStatus_t cusolverDn##P##getrf(cusolverDnHandle_t h, int m, int n, T* A, int lda, T* Workspace,    \
@@ -43,14 +43,16 @@ void cusolverGetErrorString(cusolverStatus_t status, const char** text);
                                                    int* Lwork);                                             \
   cusolverStatus_t cusolverDn##P##geqrf(cusolverDnHandle_t h, int m, int n, T* A, int lda, T* TAU,          \
                                         T* Workspace, int Lwork, int* devInfo);                             \
-  cusolverStatus_t cusolverDn##P##ormqr_bufferSize(cusolverDnHandle_t h, cublasSideMode_t side,             \
+  cusolverStatus_t cusolverDn##P##Q##_bufferSize(cusolverDnHandle_t h, cublasSideMode_t side,             \
                                                    cublasOperation_t trans, int m, int n, int k, const T* A, \
                                                    int lda, const T* tau, const T* C, int ldc, int* lwork); \
-  cusolverStatus_t cusolverDn##P##ormqr(cusolverDnHandle_t h, cublasSideMode_t side, cublasOperation_t trans, \
+  cusolverStatus_t cusolverDn##P##Q(cusolverDnHandle_t h, cublasSideMode_t side, cublasOperation_t trans, \
                                         int m, int n, int k, const T* A, int lda, const T* tau, T* C, int ldc, \
                                         T* work, int lwork, int* devInfo);
-GC2CL_SOLVER_DN(S, float)
-GC2CL_SOLVER_DN(D, double)
+// Q names the routine that applies Q from geqrf: ormqr (real) or unmqr (complex).
+GC2CL_SOLVER_DN(S, float, ormqr)
+GC2CL_SOLVER_DN(D, double, ormqr)
+GC2CL_SOLVER_DN(C, cuComplex, unmqr)
+GC2CL_SOLVER_DN(Z, cuDoubleComplex, unmqr)
 #undef GC2CL_SOLVER_DN
-
 #endif  // GC2CL_CUSOLVER_DN_H

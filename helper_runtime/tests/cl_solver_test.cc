@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -15,21 +16,35 @@
 
 namespace {
 
-#define GC2CL_DISPATCH(NAME, S, D)                                    \
+using cf = std::complex<float>;
+using cd = std::complex<double>;
+
+// std::complex pointers as cuSOLVER's complex types; every other argument as it is.
+template <class X> X cu(X x) { return x; }
+inline cuComplex* cu(cf* p) { return reinterpret_cast<cuComplex*>(p); }
+inline cuDoubleComplex* cu(cd* p) { return reinterpret_cast<cuDoubleComplex*>(p); }
+
+#define GC2CL_DISPATCH(NAME, S, D, C, Z)                              \
   template <class T, class... A> cusolverStatus_t NAME(A... a) {     \
-    if constexpr (std::is_same_v<T, float>) return S(a...);         \
-    else return D(a...);                                            \
+    if constexpr (std::is_same_v<T, float>) return S(cu(a)...);     \
+    else if constexpr (std::is_same_v<T, double>) return D(cu(a)...); \
+    else if constexpr (std::is_same_v<T, cf>) return C(cu(a)...);   \
+    else return Z(cu(a)...);                                        \
   }
-GC2CL_DISPATCH(getrf_size, cusolverDnSgetrf_bufferSize, cusolverDnDgetrf_bufferSize)
-GC2CL_DISPATCH(getrf, cusolverDnSgetrf, cusolverDnDgetrf)
-GC2CL_DISPATCH(getrs, cusolverDnSgetrs, cusolverDnDgetrs)
-GC2CL_DISPATCH(potrf_size, cusolverDnSpotrf_bufferSize, cusolverDnDpotrf_bufferSize)
-GC2CL_DISPATCH(potrf, cusolverDnSpotrf, cusolverDnDpotrf)
-GC2CL_DISPATCH(potrs, cusolverDnSpotrs, cusolverDnDpotrs)
-GC2CL_DISPATCH(geqrf_size, cusolverDnSgeqrf_bufferSize, cusolverDnDgeqrf_bufferSize)
-GC2CL_DISPATCH(geqrf, cusolverDnSgeqrf, cusolverDnDgeqrf)
-GC2CL_DISPATCH(ormqr_size, cusolverDnSormqr_bufferSize, cusolverDnDormqr_bufferSize)
-GC2CL_DISPATCH(ormqr, cusolverDnSormqr, cusolverDnDormqr)
+GC2CL_DISPATCH(getrf_size, cusolverDnSgetrf_bufferSize, cusolverDnDgetrf_bufferSize, cusolverDnCgetrf_bufferSize,
+               cusolverDnZgetrf_bufferSize)
+GC2CL_DISPATCH(getrf, cusolverDnSgetrf, cusolverDnDgetrf, cusolverDnCgetrf, cusolverDnZgetrf)
+GC2CL_DISPATCH(getrs, cusolverDnSgetrs, cusolverDnDgetrs, cusolverDnCgetrs, cusolverDnZgetrs)
+GC2CL_DISPATCH(potrf_size, cusolverDnSpotrf_bufferSize, cusolverDnDpotrf_bufferSize, cusolverDnCpotrf_bufferSize,
+               cusolverDnZpotrf_bufferSize)
+GC2CL_DISPATCH(potrf, cusolverDnSpotrf, cusolverDnDpotrf, cusolverDnCpotrf, cusolverDnZpotrf)
+GC2CL_DISPATCH(potrs, cusolverDnSpotrs, cusolverDnDpotrs, cusolverDnCpotrs, cusolverDnZpotrs)
+GC2CL_DISPATCH(geqrf_size, cusolverDnSgeqrf_bufferSize, cusolverDnDgeqrf_bufferSize, cusolverDnCgeqrf_bufferSize,
+               cusolverDnZgeqrf_bufferSize)
+GC2CL_DISPATCH(geqrf, cusolverDnSgeqrf, cusolverDnDgeqrf, cusolverDnCgeqrf, cusolverDnZgeqrf)
+GC2CL_DISPATCH(ormqr_size, cusolverDnSormqr_bufferSize, cusolverDnDormqr_bufferSize, cusolverDnCunmqr_bufferSize,
+               cusolverDnZunmqr_bufferSize)
+GC2CL_DISPATCH(ormqr, cusolverDnSormqr, cusolverDnDormqr, cusolverDnCunmqr, cusolverDnZunmqr)
 #undef GC2CL_DISPATCH
 
 struct Solver {
@@ -38,17 +53,28 @@ struct Solver {
   ~Solver() { cusolverDnDestroy(h); }
 };
 
+template <class T> T conj_if(T v, bool c) {
+  if constexpr (std::is_same_v<T, cf> || std::is_same_v<T, cd>) return c ? std::conj(v) : v;
+  return v;
+}
+
 // C = op(A) B for column-major matrices (dense, leading dimensions given).
-template <class T> std::vector<T> multiply(const std::vector<T>& a, int lda, bool ta, const std::vector<T>& b, int ldb,
-                                           int m, int k, int n) {
+template <class T> std::vector<T> multiply(const std::vector<T>& a, int lda, cublasOperation_t op,
+                                           const std::vector<T>& b, int ldb, int m, int k, int n) {
   std::vector<T> c(static_cast<size_t>(m) * n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < m; ++i) {
       T s = 0;
-      for (int p = 0; p < k; ++p) s += (ta ? a[p + i * lda] : a[i + p * lda]) * b[p + j * ldb];
+      for (int p = 0; p < k; ++p)
+        s += (op == CUBLAS_OP_N ? a[i + p * lda] : conj_if(a[p + i * lda], op == CUBLAS_OP_C)) * b[p + j * ldb];
       c[i + j * m] = s;
     }
   return c;
+}
+
+// The operation that undoes Q: Q^T for real, Q^H for complex.
+template <class T> constexpr cublasOperation_t adjoint() {
+  return std::is_same_v<T, cf> || std::is_same_v<T, cd> ? CUBLAS_OP_C : CUBLAS_OP_T;
 }
 
 // The leading rows x cols block of a column-major matrix, densely packed.
@@ -88,7 +114,7 @@ template <class T> void lu_solve(cublasOperation_t trans) {
       if (i == j) l[i + j * n] = 1;
       if (i <= j) u[i + j * n] = lu[i + j * lda];
     }
-  auto plu = multiply(l, n, false, u, n, n, n, n);
+  auto plu = multiply(l, n, CUBLAS_OP_N, u, n, n, n, n);
   for (int r = n - 1; r >= 0; --r)
     for (int j = 0; j < n; ++j) std::swap(plu[r + j * n], plu[(piv[r] - 1) + j * n]);
   CHECK(relative_error(plu, block(a, lda, n, n)) <= 10 * tolerance<T>());
@@ -98,7 +124,7 @@ template <class T> void lu_solve(cublasOperation_t trans) {
   CHECK(device_int(dinfo) == 0);
   // Residual: op(A) X must give back B.
   const auto x = db.download();
-  const auto ax = multiply(a, lda, trans != CUBLAS_OP_N, x, ldb, n, n, nrhs);
+  const auto ax = multiply(a, lda, trans, x, ldb, n, n, nrhs);
   INFO("trans " << trans);
   CHECK(relative_error(ax, block(b, ldb, n, nrhs)) <= 100 * tolerance<T>());
 }
@@ -116,23 +142,29 @@ template <class T> void lu_singular() {
 }
 }  // namespace
 
-TEST_CASE("cusolverDn?getrf / ?getrs: P L U = A, solves with N and T, devInfo on a singular matrix",
+TEST_CASE("cusolverDn?getrf / ?getrs in S/D/C/Z: P L U = A, solves with N, T (and C), devInfo on a singular matrix",
           "[cl][solver]") {
   ScopedEnv env({});
   lu_solve<double>(CUBLAS_OP_N);
   lu_solve<double>(CUBLAS_OP_T);
   lu_solve<float>(CUBLAS_OP_N);
   lu_solve<float>(CUBLAS_OP_T);
+  for (auto trans : {CUBLAS_OP_N, CUBLAS_OP_T, CUBLAS_OP_C}) {
+    lu_solve<cf>(trans);
+    lu_solve<cd>(trans);
+  }
   lu_singular<double>();
   lu_singular<float>();
+  lu_singular<cf>();
+  lu_singular<cd>();
 }
 
 namespace {
 template <class T> void cholesky(cublasFillMode_t uplo) {
   const int n = 6, lda = 7, nrhs = 2, ldb = 6;
-  // A = M^T M + n I is symmetric positive definite.
+  // A = M^H M + n I is Hermitian (symmetric) positive definite.
   const auto mm = random_vector<T>(static_cast<size_t>(n) * n, 24);
-  auto spd = multiply(mm, n, true, mm, n, n, n, n);
+  auto spd = multiply(mm, n, adjoint<T>(), mm, n, n, n, n);
   std::vector<T> a(static_cast<size_t>(lda) * n, T(99));  // the padding rows must stay untouched
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) a[i + j * lda] = spd[i + j * n] + (i == j ? T(n) : T(0));
@@ -147,22 +179,22 @@ template <class T> void cholesky(cublasFillMode_t uplo) {
   REQUIRE(potrf<T>(s.h, uplo, n, da.get(), lda, work.get(), lwork, dinfo.get()) == CUSOLVER_STATUS_SUCCESS);
   CHECK(device_int(dinfo) == 0);
   const auto f = da.download();
-  // L L^T (lower) or U^T U (upper) from the factor's triangle must give back A.
+  // L L^H (lower) or U^H U (upper) from the factor's triangle must give back A.
   std::vector<T> tri(static_cast<size_t>(n) * n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
       if (uplo == CUBLAS_FILL_MODE_LOWER ? i >= j : i <= j) tri[i + j * n] = f[i + j * lda];
   std::vector<T> tri_t(tri.size());
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) tri_t[i + j * n] = tri[j + i * n];
-  const auto rebuilt = uplo == CUBLAS_FILL_MODE_LOWER ? multiply(tri, n, false, tri_t, n, n, n, n)
-                                                      : multiply(tri_t, n, false, tri, n, n, n, n);
+    for (int i = 0; i < n; ++i) tri_t[i + j * n] = conj_if(tri[j + i * n], true);
+  const auto rebuilt = uplo == CUBLAS_FILL_MODE_LOWER ? multiply(tri, n, CUBLAS_OP_N, tri_t, n, n, n, n)
+                                                      : multiply(tri_t, n, CUBLAS_OP_N, tri, n, n, n, n);
   CHECK(relative_error(rebuilt, block(a, lda, n, n)) <= 10 * tolerance<T>());
   CHECK(f[n] == T(99));  // row n of column 0 lies between lda-strided columns
 
   REQUIRE(potrs<T>(s.h, uplo, n, nrhs, da.get(), lda, db.get(), ldb, dinfo.get()) == CUSOLVER_STATUS_SUCCESS);
   CHECK(device_int(dinfo) == 0);
-  const auto ax = multiply(a, lda, false, db.download(), ldb, n, n, nrhs);
+  const auto ax = multiply(a, lda, CUBLAS_OP_N, db.download(), ldb, n, n, nrhs);
   INFO("uplo " << uplo);
   CHECK(relative_error(ax, block(b, ldb, n, nrhs)) <= 100 * tolerance<T>());
 }
@@ -179,15 +211,18 @@ template <class T> void cholesky_indefinite() {
 }
 }  // namespace
 
-TEST_CASE("cusolverDn?potrf / ?potrs: L L^T = A, U^T U = A, residuals, devInfo on an indefinite matrix",
+TEST_CASE("cusolverDn?potrf / ?potrs in S/D/C/Z: L L^H = A, U^H U = A, residuals, devInfo on an indefinite matrix",
           "[cl][solver]") {
   ScopedEnv env({});
   for (auto uplo : {CUBLAS_FILL_MODE_LOWER, CUBLAS_FILL_MODE_UPPER}) {
     cholesky<double>(uplo);
     cholesky<float>(uplo);
+    cholesky<cf>(uplo);
+    cholesky<cd>(uplo);
   }
   cholesky_indefinite<double>();
   cholesky_indefinite<float>();
+  cholesky_indefinite<cd>();
 }
 
 namespace {
@@ -203,11 +238,11 @@ template <class T> void qr() {
   DeviceArray<T> work(static_cast<size_t>(lwork));
   REQUIRE(geqrf<T>(s.h, m, n, da.get(), lda, dtau.get(), work.get(), lwork, dinfo.get()) == CUSOLVER_STATUS_SUCCESS);
   CHECK(device_int(dinfo) == 0);
-  // Q^T A must be R: geqrf's upper triangle, zeros below.
-  REQUIRE(ormqr_size<T>(s.h, CUBLAS_SIDE_LEFT, CUBLAS_OP_T, m, n, n, da.get(), lda, dtau.get(), dc.get(), lda,
+  // Q^T A (Q^H A) must be R: geqrf's upper triangle, zeros below.
+  REQUIRE(ormqr_size<T>(s.h, CUBLAS_SIDE_LEFT, adjoint<T>(), m, n, n, da.get(), lda, dtau.get(), dc.get(), lda,
                         &lwork_ormqr) == CUSOLVER_STATUS_SUCCESS);
   DeviceArray<T> work2(static_cast<size_t>(lwork_ormqr));
-  REQUIRE(ormqr<T>(s.h, CUBLAS_SIDE_LEFT, CUBLAS_OP_T, m, n, n, da.get(), lda, dtau.get(), dc.get(), lda, work2.get(),
+  REQUIRE(ormqr<T>(s.h, CUBLAS_SIDE_LEFT, adjoint<T>(), m, n, n, da.get(), lda, dtau.get(), dc.get(), lda, work2.get(),
                    lwork_ormqr, dinfo.get()) == CUSOLVER_STATUS_SUCCESS);
   CHECK(device_int(dinfo) == 0);
   const auto f = da.download(), qta = dc.download();
@@ -222,10 +257,12 @@ template <class T> void qr() {
 }
 }  // namespace
 
-TEST_CASE("cusolverDn?geqrf / ?ormqr: Q^T A = R and Q R = A on a tall matrix", "[cl][solver]") {
+TEST_CASE("cusolverDn?geqrf / ?ormqr / ?unmqr: Q^T A = R (Q^H A) and Q R = A on a tall matrix", "[cl][solver]") {
   ScopedEnv env({});
   qr<double>();
   qr<float>();
+  qr<cf>();
+  qr<cd>();
 }
 
 TEST_CASE("cuSOLVER argument and workspace errors", "[cl][solver]") {
@@ -245,6 +282,9 @@ TEST_CASE("cuSOLVER argument and workspace errors", "[cl][solver]") {
         CUSOLVER_STATUS_INVALID_VALUE);  // a host workspace
   CHECK(cusolverDnDgetrf(s.h, 5, 4, a.get(), 5, work.get(), piv.get(), info.get()) ==
         CUSOLVER_STATUS_INVALID_VALUE);  // A runs past its allocation
+  DeviceArray<cuDoubleComplex> z(16), zwork(1), ztau(4);
+  CHECK(cusolverDnZunmqr(s.h, CUBLAS_SIDE_LEFT, CUBLAS_OP_T, 4, 4, 4, z.get(), 4, ztau.get(), z.get(), 4, zwork.get(),
+                         1, info.get()) == CUSOLVER_STATUS_INVALID_VALUE);  // unmqr takes N or C, not T
   const char* name = nullptr;
   cusolverGetErrorName(CUSOLVER_STATUS_INVALID_VALUE, &name);
   CHECK(std::string(name) == "CUSOLVER_STATUS_INVALID_VALUE");
@@ -269,7 +309,7 @@ TEST_CASE("MWCUSOLVERUtils workspace flow, in stream order with two sub-device q
           CUSOLVER_STATUS_SUCCESS);
   REQUIRE(cusolverDnDgetrs(getCuSolverGlobalHandle(), CUBLAS_OP_N, n, 1, da.get(), n, dpiv.get(), db.get(), n,
                            dinfo.get()) == CUSOLVER_STATUS_SUCCESS);
-  CHECK(relative_error(multiply(a, n, false, db.download(), n, n, n, 1), b) <= 1e-12);
+  CHECK(relative_error(multiply(a, n, CUBLAS_OP_N, db.download(), n, n, n, 1), b) <= 1e-12);
   cusolverDestroyWorkspace();
   cusolverEnsureDestruction();
 }

@@ -3,6 +3,7 @@
 // (solver_backend.h).
 #include <new>
 #include <string>
+#include <type_traits>
 
 #include "library_bridge.h"
 #include "solver_backend.h"
@@ -36,7 +37,13 @@ bool valid_uplo(cublasFillMode_t u) { return u == CUBLAS_FILL_MODE_LOWER || u ==
 bool valid_side(cublasSideMode_t s) { return s == CUBLAS_SIDE_LEFT || s == CUBLAS_SIDE_RIGHT; }
 
 template <class T> constexpr Precision precision() {
-  return sizeof(T) == sizeof(float) ? Precision::single : Precision::double_;
+  if constexpr (std::is_same_v<T, float>) return Precision::single;
+  else if constexpr (std::is_same_v<T, double>) return Precision::double_;
+  else if constexpr (std::is_same_v<T, cuComplex>) return Precision::complex_single;
+  else return Precision::complex_double;
+}
+template <class T> constexpr bool is_complex() {
+  return std::is_same_v<T, cuComplex> || std::is_same_v<T, cuDoubleComplex>;
 }
 
 // The workspace the backend promised: Lwork (where the routine takes one) and the buffer itself
@@ -120,8 +127,9 @@ template <class T> cusolverStatus_t ormqr(cusolverDnHandle_t h, cublasSideMode_t
   std::string bad = check_dims(m, n, lda, order);
   if (bad.empty() && (k < 0 || k > order)) bad = "k outside [0, rows of Q]";
   if (bad.empty() && ldc < at_least_1(m)) bad = "ldc below max(1, m)";
-  if (bad.empty() && (!valid_side(side) || (trans != CUBLAS_OP_N && trans != CUBLAS_OP_T)))
-    bad = "side or trans invalid (real ormqr takes CUBLAS_OP_N or CUBLAS_OP_T)";
+  const cublasOperation_t adjoint = is_complex<T>() ? CUBLAS_OP_C : CUBLAS_OP_T;
+  if (bad.empty() && (!valid_side(side) || (trans != CUBLAS_OP_N && trans != adjoint)))
+    bad = "side or trans invalid (ormqr takes CUBLAS_OP_N or CUBLAS_OP_T, unmqr CUBLAS_OP_N or CUBLAS_OP_C)";
   if (!bad.empty()) return invalid("cusolverDn?ormqr", bad);
   const cusolverStatus_t w = check_workspace("cusolverDn?ormqr", Routine::ormqr, precision<T>(), m, n, work, lwork);
   return w != CUSOLVER_STATUS_SUCCESS
@@ -171,7 +179,7 @@ void cusolverGetErrorString(cusolverStatus_t status, const char** text) {
   *text = status == CUSOLVER_STATUS_SUCCESS ? "success" : (*detail ? detail : "cuSOLVER error");
 }
 
-#define GC2CL_SOLVER_DN(P, T)                                                                               \
+#define GC2CL_SOLVER_DN(P, T, Q)                                                                             \
   cusolverStatus_t cusolverDn##P##getrf_bufferSize(cusolverDnHandle_t h, int m, int n, T*, int, int* Lwork) { \
     return buffer_size<T>(h, Routine::getrf, m, n, Lwork);                                                  \
   }                                                                                                         \
@@ -203,16 +211,18 @@ void cusolverGetErrorString(cusolverStatus_t status, const char** text) {
                                         T* Workspace, int Lwork, int* devInfo) {                            \
     return geqrf(h, m, n, A, lda, TAU, Workspace, Lwork, devInfo);                                          \
   }                                                                                                         \
-  cusolverStatus_t cusolverDn##P##ormqr_bufferSize(cusolverDnHandle_t h, cublasSideMode_t, cublasOperation_t, \
+  cusolverStatus_t cusolverDn##P##Q##_bufferSize(cusolverDnHandle_t h, cublasSideMode_t, cublasOperation_t, \
                                                    int m, int n, int, const T*, int, const T*, const T*, int, \
                                                    int* lwork) {                                            \
     return buffer_size<T>(h, Routine::ormqr, m, n, lwork);                                                  \
   }                                                                                                         \
-  cusolverStatus_t cusolverDn##P##ormqr(cusolverDnHandle_t h, cublasSideMode_t side, cublasOperation_t trans, \
+  cusolverStatus_t cusolverDn##P##Q(cusolverDnHandle_t h, cublasSideMode_t side, cublasOperation_t trans, \
                                         int m, int n, int k, const T* A, int lda, const T* tau, T* C, int ldc, \
                                         T* work, int lwork, int* devInfo) {                                 \
     return ormqr(h, side, trans, m, n, k, A, lda, tau, C, ldc, work, lwork, devInfo);                       \
   }
-GC2CL_SOLVER_DN(S, float)
-GC2CL_SOLVER_DN(D, double)
+GC2CL_SOLVER_DN(S, float, ormqr)
+GC2CL_SOLVER_DN(D, double, ormqr)
+GC2CL_SOLVER_DN(C, cuComplex, unmqr)
+GC2CL_SOLVER_DN(Z, cuDoubleComplex, unmqr)
 #undef GC2CL_SOLVER_DN

@@ -11,10 +11,18 @@
 namespace gc2cl {
 namespace solver {
 
-enum class Precision { single, double_ };
+enum class Precision { single, double_, complex_single, complex_double };
 enum class Routine { getrf, potrf, geqrf, ormqr };
 
-inline size_t element_size(Precision p) { return p == Precision::single ? sizeof(float) : sizeof(double); }
+inline size_t element_size(Precision p) {
+  switch (p) {
+    case Precision::single: return sizeof(float);
+    case Precision::double_: return sizeof(double);
+    case Precision::complex_single: return 2 * sizeof(float);
+    case Precision::complex_double: return 2 * sizeof(double);
+  }
+  return sizeof(double);
+}
 
 // Arguments have been checked (dimensions, leading dimensions, enums) before any call; pointers
 // are device addresses the backend resolves itself. Each call writes devInfo like cuSOLVER: 0,
@@ -31,6 +39,7 @@ class DenseSolverBackend {
   virtual cusolverStatus_t potrs(Precision p, cublasFillMode_t uplo, int n, int nrhs, const void* A, int lda,
                                  void* B, int ldb, int* info) = 0;
   virtual cusolverStatus_t geqrf(Precision p, int m, int n, void* A, int lda, void* tau, int* info) = 0;
+  // ormqr for real precisions, unmqr for complex ones (trans CUBLAS_OP_C there).
   virtual cusolverStatus_t ormqr(Precision p, cublasSideMode_t side, cublasOperation_t trans, int m, int n, int k,
                                  const void* A, int lda, const void* tau, void* C, int ldc, int* info) = 0;
 };

@@ -1,6 +1,11 @@
 // The host DenseSolverBackend: each call, under the runtime's lock, reads its operands from device
 // memory through the stream (so every command enqueued before has completed), runs LAPACKE on
 // them, and writes the results and devInfo back through the stream, in order.
+// LAPACKE's complex arguments as std::complex (same layout as cuComplex).
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <complex>
+
 #include <lapacke.h>
 
 #include <string>
@@ -97,6 +102,33 @@ lapack_int ormqr(char s, char t, int m, int n, int k, const double* a, int lda, 
   return LAPACKE_dormqr(LAPACK_COL_MAJOR, s, t == 'C' ? 'T' : t, m, n, k, a, lda, tau, c, ldc);
 }
 
+using cf = std::complex<float>;
+using cd = std::complex<double>;
+lapack_int getrf(int m, int n, cf* a, int lda, lapack_int* ipiv) { return LAPACKE_cgetrf(LAPACK_COL_MAJOR, m, n, a, lda, ipiv); }
+lapack_int getrf(int m, int n, cd* a, int lda, lapack_int* ipiv) { return LAPACKE_zgetrf(LAPACK_COL_MAJOR, m, n, a, lda, ipiv); }
+lapack_int getrs(char t, int n, int nrhs, const cf* a, int lda, const lapack_int* ipiv, cf* b, int ldb) {
+  return LAPACKE_cgetrs(LAPACK_COL_MAJOR, t, n, nrhs, a, lda, ipiv, b, ldb);
+}
+lapack_int getrs(char t, int n, int nrhs, const cd* a, int lda, const lapack_int* ipiv, cd* b, int ldb) {
+  return LAPACKE_zgetrs(LAPACK_COL_MAJOR, t, n, nrhs, a, lda, ipiv, b, ldb);
+}
+lapack_int potrf(char u, int n, cf* a, int lda) { return LAPACKE_cpotrf(LAPACK_COL_MAJOR, u, n, a, lda); }
+lapack_int potrf(char u, int n, cd* a, int lda) { return LAPACKE_zpotrf(LAPACK_COL_MAJOR, u, n, a, lda); }
+lapack_int potrs(char u, int n, int nrhs, const cf* a, int lda, cf* b, int ldb) {
+  return LAPACKE_cpotrs(LAPACK_COL_MAJOR, u, n, nrhs, a, lda, b, ldb);
+}
+lapack_int potrs(char u, int n, int nrhs, const cd* a, int lda, cd* b, int ldb) {
+  return LAPACKE_zpotrs(LAPACK_COL_MAJOR, u, n, nrhs, a, lda, b, ldb);
+}
+lapack_int geqrf(int m, int n, cf* a, int lda, cf* tau) { return LAPACKE_cgeqrf(LAPACK_COL_MAJOR, m, n, a, lda, tau); }
+lapack_int geqrf(int m, int n, cd* a, int lda, cd* tau) { return LAPACKE_zgeqrf(LAPACK_COL_MAJOR, m, n, a, lda, tau); }
+lapack_int ormqr(char s, char t, int m, int n, int k, const cf* a, int lda, const cf* tau, cf* c, int ldc) {
+  return LAPACKE_cunmqr(LAPACK_COL_MAJOR, s, t, m, n, k, a, lda, tau, c, ldc);
+}
+lapack_int ormqr(char s, char t, int m, int n, int k, const cd* a, int lda, const cd* tau, cd* c, int ldc) {
+  return LAPACKE_zunmqr(LAPACK_COL_MAJOR, s, t, m, n, k, a, lda, tau, c, ldc);
+}
+
 // The entry points checked every argument, so LAPACKE rejecting one is a bug here.
 cusolverStatus_t rejected(const char* routine, lapack_int r) {
   set_library_error(std::string("LAPACKE ") + routine + " rejected argument " + std::to_string(-r));
@@ -178,32 +210,40 @@ template <class T> cusolverStatus_t do_ormqr(cublasSideMode_t side, cublasOperat
   return t.status();
 }
 
+// Calls f with a value of the element type `p` names.
+template <class F> cusolverStatus_t dispatch(Precision p, F&& f) {
+  switch (p) {
+    case Precision::single: return f(float{});
+    case Precision::double_: return f(double{});
+    case Precision::complex_single: return f(cf{});
+    case Precision::complex_double: return f(cd{});
+  }
+  return CUSOLVER_STATUS_INTERNAL_ERROR;
+}
+
 class LapackeBackend : public DenseSolverBackend {
  public:
   int workspace_elements(Routine, Precision, int, int) const override { return 1; }  // works on host copies
   cusolverStatus_t getrf(Precision p, int m, int n, void* A, int lda, int* ipiv, int* info) override {
-    return p == Precision::single ? do_getrf<float>(m, n, A, lda, ipiv, info) : do_getrf<double>(m, n, A, lda, ipiv, info);
+    return dispatch(p, [&](auto t) { return do_getrf<decltype(t)>(m, n, A, lda, ipiv, info); });
   }
   cusolverStatus_t getrs(Precision p, cublasOperation_t trans, int n, int nrhs, const void* A, int lda, const int* ipiv,
                          void* B, int ldb, int* info) override {
-    return p == Precision::single ? do_getrs<float>(trans, n, nrhs, A, lda, ipiv, B, ldb, info)
-                                  : do_getrs<double>(trans, n, nrhs, A, lda, ipiv, B, ldb, info);
+    return dispatch(p, [&](auto t) { return do_getrs<decltype(t)>(trans, n, nrhs, A, lda, ipiv, B, ldb, info); });
   }
   cusolverStatus_t potrf(Precision p, cublasFillMode_t uplo, int n, void* A, int lda, int* info) override {
-    return p == Precision::single ? do_potrf<float>(uplo, n, A, lda, info) : do_potrf<double>(uplo, n, A, lda, info);
+    return dispatch(p, [&](auto t) { return do_potrf<decltype(t)>(uplo, n, A, lda, info); });
   }
   cusolverStatus_t potrs(Precision p, cublasFillMode_t uplo, int n, int nrhs, const void* A, int lda, void* B, int ldb,
                          int* info) override {
-    return p == Precision::single ? do_potrs<float>(uplo, n, nrhs, A, lda, B, ldb, info)
-                                  : do_potrs<double>(uplo, n, nrhs, A, lda, B, ldb, info);
+    return dispatch(p, [&](auto t) { return do_potrs<decltype(t)>(uplo, n, nrhs, A, lda, B, ldb, info); });
   }
   cusolverStatus_t geqrf(Precision p, int m, int n, void* A, int lda, void* tau, int* info) override {
-    return p == Precision::single ? do_geqrf<float>(m, n, A, lda, tau, info) : do_geqrf<double>(m, n, A, lda, tau, info);
+    return dispatch(p, [&](auto t) { return do_geqrf<decltype(t)>(m, n, A, lda, tau, info); });
   }
   cusolverStatus_t ormqr(Precision p, cublasSideMode_t side, cublasOperation_t trans, int m, int n, int k,
                          const void* A, int lda, const void* tau, void* C, int ldc, int* info) override {
-    return p == Precision::single ? do_ormqr<float>(side, trans, m, n, k, A, lda, tau, C, ldc, info)
-                                  : do_ormqr<double>(side, trans, m, n, k, A, lda, tau, C, ldc, info);
+    return dispatch(p, [&](auto t) { return do_ormqr<decltype(t)>(side, trans, m, n, k, A, lda, tau, C, ldc, info); });
   }
 };
 

@@ -28,22 +28,26 @@ rules:
     scope: host
     status: partial
     description: cuSOLVER dense LU / Cholesky / QR calls run on host LAPACKE (gc2cl::solver); other cusolver entry points are reported
-    note: "emulated: getrf/getrs/potrf/potrs/geqrf/ormqr and their _bufferSize in S/D, MWCUSOLVERUtils workspace; see helper_runtime/include/cusolverDn.h"
+    note: "emulated: getrf/getrs/potrf/potrs/geqrf and their _bufferSize in S/D/C/Z, ormqr (S/D) and unmqr (C/Z), MWCUSOLVERUtils workspace; see helper_runtime/include/cusolverDn.h"
     pattern: '\b(?P<f>cusolver[A-Z]\w*|cusolverInitWorkspace|cusolverCheck|getCusolverGlobalHandle)\s*\('
     where:
-      f: {not_matches: 'cusolverDn(Create|Destroy|[SD](getrf|potrf|geqrf|ormqr)(_bufferSize)?|[SD](getrs|potrs))|cusolver(EnsureInitialization|EnsureDestruction|InitWorkspace|DestroyWorkspace|Check|GetErrorName|GetErrorString)|getCu[sS]olverGlobalHandle'}
+      f: {not_matches: 'cusolverDn(Create|Destroy|[SDCZ](getrf|potrf|geqrf)(_bufferSize)?|[SD]ormqr(_bufferSize)?|[CZ]unmqr(_bufferSize)?|[SDCZ](getrs|potrs))|cusolver(EnsureInitialization|EnsureDestruction|InitWorkspace|DestroyWorkspace|Check|GetErrorName|GetErrorString)|getCu[sS]olverGlobalHandle'}
     message: 'cuSOLVER call is not emulated by gc2cl::solver'
     hint: use an emulated routine (see cusolverDn.h in helper_runtime/include), or solve on the host with LAPACKE
     code: GC2CL-W212
     examples:
-      - input: "cusolverCheck(cusolverDnZgetrf(getCuSolverGlobalHandle(), 4, 4, (cuDoubleComplex *)&(*gpu_A)[0], 4, (cuDoubleComplex *)getCuSolverWorkspaceBuff(), &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
-        expect: "cusolverCheck(cusolverDnZgetrf(getCuSolverGlobalHandle(), 4, 4, (cuDoubleComplex *)&(*gpu_A)[0], 4, (cuDoubleComplex *)getCuSolverWorkspaceBuff(), &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - input: "cusolverCheck(cusolverDnDsyevd(getCuSolverGlobalHandle(), CUSOLVER_EIG_MODE_VECTOR, CUBLAS_FILL_MODE_LOWER, 4, (double *)&(*gpu_A)[0], 4, (double *)&(*gpu_W)[0], (double *)getCuSolverWorkspaceBuff(), *getCuSolverWorkspaceReq(), gpu_info), __FILE__, __LINE__);"
+        expect: "cusolverCheck(cusolverDnDsyevd(getCuSolverGlobalHandle(), CUSOLVER_EIG_MODE_VECTOR, CUBLAS_FILL_MODE_LOWER, 4, (double *)&(*gpu_A)[0], 4, (double *)&(*gpu_W)[0], (double *)getCuSolverWorkspaceBuff(), *getCuSolverWorkspaceReq(), gpu_info), __FILE__, __LINE__);"
+      - input: "cusolverDnZungqr(h, 4, 4, 4, A, 4, tau, work, lwork, info);"
+        expect: "cusolverDnZungqr(h, 4, 4, 4, A, 4, tau, work, lwork, info);"
       - input: "cusolverDnDgesvd(h, 'A', 'A', 4, 4, A, 4, S, U, 4, VT, 4, work, lwork, rwork, info);"
         expect: "cusolverDnDgesvd(h, 'A', 'A', 4, 4, A, 4, S, U, 4, VT, 4, work, lwork, rwork, info);"
     untouched:
       - "cusolverCheck(cusolverDnDgetrf(getCusolverGlobalHandle(), 4, 4, (double *)&(*gpu_A)[0], 4, (double *)cusolverWorkspaceBuff, &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
       - "cusolverDnSpotrf_bufferSize(getCuSolverGlobalHandle(), CUBLAS_FILL_MODE_UPPER, 5, (float *)&(*gpu_x)[0], 5, getCuSolverWorkspaceReq());"
       - "cusolverInitWorkspace();"
+      - "cusolverCheck(cusolverDnZgetrf(getCuSolverGlobalHandle(), 4, 4, (cuDoubleComplex *)&(*gpu_A)[0], 4, (cuDoubleComplex *)getCuSolverWorkspaceBuff(), &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - "cusolverDnCunmqr(h, CUBLAS_SIDE_LEFT, CUBLAS_OP_C, 4, 1, 4, A, 4, tau, B, 4, work, lwork, info);"
       - "/* cusolverDnDgesvd(h) */"
       - "int cusolver_ok;"
   - id: libraries/cufft
