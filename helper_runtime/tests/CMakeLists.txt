@@ -75,7 +75,7 @@ catch_discover_tests(gc2cl_solver_cl_tests TEST_PREFIX "runtime.solver."
 endif()
 
 if(TARGET gc2cl_fft)
-add_executable(gc2cl_fft_cl_tests cl_test_main.cc cl_fft_test.cc)
+add_executable(gc2cl_fft_cl_tests cl_test_main.cc cl_fft_test.cc asan_defaults_no_dtls.cc)
 target_compile_definitions(gc2cl_fft_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
 target_link_libraries(gc2cl_fft_cl_tests PRIVATE gc2cl::fft Catch2::Catch2)
