@@ -52,7 +52,70 @@ target_link_libraries(gc2cl_runtime PUBLIC gc2cl_runtime_core OpenCL::OpenCL Thr
 set_target_properties(gc2cl_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gc2cl_warnings(gc2cl_runtime)
 
+
+# The library emulations, one target each so that an export links only the libraries it calls:
+#   gc2cl::blas    cuBLAS over CLBlast          (cublas_v2.h, MWCUBLASUtils.hpp)
+#   gc2cl::fft     cuFFT over clFFT             (cufft.h, MWCUFFTPlanManager.hpp)
+#   gc2cl::solver  cuSOLVER dense over LAPACKE  (cusolverDn.h, MWCUSOLVERUtils.hpp)
+# All three reach the runtime through gc2cl_library_bridge (src/libs/library_bridge.h).
+add_library(gc2cl_library_bridge STATIC src/libs/library_bridge.cc)
+target_include_directories(gc2cl_library_bridge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(gc2cl_library_bridge PUBLIC CL_TARGET_OPENCL_VERSION=120)
+target_link_libraries(gc2cl_library_bridge PUBLIC gc2cl_runtime)
+set_target_properties(gc2cl_library_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_library_bridge)
+
+# Each is built where its library is installed (tools/setup.sh installs all three); an out-dir that
+# calls a missing one fails at configure time, naming the target.
+find_package(PkgConfig REQUIRED)
+find_package(CLBlast QUIET)
+if(CLBlast_FOUND)
+add_library(gc2cl_blas STATIC
+  src/libs/blas_call.cc
+  src/libs/blas_handle.cc
+  src/libs/blas_level1.cc
+  src/libs/blas_level23.cc
+  src/libs/mw_cublas_utils.cc
+)
+add_library(gc2cl::blas ALIAS gc2cl_blas)
+target_link_libraries(gc2cl_blas PUBLIC gc2cl_library_bridge PRIVATE clblast)
+set_target_properties(gc2cl_blas PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_blas)
+else()
+  message(STATUS "CLBlast not found: gc2cl::blas (cuBLAS emulation) is not built")
+endif()
+
+pkg_check_modules(LAPACKE QUIET IMPORTED_TARGET lapacke)
+if(LAPACKE_FOUND)
+add_library(gc2cl_solver STATIC
+  src/libs/cusolver_api.cc
+  src/libs/mw_cusolver_utils.cc
+  src/libs/solver_lapacke.cc
+)
+add_library(gc2cl::solver ALIAS gc2cl_solver)
+target_link_libraries(gc2cl_solver PUBLIC gc2cl_library_bridge PRIVATE PkgConfig::LAPACKE)
+set_target_properties(gc2cl_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_solver)
+else()
+  message(STATUS "LAPACKE not found: gc2cl::solver (cuSOLVER emulation) is not built")
+endif()
+
+find_package(clFFT QUIET)
+if(clFFT_FOUND)
+add_library(gc2cl_fft STATIC
+  src/libs/fft_layout.cc
+  src/libs/fft_plans.cc
+)
+add_library(gc2cl::fft ALIAS gc2cl_fft)
+target_include_directories(gc2cl_fft PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gc2cl_fft PUBLIC gc2cl_library_bridge PRIVATE clFFT)
+set_target_properties(gc2cl_fft PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_fft)
+else()
+  message(STATUS "clFFT not found: gc2cl::fft (cuFFT emulation) is not built")
+endif()
+
+add_subdirectory(bench)
 if(GC2CL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)

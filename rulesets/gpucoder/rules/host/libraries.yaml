@@ -2,48 +2,76 @@ rules:
   - id: libraries/cublas
     phase: report
     scope: host
-    status: unsupported
-    description: cuBLAS calls (cublasSgemm, cublasZgemm, cublasCreate, getCublasGlobalHandle, cublasCheck) are reported
-    pattern: '\b(?P<f>cublas[A-Z]\w*|getCublasGlobalHandle|cublasCheck)\s*\('
-    message: 'cuBLAS call is not translated (unsupported library use)'
-    hint: replace it by a CPU BLAS call on host data, or regenerate without the cuBLAS option
+    status: partial
+    description: cuBLAS calls run on CLBlast (gc2cl::blas); entry points outside the emulated set (batched, symmetric, legacy API, ...) are reported
+    note: "emulated: handles, pointer modes, axpy/copy/swap/scal/dot/nrm2/asum/i?amax/i?amin, gemv, ger, gemm, trsm in S/D/C/Z; see helper_runtime/include/cublas_v2.h"
+    pattern: '\b(?P<f>cublas[A-Z]\w*|getCublasGlobalHandle)\s*\('
+    where:
+      f: {not_matches: 'cublas(Create|Destroy|[GS]etPointerMode|GetStatusName|GetStatusString|GetErrorName|GetErrorString|EnsureInitialization|EnsureDestruction|Check|[SDCZ](axpy|copy|swap|scal|gemv|gemm|trsm)|I[sdcz]am(ax|in)|[SD]dot|[CZ]dot[uc]|[SD]nrm2|Scnrm2|Dznrm2|[SD]asum|Scasum|Dzasum|[SD]ger|[CZ]ger[uc])|getCublasGlobalHandle'}
+    message: 'cuBLAS call is not emulated by gc2cl::blas'
+    hint: call an emulated routine (see cublas_v2.h in helper_runtime/include), or compute it in a kernel
     code: GC2CL-W211
     examples:
-      - input: "cublasCheck(cublasDgemm(getCublasGlobalHandle(), CUBLAS_OP_N, CUBLAS_OP_N, 3, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, (double *)&(*gpu_b)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
-        expect: "cublasCheck(cublasDgemm(getCublasGlobalHandle(), CUBLAS_OP_N, CUBLAS_OP_N, 3, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, (double *)&(*gpu_b)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+      - input: "cublasCheck(cublasDsyrk(getCublasGlobalHandle(), CUBLAS_FILL_MODE_LOWER, CUBLAS_OP_N, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+        expect: "cublasCheck(cublasDsyrk(getCublasGlobalHandle(), CUBLAS_FILL_MODE_LOWER, CUBLAS_OP_N, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+      - input: "cublasSgemmBatched(h, CUBLAS_OP_N, CUBLAS_OP_N, 2, 2, 2, &a, A, 2, B, 2, &b, C, 2, 4);"
+        expect: "cublasSgemmBatched(h, CUBLAS_OP_N, CUBLAS_OP_N, 2, 2, 2, &a, A, 2, B, 2, &b, C, 2, 4);"
     untouched:
-      - "// cublasSgemm(handle, ...)"
+      - "cublasCheck(cublasDgemm(getCublasGlobalHandle(), CUBLAS_OP_N, CUBLAS_OP_N, 3, 3, 3, &alpha1, (double *)&(*gpu_a)[0], 3, (double *)&(*gpu_b)[0], 3, &beta1, (double *)&(*gpu_c)[0], 3), __FILE__, __LINE__);"
+      - "cublasEnsureInitialization(CUBLAS_POINTER_MODE_HOST);"
+      - "cublasIsamin(getCublasGlobalHandle(), 8, (float *)&(*gpu_x)[0], 1, &idx);"
+      - "// cublasSsyrk(handle, ...)"
       - "int cublas_count = 0;"
-      - "printf(\"cublasSgemm(\");"
+      - "printf(\"cublasSsyrk(\");"
   - id: libraries/cusolver
     phase: report
     scope: host
-    status: unsupported
-    description: cuSOLVER calls (getrf/getrs/potrf/ormqr, bufferSize, cusolverInitWorkspace, cusolverCheck) are reported
+    status: partial
+    description: cuSOLVER dense LU / Cholesky / QR calls run on host LAPACKE (gc2cl::solver); other cusolver entry points are reported
+    note: "emulated: getrf/getrs/potrf/potrs/geqrf and their _bufferSize in S/D/C/Z, ormqr (S/D) and unmqr (C/Z), MWCUSOLVERUtils workspace; see helper_runtime/include/cusolverDn.h"
     pattern: '\b(?P<f>cusolver[A-Z]\w*|cusolverInitWorkspace|cusolverCheck|getCusolverGlobalHandle)\s*\('
-    message: 'cuSOLVER call is not translated (unsupported library use)'
-    hint: solve on the host with LAPACK(E), or regenerate without cuSOLVER
+    where:
+      f: {not_matches: 'cusolverDn(Create|Destroy|[SDCZ](getrf|potrf|geqrf)(_bufferSize)?|[SD]ormqr(_bufferSize)?|[CZ]unmqr(_bufferSize)?|[SDCZ](getrs|potrs))|cusolver(EnsureInitialization|EnsureDestruction|InitWorkspace|DestroyWorkspace|Check|GetErrorName|GetErrorString)|getCu[sS]olverGlobalHandle'}
+    message: 'cuSOLVER call is not emulated by gc2cl::solver'
+    hint: use an emulated routine (see cusolverDn.h in helper_runtime/include), or solve on the host with LAPACKE
     code: GC2CL-W212
     examples:
-      - input: "cusolverCheck(cusolverDnDgetrf(getCusolverGlobalHandle(), 4, 4, (double *)&(*gpu_A)[0], 4, (double *)cusolverWorkspaceBuff, &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
-        expect: "cusolverCheck(cusolverDnDgetrf(getCusolverGlobalHandle(), 4, 4, (double *)&(*gpu_A)[0], 4, (double *)cusolverWorkspaceBuff, &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - input: "cusolverCheck(cusolverDnDsyevd(getCuSolverGlobalHandle(), CUSOLVER_EIG_MODE_VECTOR, CUBLAS_FILL_MODE_LOWER, 4, (double *)&(*gpu_A)[0], 4, (double *)&(*gpu_W)[0], (double *)getCuSolverWorkspaceBuff(), *getCuSolverWorkspaceReq(), gpu_info), __FILE__, __LINE__);"
+        expect: "cusolverCheck(cusolverDnDsyevd(getCuSolverGlobalHandle(), CUSOLVER_EIG_MODE_VECTOR, CUBLAS_FILL_MODE_LOWER, 4, (double *)&(*gpu_A)[0], 4, (double *)&(*gpu_W)[0], (double *)getCuSolverWorkspaceBuff(), *getCuSolverWorkspaceReq(), gpu_info), __FILE__, __LINE__);"
+      - input: "cusolverDnZungqr(h, 4, 4, 4, A, 4, tau, work, lwork, info);"
+        expect: "cusolverDnZungqr(h, 4, 4, 4, A, 4, tau, work, lwork, info);"
+      - input: "cusolverDnDgesvd(h, 'A', 'A', 4, 4, A, 4, S, U, 4, VT, 4, work, lwork, rwork, info);"
+        expect: "cusolverDnDgesvd(h, 'A', 'A', 4, 4, A, 4, S, U, 4, VT, 4, work, lwork, rwork, info);"
     untouched:
-      - "/* cusolverDnDgetrf(h) */"
+      - "cusolverCheck(cusolverDnDgetrf(getCusolverGlobalHandle(), 4, 4, (double *)&(*gpu_A)[0], 4, (double *)cusolverWorkspaceBuff, &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - "cusolverDnSpotrf_bufferSize(getCuSolverGlobalHandle(), CUBLAS_FILL_MODE_UPPER, 5, (float *)&(*gpu_x)[0], 5, getCuSolverWorkspaceReq());"
+      - "cusolverInitWorkspace();"
+      - "cusolverCheck(cusolverDnZgetrf(getCuSolverGlobalHandle(), 4, 4, (cuDoubleComplex *)&(*gpu_A)[0], 4, (cuDoubleComplex *)getCuSolverWorkspaceBuff(), &(*gpu_ipiv)[0], gpu_info), __FILE__, __LINE__);"
+      - "cusolverDnCunmqr(h, CUBLAS_SIDE_LEFT, CUBLAS_OP_C, 4, 1, 4, A, 4, tau, B, 4, work, lwork, info);"
+      - "/* cusolverDnDgesvd(h) */"
       - "int cusolver_ok;"
   - id: libraries/cufft
     phase: report
     scope: host
-    status: unsupported
-    description: cuFFT calls (cufftExec*, cufftPlanMany, cufftEnsureInitialization, acquireCUFFTPlan) are reported
-    pattern: '\b(?P<f>cufft[A-Z]\w*|cufftEnsureInitialization|acquireCUFFTPlan)\s*\('
-    message: 'cuFFT call is not translated (unsupported library use)'
-    hint: use an FFT library for OpenCL (clFFT/VkFFT) or the host
+    status: partial
+    description: cuFFT plans and transforms run on clFFT (gc2cl::fft); other cufft entry points (cufftCreate/MakePlan*, callbacks, streams, cufftXt) are reported
+    note: "emulated: cufftPlan1d/2d/3d/Many (packed and inembed layouts), all six cufftExec*, cufftDestroy, acquireCUFFTPlan; GPU Coder's own cufftEnsureInitialization is generated code over cufftPlanMany"
+    pattern: '\b(?P<f>cufft[A-Z]\w*|acquireCUFFTPlan)\s*\('
+    where:
+      f: {not_matches: 'cufft(Plan1d|Plan2d|Plan3d|PlanMany|Destroy|Exec(C2C|Z2Z|R2C|D2Z|C2R|Z2D)|GetErrorName|GetErrorString|Check|EnsureInitialization|EnsureDestruction)|acquireCUFFTPlan'}
+    message: 'cuFFT call is not emulated by gc2cl::fft'
+    hint: plan with cufftPlanMany / cufftPlan1d (see cufft.h in helper_runtime/include)
     code: GC2CL-W213
     examples:
-      - input: "cufftExecZ2Z(*cufftEnsureInitialization(8, 1, 1, 8, CUFFT_Z2Z), (cufftDoubleComplex *)&(*gpu_x)[0], (cufftDoubleComplex *)&(*gpu_y)[0], CUFFT_FORWARD);"
-        expect: "cufftExecZ2Z(*cufftEnsureInitialization(8, 1, 1, 8, CUFFT_Z2Z), (cufftDoubleComplex *)&(*gpu_x)[0], (cufftDoubleComplex *)&(*gpu_y)[0], CUFFT_FORWARD);"
+      - input: "cufftSetStream(plan, stream);"
+        expect: "cufftSetStream(plan, stream);"
+      - input: "cufftMakePlanMany(plan, 1, n, NULL, 1, 8, NULL, 1, 8, CUFFT_Z2Z, 1, &ws);"
+        expect: "cufftMakePlanMany(plan, 1, n, NULL, 1, 8, NULL, 1, 8, CUFFT_Z2Z, 1, &ws);"
     untouched:
-      - "// cufftExecC2C(plan, a, b, CUFFT_FORWARD)"
+      - "cufftExecZ2Z(*cufftEnsureInitialization(8, 1, 1, 8, CUFFT_Z2Z), (cufftDoubleComplex *)&(*gpu_x)[0], (cufftDoubleComplex *)&(*gpu_y)[0], CUFFT_FORWARD);"
+      - "fftPlanHandle = acquireCUFFTPlan(1, &N, &N, 1, 1, CUFFT_C2C, 1);"
+      - "cufftPlanMany(&plan, 1, &n, &n, 1, 8, &n, 1, 8, CUFFT_D2Z, 4);"
+      - "// cufftSetStream(plan, s)"
       - "int mycufftExec(int);"
   - id: libraries/streams-events
     phase: report
