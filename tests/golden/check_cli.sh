@@ -8,6 +8,7 @@ gc2cl=$1 case_dir=$2 out=$3
 target=pocl-cpu
 [ -f "$case_dir/target" ] && target=$(cat "$case_dir/target")
 rm -rf "$out"
+mkdir -p "$(dirname "$out")"
 status=0
 if ! "$gc2cl" translate "$case_dir/input" -o "$out" --target "$target" >"$out.log" 2>&1; then
   echo "gc2cl translate failed:"; cat "$out.log"
