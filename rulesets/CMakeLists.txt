@@ -1,6 +1,6 @@
 # Rule examples under CTest: `gc2cl rules test` runs every rule's examples and untouched inputs
 # through that rule alone; it fails when any fails and when zero examples ran (proved by the
-# WILL_FAIL test on a ruleset without examples).
+# no-examples test on a ruleset without examples: exit 2 with GC2CL-E044).
 if(NOT TARGET gc2cl)
   return()
 endif()
@@ -20,6 +20,9 @@ endif()
 set(engine_testdata ${PROJECT_SOURCE_DIR}/engine/rules/testdata)
 add_test(NAME rules:fixture:examples
          COMMAND gc2cl rules test --ruleset ${engine_testdata}/mini)
+# Fails for the right reason: exit 2 with E044, not any failure.
 add_test(NAME rules:no-examples-fails
-         COMMAND gc2cl rules test --ruleset ${engine_testdata}/no-examples)
-set_tests_properties(rules:no-examples-fails PROPERTIES WILL_FAIL TRUE)
+         COMMAND sh -c "\"$0\" rules test --ruleset \"$1\" 2>&1; echo exit=$?"
+                 $<TARGET_FILE:gc2cl> ${engine_testdata}/no-examples)
+set_tests_properties(rules:no-examples-fails PROPERTIES PASS_REGULAR_EXPRESSION
+                     "error\\[GC2CL-E044\\]: no rule examples ran.*exit=2")
