@@ -229,8 +229,7 @@ bool defines_main(const SourceText& src) {
   const std::string& code = src.code_view();
   for (std::size_t at = code.find("main"); at != std::string::npos; at = code.find("main", at + 4)) {
     if (at > 0 && is_ident_char(code[at - 1])) continue;
-    std::size_t p = at + 4;
-    while (p < code.size() && (code[p] == ' ' || code[p] == '\t' || code[p] == '\n')) ++p;
+    const std::size_t p = skip_space(code, at + 4);
     if (p >= code.size() || code[p] != '(') continue;
     std::size_t b = at;
     while (b > 0 && (code[b - 1] == ' ' || code[b - 1] == '\t' || code[b - 1] == '\n')) --b;

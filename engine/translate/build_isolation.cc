@@ -46,16 +46,6 @@ std::vector<std::pair<int, std::string>> error_lines(const std::string& log) {
   return out;
 }
 
-bool mentions(const std::string& text, std::size_t begin, std::size_t end, const std::string& name) {
-  for (std::size_t at = text.find(name, begin); at != std::string::npos && at + name.size() <= end;
-       at = text.find(name, at + 1)) {
-    const bool left = at == 0 || !is_ident_char(text[at - 1]);
-    const bool right = at + name.size() >= text.size() || !is_ident_char(text[at + name.size()]);
-    if (left && right) return true;
-  }
-  return false;
-}
-
 // Cuts the functions (kernels or helpers) an error line falls in, then everything that calls a
 // cut function, and rebuilds, a few rounds; one build per round. False when an error is outside
 // every function (a type, a macro): the per-kernel search then decides.
@@ -82,7 +72,7 @@ bool isolate_by_error_lines(const std::string& cl_text, const ClBuilder& build, 
       for (const FoundFunction& f : funcs) {
         if (cut->count(f.name) != 0) continue;
         for (const auto& [name, why] : *cut) {
-          if (!mentions(cl_text, f.decl_begin, f.body_end, name)) continue;
+          if (!calls_function(cl_text, Span{f.decl_begin, f.body_end}, name)) continue;
           static const std::string k_lead = "the OpenCL build fails: ";
           // A caller's reason names the function that breaks and the error, through any chain.
           cut->emplace(f.name, why.compare(0, k_lead.size(), k_lead) == 0
