@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "translate/code_search.h"
 #include "translate/device_types.h"
 #include "translate/kernel_plan.h"
 #include "translate/launch_call.h"
+#include "translate/warp_reduction.h"
 
 namespace gc2cl {
 namespace {
@@ -67,6 +69,7 @@ class Splitter {
   void resolve_launches();
   void capability_warnings();
   std::string helper_signature(const Function& f) const;
+  std::string emitted_signature(const Function& f) const;
   void emit_device();
   void emit_host();
   std::vector<Piece> kernel_body_pieces(std::size_t k);
@@ -89,6 +92,7 @@ class Splitter {
   std::vector<int> m_const_runtime;          // __constant__ filled at run time
   std::vector<int> m_device_globals;         // __device__ / file-scope __shared__ (unsupported)
   std::map<int, std::set<std::string>> m_uses;  // function index -> helpers used, transitively
+  std::unique_ptr<WarpReductions> m_warp;     // GPU Coder's reduction helpers, rewritten
   std::vector<KernelPlan> m_plans;            // parallel to m_kernel_defs
   std::vector<std::vector<TextEdit>> m_body_edits;  // parallel: edits inside the kernel body
   std::vector<std::string> m_hoisted;         // parallel: text inserted after the body's '{'
@@ -217,8 +221,15 @@ void Splitter::check_helpers() {
     std::string reason;
     for (const Param& p : f.params)
       if (p.is_reference) reason = "parameter '" + p.name + "' is a C++ reference";
-    if (!find_identifier(m_code, f.body, "__shared__").empty())
+    const WarpHelper* warp = m_warp->helper(f.name);
+    if (warp == nullptr && !find_identifier(m_code, f.body, "__shared__").empty())
       reason = "declares __shared__ memory, which OpenCL allows only at kernel function scope";
+    for (const std::string& h : m_uses[hi]) {
+      const WarpHelper* used = m_warp->helper(h);
+      if (warp == nullptr && used != nullptr && calls_function(m_code, f.body, h))
+        reason = "calls GPU Coder's warp helper '" + h +
+                 "', whose __local scratch only a kernel can declare";
+    }
     for (int gi : m_const_runtime) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
       if (!find_identifier(m_code, f.body, g.name).empty())
@@ -337,6 +348,12 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{Span{hit, semi + 1}, "", "generator/shared-hoist"});
       }
     }
+    // GPU Coder's warp reductions: __local scratch at kernel scope, passed to each call.
+    const WarpKernelRewrite warp = m_warp->rewrite_kernel(f);
+    for (const WarpKernelRewrite::Edit& e : warp.edits)
+      edits.push_back(TextEdit{e.span, e.text, "generator/warp-reduction"});
+    hoisted += warp.hoisted;
+    if (!warp.unsupported.empty()) plan.unsupported.push_back(warp.unsupported);
     for (int gi : m_device_globals) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
       if (!find_identifier(m_code, f.body, g.name).empty())
@@ -536,6 +553,18 @@ std::string Splitter::helper_signature(const Function& f) const {
   return s + ")";
 }
 
+// The signature in the .cl: a rewritten warp helper also takes its __local scratch.
+std::string Splitter::emitted_signature(const Function& f) const {
+  std::string s = helper_signature(f);
+  if (const WarpHelper* warp = m_warp->helper(f.name)) {
+    s.pop_back();
+    if (s.size() >= 4 && s.compare(s.size() - 4, 4, "void") == 0 && f.params.empty())
+      s.erase(s.size() - 4);
+    s += warp->extra_params + ")";
+  }
+  return s;
+}
+
 std::vector<Piece> Splitter::kernel_body_pieces(std::size_t k) {
   const Function& f = m_st.functions[static_cast<std::size_t>(m_kernel_defs[k])];
   std::vector<Piece> pieces;
@@ -628,10 +657,12 @@ void Splitter::emit_device() {
   for (std::size_t i = 0; i < m_st.functions.size(); ++i) {
     const Function& f = m_st.functions[i];
     if (!is_device_function(f) || m_helper_unsupported.count(f.name) != 0) continue;
+    const WarpHelper* warp = m_warp->helper(f.name);
+    if (warp != nullptr && warp->kind == WarpHelperKind::Shuffle) continue;  // read from __local
     if (!f.is_definition) {
       items.push_back(Item{f.decl.begin,
                            {sep(f.decl.begin),
-                            Piece::generated(f.decl, helper_signature(f) + ";",
+                            Piece::generated(f.decl, emitted_signature(f) + ";",
                                              "generator/device-helpers"),
                             sep(f.decl.end)}});
       continue;
@@ -639,9 +670,13 @@ void Splitter::emit_device() {
     const std::size_t doc = doc_comment_begin(f.decl.begin);
     Item it{doc, {sep(doc)}};
     if (doc < f.decl.begin) it.pieces.push_back(Piece::copy(Span{doc, f.decl.begin}));
-    it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.body.begin}, helper_signature(f) + "\n",
+    it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.body.begin}, emitted_signature(f) + "\n",
                                          "generator/device-helpers"));
-    it.pieces.push_back(Piece::copy(f.body));
+    if (warp != nullptr)
+      it.pieces.push_back(Piece::generated(f.body, m_warp->body(static_cast<int>(i)),
+                                           "generator/warp-reduction"));
+    else
+      it.pieces.push_back(Piece::copy(f.body));
     it.pieces.push_back(sep(f.body.end));
     items.push_back(it);
     DeviceFunctionRecord rec;
@@ -804,6 +839,7 @@ void Splitter::emit_host() {
 SplitResult Splitter::run() {
   for (const Diagnostic& d : m_st.problems) m_result.diagnostics.push_back(d);
   name_kernels();
+  m_warp = std::make_unique<WarpReductions>(m_code, m_st, m_helper_defs);
   classify_globals();
   build_call_graph();
   check_helpers();

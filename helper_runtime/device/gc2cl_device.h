@@ -223,6 +223,24 @@ static inline long __double_as_longlong(double x) { return as_long(x); }
 static inline double __longlong_as_double(long x) { return as_double(x); }
 #endif
 
+/* ---- warp votes ------------------------------------------------------------------------------
+   CUDA's warps are 32 consecutive linear thread ids of a block; a partial last warp has fewer
+   lanes. __ballot_sync(member_mask, predicate): bit j set when lane j of the caller's warp voted
+   true. Through __local votes (gc2cl_votes, one per work-item, declared by the kernel), so every
+   work-item of the group must call it: its barriers need the whole group. */
+static inline uint gc2cl_ballot(uint member_mask, int predicate, __local uint* votes) {
+  const uint lid = (uint)(get_local_id(0) +
+                          get_local_size(0) * (get_local_id(1) + get_local_size(1) * get_local_id(2)));
+  const uint size = (uint)(get_local_size(0) * get_local_size(1) * get_local_size(2));
+  const uint base = lid & ~31U;
+  uint bits = 0U;
+  barrier(CLK_LOCAL_MEM_FENCE); /* the previous vote has been read */
+  votes[lid] = predicate ? 1U : 0U;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (uint j = 0U; j < 32U && base + j < size; ++j) bits |= votes[base + j] << j;
+  return bits & member_mask;
+}
+
 /* ---- atomics OpenCL C 1.2 lacks ------------------------------------------------------------- */
 /* float atomic add as a compare-and-swap loop over the bit pattern; returns the old value */
 static inline float gc2cl_atomic_add_f32(volatile __global float* address, float value) {

@@ -38,6 +38,10 @@ constructs:
     area: memory
     status: supported
     description: '__shared__ arrays declared in nested blocks hoisted to kernel scope (OpenCL requires __local at kernel scope); __shared__ inside helpers reported'
+  - id: generator/warp-reduction
+    area: device functions
+    status: supported
+    description: "GPU Coder's warp reductions (shflDown1/shflDown2, threadGroupReduction, workGroupReduction; sum/min/max/any of any scalar up to 8 bytes) and __ballot_sync in kernels -> OpenCL C 1.2 on every target: CUDA's 32-lane warps over consecutive work-items, each shuffle tree as five uniform rounds over kernel-scope __local lanes, the per-warp partials hoisted from __shared__ to kernel scope, the second tree run by every warp (warp 0's kept), votes through __local memory (gc2cl_ballot); CUDA's combine order, partial warps and work-group sizes that are not multiples of 32 give CUDA's result. A call not every work-item reaches (under if/loops, after a return) and templates that differ from GPU Coder's are reported. Sub-group built-ins (cl_khr_subgroups) are not used"
   - id: generator/constant-memory
     area: memory
     status: supported

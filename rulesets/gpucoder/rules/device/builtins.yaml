@@ -89,17 +89,16 @@ rules:
     untouched:
       - "// __threadfence()"
   - id: builtins/warp-size
-    phase: report
+    phase: builtins
     scope: device
-    status: unsupported
-    description: warpSize is reported (OpenCL has no warps; only GPU Coder's reduction helpers use it)
+    status: supported
+    description: warpSize -> 32
+    note: the translated warp primitives (gc2cl_ballot, GPU Coder's reduction helpers) emulate CUDA's 32-lane warps over consecutive work-items, on every device
     pattern: '\bwarpSize\b'
-    message: 'warpSize has no OpenCL C 1.2 equivalent'
-    hint: the enclosing kernel is reported as not translated
-    code: GC2CL-W220
+    replace: '32'
     examples:
-      - input: "if (lane < warpSize) {"
-        expect: "if (lane < warpSize) {"
+      - input: "lane = thBlkId % warpSize;"
+        expect: "lane = thBlkId % 32;"
     untouched:
       - "// warpSize"
       - "int mywarpSize;"

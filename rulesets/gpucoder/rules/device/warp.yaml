@@ -3,8 +3,8 @@ rules:
     phase: report
     scope: device
     status: unsupported
-    description: warp shuffles (__shfl_down_sync and the other __shfl*) are reported
-    note: GPU Coder uses them only in its shflDown/threadGroupReduction helpers; kernels calling those are not translated
+    description: warp shuffles (__shfl_down_sync and the other __shfl*) outside GPU Coder's reduction helpers are reported
+    note: GPU Coder uses them only in its shflDown/threadGroupReduction helpers, which the generator rewrites (generator/warp-reduction); what is left here is hand-written or an unknown template
     pattern: '\b(?P<f>__shfl\w*)\s*\('
     message: 'warp shuffle has no OpenCL C 1.2 equivalent'
     hint: the enclosing kernel is reported as not translated; a work-group reduction in __local memory is the OpenCL form
@@ -19,7 +19,8 @@ rules:
     phase: report
     scope: device
     status: unsupported
-    description: __ballot_sync / __activemask / __any_sync / __all_sync are reported
+    description: __activemask / __any_sync / __all_sync, and __ballot_sync outside kernels, are reported
+    note: __ballot_sync in a kernel becomes gc2cl_ballot (generator/warp-reduction)
     pattern: '\b(?P<f>__ballot_sync|__activemask|__any_sync|__all_sync|__ballot)\s*\('
     message: 'warp vote has no OpenCL C 1.2 equivalent'
     hint: the enclosing kernel is reported as not translated

@@ -1,0 +1,287 @@
+#include "translate/warp_reduction.h"
+
+#include <re2/re2.h>
+
+#include <algorithm>
+#include <set>
+
+#include "translate/code_search.h"
+
+namespace gc2cl {
+namespace {
+
+// The scratch arrays are `ulong`: one lane holds any scalar GPU Coder reduces.
+bool fits_a_lane(const std::string& type) {
+  static const std::set<std::string> k_scalars = {
+      "real_T", "real32_T", "real64_T", "double", "float", "boolean_T", "bool", "char",
+      "signed char", "unsigned char", "short", "unsigned short", "int", "unsigned int", "unsigned",
+      "long", "unsigned long", "long long", "unsigned long long", "int8_T", "uint8_T", "int16_T",
+      "uint16_T", "int32_T", "uint32_T", "int64_T", "uint64_T", "char_T", "byte_T"};
+  return k_scalars.count(type) != 0;
+}
+
+bool names_are(const Function& f, std::initializer_list<const char*> names) {
+  if (f.params.size() != names.size()) return false;
+  std::size_t i = 0;
+  for (const char* n : names)
+    if (f.params[i].name != n || f.params[i++].pointer_depth != 0) return false;
+  return true;
+}
+
+// The body as one line with single spaces (the code view has comments and strings blanked).
+std::string flat_body(const std::string& code, const Function& f) {
+  return normalise_space(code.substr(f.body.begin, f.body.size()));
+}
+
+// GPU Coder's threadGroupReduction, all releases seen: a halving tree over the mask's lanes.
+const RE2& thread_group_template() {
+  static const RE2 re(
+      R"(\{ (?:[A-Za-z_][\w ]*? (?:activeSize|offset|other); )*activeSize = __popc\(mask\); )"
+      R"(offset = \(activeSize \+ 1U\) / 2U; while \(activeSize > 1U\) \{ )"
+      R"((?:[A-Za-z_][\w ]*? other; )?other = (?:(\w+)\(val, offset, mask\)|__shfl_down_sync\(mask, val, offset\)); )"
+      R"(if \(lane \+ offset < activeSize\) \{ (.+) \} activeSize = offset; )"
+      R"(offset = \(offset \+ 1U\) / 2U; \} return val; \})");
+  return re;
+}
+
+// GPU Coder's workGroupReduction: per-warp trees, partials in __shared__, warp 0's second tree.
+const RE2& work_group_template() {
+  static const RE2 re(
+      R"(\{ __shared__ [A-Za-z_][\w ]*? shared\[32\]; (?:[A-Za-z_][\w ]*? (?:lane|widx|thBlkId); )*)"
+      R"(thBlkId = static_cast<[\w ]+>\(mwGetThreadIndexWithinBlock\(\)\); lane = thBlkId % warpSize; )"
+      R"((?:widx = thBlkId / warpSize|thBlkId /= warpSize); val = (\w+)\(val, lane, mask\); )"
+      R"(if \(lane == 0U\) \{ shared\[(?:widx|thBlkId)\] = val; \} __syncthreads\(\); )"
+      R"(mask = __ballot_sync\(MAX_uint32_T, lane < numActiveWarps\); val = shared\[lane\]; )"
+      R"(if \((?:widx|thBlkId) == 0U\) \{ val = (\w+)\(val, lane, mask\); \} return val; \})");
+  return re;
+}
+
+std::string thread_group_body(const std::string& type, const std::string& combine) {
+  return "{\n"
+         "  /* gc2cl: the warp's shuffle tree in five rounds over __local lanes (OpenCL C 1.2 has no\n"
+         "     shuffles); every work-item runs every round, so that all reach each barrier. */\n"
+         "  __local " + type + " *gc2cl_values = (__local " + type + " *)gc2cl_lanes;\n"
+         "  const uint gc2cl_tid = (uint)mwGetThreadIndexWithinBlock();\n"
+         "  const uint gc2cl_size = (uint)mwGetThreadsPerBlock();\n"
+         "  uint activeSize = popcount((uint)mask);\n"
+         "  uint offset = (activeSize + 1U) / 2U;\n"
+         "  uint gc2cl_round;\n"
+         "  " + type + " other;\n"
+         "  for (gc2cl_round = 0U; gc2cl_round < 5U; gc2cl_round++) {\n"
+         "    gc2cl_values[gc2cl_tid] = val;\n"
+         "    barrier(CLK_LOCAL_MEM_FENCE);\n"
+         "    if (activeSize > 1U) {\n"
+         "      /* __shfl_down_sync: the value `offset` lanes up in the same warp, else its own */\n"
+         "      other = (gc2cl_tid % 32U + offset < 32U && gc2cl_tid + offset < gc2cl_size)\n"
+         "                  ? gc2cl_values[gc2cl_tid + offset] : val;\n"
+         "      if (lane + offset < activeSize) {\n"
+         "        " + combine + "\n"
+         "      }\n"
+         "      activeSize = offset;\n"
+         "      offset = (offset + 1U) / 2U;\n"
+         "    }\n"
+         "    barrier(CLK_LOCAL_MEM_FENCE);\n"
+         "  }\n"
+         "  return val;\n"
+         "}";
+}
+
+std::string work_group_body(const std::string& type, const std::string& tree) {
+  return "{\n"
+         "  /* gc2cl: the per-warp partials (CUDA: __shared__ " + type + " shared[32]) are the kernel's\n"
+         "     __local gc2cl_partials; the second tree runs in every warp and warp 0's result is\n"
+         "     kept, so that all work-items reach its barriers. */\n"
+         "  __local " + type + " *shared = (__local " + type + " *)gc2cl_partials;\n"
+         "  const uint thBlkId = (uint)mwGetThreadIndexWithinBlock();\n"
+         "  const uint lane = thBlkId % 32U;\n"
+         "  const uint widx = thBlkId / 32U;\n"
+         "  " + type + " gc2cl_total;\n"
+         "  val = " + tree + "(val, lane, mask, gc2cl_lanes);\n"
+         "  if (lane == 0U) {\n"
+         "    shared[widx] = val;\n"
+         "  }\n"
+         "  barrier(CLK_LOCAL_MEM_FENCE);\n"
+         "  mask = gc2cl_ballot(MAX_uint32_T, lane < numActiveWarps, gc2cl_votes);\n"
+         "  val = shared[lane];\n"
+         "  gc2cl_total = " + tree + "(val, lane, mask, gc2cl_lanes);\n"
+         "  if (widx == 0U) {\n"
+         "    val = gc2cl_total;\n"
+         "  }\n"
+         "  return val;\n"
+         "}";
+}
+
+std::size_t matching_paren(const std::string& code, std::size_t open, std::size_t end) {
+  int depth = 0;
+  for (std::size_t i = open; i < end; ++i) {
+    if (code[i] == '(') ++depth;
+    if (code[i] == ')' && --depth == 0) return i;
+  }
+  return std::string::npos;
+}
+
+// Why a call at `pos` may not be reached by every work-item of the group; "" when it is: at the
+// kernel's top level, after no `return`, not the operand of ?:, && or ||, not an if/loop body.
+std::string not_uniform(const std::string& code, const Function& kernel, std::size_t pos) {
+  int depth = 0;
+  std::size_t statement = kernel.body.begin;
+  for (std::size_t i = kernel.body.begin; i < pos; ++i) {
+    if (code[i] == '{') ++depth;
+    if (code[i] == '}') --depth;
+    if (code[i] == '{' || code[i] == '}' || code[i] == ';') statement = i + 1;
+  }
+  if (depth != 1) return "inside a block of control flow";
+  if (!find_identifier(code, Span{kernel.body.begin, pos}, "return").empty())
+    return "after a return";
+  const std::string head = normalise_space(code.substr(statement, pos - statement));
+  static const RE2 control(R"(^(if|else|for|while|do|switch|case|default)\b)");
+  if (RE2::PartialMatch(head, control)) return "in the body of '" + head.substr(0, head.find(' ')) + "'";
+  if (head.find('?') != std::string::npos || head.find("&&") != std::string::npos ||
+      head.find("||") != std::string::npos)
+    return "in a conditional expression";
+  return "";
+}
+
+int lanes_for(const Function& kernel) {
+  int n = 0;
+  for (char c : kernel.launch_bounds) {
+    if (c < '0' || c > '9') break;
+    n = n * 10 + (c - '0');
+    if (n > 1024) break;
+  }
+  return n > 0 && n <= 1024 ? n : 1024;
+}
+
+}  // namespace
+
+WarpReductions::WarpReductions(const std::string& code_view, const Structure& structure,
+                               const std::vector<int>& helper_defs)
+    : m_code(code_view) {
+  struct Seen {
+    int function;
+    std::string name;
+    WarpHelper helper;
+    std::string body;
+    bool recognised;
+    std::string shuffle;  // the shuffle helper a thread-group tree calls
+    std::string tree;     // the thread-group tree a work-group reduction calls
+  };
+  std::vector<Seen> seen;
+  for (int fi : helper_defs) {
+    const Function& f = structure.functions[static_cast<std::size_t>(fi)];
+    const std::string body = flat_body(m_code, f);
+    Seen s{fi, f.name, {}, "", false, "", ""};
+    std::string shuffle, combine, tree1, tree2;
+    if (names_are(f, {"val", "lane", "mask"}) && fits_a_lane(f.return_type) &&
+        RE2::FullMatch(body, thread_group_template(), &shuffle, &combine)) {
+      s.recognised = true;
+      s.shuffle = shuffle;
+      s.helper.kind = WarpHelperKind::ThreadGroup;
+      s.helper.extra_params = ", __local ulong *gc2cl_lanes";
+      s.helper.call_args = ", gc2cl_lanes";
+      s.body = thread_group_body(f.return_type, combine);
+    } else if (names_are(f, {"val", "mask", "numActiveWarps"}) && fits_a_lane(f.return_type) &&
+               RE2::FullMatch(body, work_group_template(), &tree1, &tree2) && tree1 == tree2) {
+      s.recognised = true;
+      s.tree = tree1;
+      s.helper.kind = WarpHelperKind::WorkGroup;
+      s.helper.extra_params =
+          ", __local ulong *gc2cl_partials, __local ulong *gc2cl_lanes, __local uint *gc2cl_votes";
+      s.helper.call_args = ", gc2cl_partials, gc2cl_lanes, gc2cl_votes";
+      s.body = work_group_body(f.return_type, tree1);
+    } else if (f.params.size() == 3 && calls_function(m_code, f.body, "__shfl_down_sync") &&
+               body.find("__shfl_up") == std::string::npos &&
+               body.find("__shfl_xor") == std::string::npos &&
+               body.find("__shfl_sync") == std::string::npos) {
+      // Recognised only as what a recognised tree calls (checked below).
+      s.recognised = true;
+      s.helper.kind = WarpHelperKind::Shuffle;
+    }
+    seen.push_back(s);
+  }
+  // A name is rewritten only when all its definitions are one kind, each piece it relies on is
+  // recognised too, and a shuffle helper serves only recognised trees.
+  auto kind_of = [&](const std::string& name, WarpHelperKind* kind) {
+    bool any = false;
+    for (const Seen& s : seen) {
+      if (s.name != name) continue;
+      if (!s.recognised || (any && s.helper.kind != *kind)) return false;
+      *kind = s.helper.kind;
+      any = true;
+    }
+    return any;
+  };
+  std::set<std::string> trees, shuffles;
+  for (const Seen& s : seen) {
+    WarpHelperKind k{};
+    if (s.helper.kind != WarpHelperKind::ThreadGroup || !kind_of(s.name, &k)) continue;
+    if (!s.shuffle.empty() && !(kind_of(s.shuffle, &k) && k == WarpHelperKind::Shuffle)) continue;
+    trees.insert(s.name);
+    if (!s.shuffle.empty()) shuffles.insert(s.shuffle);
+  }
+  for (const Seen& s : seen) {
+    WarpHelperKind k{};
+    if (!kind_of(s.name, &k)) continue;
+    const bool ok = (k == WarpHelperKind::ThreadGroup && trees.count(s.name) != 0) ||
+                    (k == WarpHelperKind::WorkGroup && trees.count(s.tree) != 0) ||
+                    (k == WarpHelperKind::Shuffle && shuffles.count(s.name) != 0);
+    if (!ok) continue;
+    m_bodies[s.function] = s.body;  // overloads differ in type and combine
+    m_helpers[s.name] = s.helper;
+  }
+}
+
+std::string WarpReductions::body(int function_index) const {
+  auto it = m_bodies.find(function_index);
+  return it == m_bodies.end() ? "" : it->second;
+}
+
+const WarpHelper* WarpReductions::helper(const std::string& name) const {
+  auto it = m_helpers.find(name);
+  return it == m_helpers.end() ? nullptr : &it->second;
+}
+
+WarpKernelRewrite WarpReductions::rewrite_kernel(const Function& kernel) const {
+  WarpKernelRewrite out;
+  bool lanes = false, partials = false, votes = false;
+  auto place = [&](std::size_t name_pos, std::size_t name_len, const std::string& what,
+                   const std::string& rename, const std::string& args) {
+    const std::size_t open = skip_space(m_code, name_pos + name_len);
+    if (open >= kernel.body.end || m_code[open] != '(') return false;
+    const std::size_t close = matching_paren(m_code, open, kernel.body.end);
+    if (close == std::string::npos) return false;
+    const std::string why = not_uniform(m_code, kernel, name_pos);
+    if (!why.empty() && out.unsupported.empty())
+      out.unsupported = what + " is called " + why +
+                        ", but its barriers must be reached by every work-item of the group";
+    if (!rename.empty()) out.edits.push_back({Span{name_pos, name_pos + name_len}, rename});
+    out.edits.push_back({Span{close, close}, args});
+    return true;
+  };
+  for (const auto& [name, h] : m_helpers) {
+    for (std::size_t hit : find_identifier(m_code, kernel.body, name)) {
+      if (h.kind == WarpHelperKind::Shuffle) {
+        if (out.unsupported.empty())
+          out.unsupported = "calls the warp shuffle helper '" + name + "' outside GPU Coder's reduction";
+        continue;
+      }
+      if (!place(hit, name.size(), "GPU Coder's warp reduction '" + name + "'", "", h.call_args))
+        continue;
+      lanes = true;
+      if (h.kind == WarpHelperKind::WorkGroup) partials = votes = true;
+    }
+  }
+  for (std::size_t hit : find_identifier(m_code, kernel.body, "__ballot_sync"))
+    if (place(hit, 13, "__ballot_sync", "gc2cl_ballot", ", gc2cl_votes")) votes = true;
+  std::sort(out.edits.begin(), out.edits.end(),
+            [](const WarpKernelRewrite::Edit& a, const WarpKernelRewrite::Edit& b) {
+              return a.span.begin < b.span.begin;
+            });
+  const std::string n = std::to_string(lanes_for(kernel));
+  if (lanes) out.hoisted += "\n  __local ulong gc2cl_lanes[" + n + "];";
+  if (partials) out.hoisted += "\n  __local ulong gc2cl_partials[32];";
+  if (votes) out.hoisted += "\n  __local uint gc2cl_votes[" + n + "];";
+  return out;
+}
+
+}  // namespace gc2cl
