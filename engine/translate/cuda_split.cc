@@ -12,6 +12,7 @@
 #include "translate/code_search.h"
 #include "translate/device_types.h"
 #include "translate/kernel_plan.h"
+#include "translate/half_storage.h"
 #include "translate/launch_call.h"
 #include "translate/warp_reduction.h"
 
@@ -348,6 +349,14 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{Span{hit, semi + 1}, "", "generator/shared-hoist"});
       }
     }
+    // Half precision as storage: loads, rounding stores, float locals.
+    if (!plan.half_buffers.empty() || !plan.half_emx.empty() ||
+        !find_identifier(m_code, f.body, "__half").empty()) {
+      const HalfRewrite half = rewrite_half_storage(m_code, f.body, plan.half_buffers, plan.half_emx);
+      for (const HalfEdit& e : half.edits)
+        edits.push_back(TextEdit{e.span, e.text, "generator/half-storage"});
+      if (!half.unsupported.empty()) plan.unsupported.push_back(half.unsupported);
+    }
     // GPU Coder's warp reductions: __local scratch at kernel scope, passed to each call.
     const WarpKernelRewrite warp = m_warp->rewrite_kernel(f);
     for (const WarpKernelRewrite::Edit& e : warp.edits)
@@ -381,8 +390,11 @@ void Splitter::plan_kernels() {
                ? std::to_string(plan.unsupported.size() - 1) + " more reason(s) in the report"
                : "");
     }
-    std::sort(edits.begin(), edits.end(),
-              [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
+    // Insertions before a replacement at the same offset; insertions among themselves as made.
+    std::stable_sort(edits.begin(), edits.end(), [](const TextEdit& a, const TextEdit& b) {
+      if (a.span.begin != b.span.begin) return a.span.begin < b.span.begin;
+      return a.span.size() == 0 && b.span.size() != 0;
+    });
     m_plans.push_back(plan);
     m_body_edits.push_back(edits);
     m_hoisted.push_back(hoisted);

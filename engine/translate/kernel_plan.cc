@@ -106,9 +106,9 @@ KernelPlan plan_kernel(const Function& kernel, int function_index, const std::st
       continue;
     }
     const ScalarType scalar = classify_scalar(p.type);
-    if (scalar.cls == ScalarClass::Half) {
-      plan.unsupported.push_back("parameter '" + p.name + "' uses half precision (" + p.type +
-                                 "), which needs C++ operator overloading on __half");
+    if (scalar.cls == ScalarClass::Half && p.pointer_depth == 0 && !p.is_array) {
+      plan.unsupported.push_back("parameter '" + p.name + "' is a half precision scalar (" + p.type +
+                                 "): a kernel argument of type half needs cl_khr_fp16");
       continue;
     }
     const std::string emx = emx_element_type(p.type);
@@ -118,10 +118,13 @@ KernelPlan plan_kernel(const Function& kernel, int function_index, const std::st
                                    p.type + " structs");
         continue;
       }
-      if (classify_scalar(emx).cls == ScalarClass::Half) {
-        plan.unsupported.push_back("parameter '" + p.name + "' is an emxArray of half precision");
+      const bool half = classify_scalar(emx).cls == ScalarClass::Half;
+      if (half && p.pointer_depth == 1) {
+        plan.unsupported.push_back("parameter '" + p.name +
+                                   "' points to a device-resident emxArray of half precision");
         continue;
       }
+      if (half) plan.half_emx.push_back(p.name);
       if (p.pointer_depth == 1) {
         // R2019b: a device-resident copy of the struct; its two device pointers become buffers
         // (the host reads them from the struct at launch, gc2cl::resident_emx_data/_size).
@@ -163,6 +166,7 @@ KernelPlan plan_kernel(const Function& kernel, int function_index, const std::st
                                    "so this shape is not translated");
         continue;
       }
+      if (scalar.cls == ScalarClass::Half) plan.half_buffers.push_back(p.name);
       const std::string declarator = "*" + p.name;
       b.cl_decl = "__global " + const_prefix(p.is_const) + cl_boundary_type(p.type) + " " +
                   declarator;

@@ -53,6 +53,8 @@ struct KernelPlan {
   PackedLayout layout;
   std::vector<std::string> emx_names;  // emxArray params flattened to NAME_data
   std::vector<std::string> resident_emx_names;  // NAME->data / NAME->size -> NAME_data / NAME_size
+  std::vector<std::string> half_buffers;  // half pointer/array parameters (half_storage.h)
+  std::vector<std::string> half_emx;      // half emxArrays by value (among emx_names)
   std::string reqd_work_group_size;    // "32, 1, 1" or ""
   int cuda_param_count = 0;
   std::vector<std::string> unsupported;  // reasons this kernel cannot be translated

@@ -80,6 +80,9 @@ std::string host_scalar_arg_type(const std::string& type, const ScalarType& scal
 std::string cl_boundary_type(const std::string& type) {
   const ScalarType scalar = classify_scalar(type);
   if (scalar.cls == ScalarClass::Bool) return "uchar";
+  // Storage only (vload_half / vstore_half); spelled through a macro of gc2cl_device.h, as `half`
+  // itself is renamed where GPU Coder uses it as a variable name.
+  if (scalar.cls == ScalarClass::Half) return "gc2cl_half";
   if (scalar.cls == ScalarClass::Integer && (is_size_like(type) || is_long_spelling(type)))
     return scalar.cl_type;
   if (type == "signed char") return "char";

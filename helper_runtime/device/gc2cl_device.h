@@ -570,4 +570,69 @@ GC2CL_SIGN(double)
 #endif
 #undef GC2CL_SIGN
 
+/* ---- half precision as storage --------------------------------------------------------------
+   Without cl_khr_fp16 a kernel cannot hold half values, only half memory: the translation reads
+   half buffers with vload_half (exact, a float), computes in float, and rounds each stored or
+   assigned value once to half, to nearest even as CUDA's __float2half/__double2half do. */
+#define gc2cl_half half /* the element type of half buffers in translated signatures */
+#define GC2CL_HALF_OVL __attribute__((overloadable, always_inline))
+static inline GC2CL_HALF_OVL float gc2cl_to_half(float x) {
+  ushort bits;
+  vstore_half_rte(x, 0, (__private half*)&bits);
+  return vload_half(0, (__private half*)&bits);
+}
+#ifdef GC2CL_HAS_FP64
+static inline GC2CL_HALF_OVL float gc2cl_to_half(double x) {
+  ushort bits;
+  vstore_half_rte(x, 0, (__private half*)&bits); /* one rounding from double, as CUDA's */
+  return vload_half(0, (__private half*)&bits);
+}
+#endif
+/* integers: exact in float up to 2^24, and beyond 65504 the half is infinite either way */
+static inline GC2CL_HALF_OVL float gc2cl_to_half(int x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(uint x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(long x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(ulong x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(short x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(ushort x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(char x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(uchar x) { return gc2cl_to_half((float)x); }
+#undef GC2CL_HALF_OVL
+/* x[i] = v for a __global/__local half buffer: v (float or double) rounded to nearest even */
+#define gc2cl_store_half(p, v) vstore_half_rte((v), 0, (p))
+/* cuda_fp16.h intrinsics on half values held as floats: one operation, rounded once */
+static inline float gc2cl_half_to_float(float h) { return h; }
+static inline float gc2cl_hadd(float a, float b) { return gc2cl_to_half(a + b); }
+static inline float gc2cl_hsub(float a, float b) { return gc2cl_to_half(a - b); }
+static inline float gc2cl_hmul(float a, float b) { return gc2cl_to_half(a * b); }
+#ifdef GC2CL_HAS_FP64
+/* OpenCL rounds double / and sqrt correctly (float ones may be 2.5 and 3 ulp off) */
+static inline float gc2cl_hdiv(float a, float b) { return gc2cl_to_half((double)a / (double)b); }
+#else
+static inline float gc2cl_hdiv(float a, float b) { return gc2cl_to_half(a / b); }
+#endif
+static inline float gc2cl_hneg(float a) { return -a; }
+static inline float gc2cl_habs(float a) { return fabs(a); }
+#ifdef GC2CL_HAS_FP64
+static inline float gc2cl_hsqrt(float a) { return gc2cl_to_half(sqrt((double)a)); }
+#else
+static inline float gc2cl_hsqrt(float a) { return gc2cl_to_half(sqrt(a)); }
+#endif
+static inline int gc2cl_heq(float a, float b) { return a == b; }
+static inline int gc2cl_hne(float a, float b) { return a != b; }
+static inline int gc2cl_hlt(float a, float b) { return a < b; }
+static inline int gc2cl_hle(float a, float b) { return a <= b; }
+static inline int gc2cl_hgt(float a, float b) { return a > b; }
+static inline int gc2cl_hge(float a, float b) { return a >= b; }
+static inline int gc2cl_hisnan(float a) { return isnan(a); }
+static inline int gc2cl_hisinf(float a) { return isinf(a); }
+#ifdef GC2CL_HAS_FP64
+/* a*b+c of halves is exact in double (22-bit product, exponents within 2^-24..2^16): one rounding */
+static inline float gc2cl_hfma(float a, float b, float c) {
+  return gc2cl_to_half((double)a * (double)b + (double)c);
+}
+#else
+static inline float gc2cl_hfma(float a, float b, float c) { return gc2cl_to_half(fma(a, b, c)); }
+#endif
+
 #endif /* GC2CL_DEVICE_H */

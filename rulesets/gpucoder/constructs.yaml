@@ -38,6 +38,10 @@ constructs:
     area: memory
     status: supported
     description: '__shared__ arrays declared in nested blocks hoisted to kernel scope (OpenCL requires __local at kernel scope); __shared__ inside helpers reported'
+  - id: generator/half-storage
+    area: device functions
+    status: supported
+    description: "half precision kernels (__half / real16_T buffers, emxArray___half by value, __half locals, static_cast<__half>) on every target as half storage with float arithmetic (OpenCL C 1.2 core vload_half / vstore_half_rte; no cl_khr_fp16 needed): reads exact, each store and each assignment to a half local rounded once to nearest even from its source type, as CUDA's conversions; one +, -, *, / gives CUDA's half result, longer expressions skip CUDA's rounding of the intermediates. Half scalar kernel arguments, half2 vectors and other uses of a half buffer are reported. Host code compiles against helper_runtime's cuda_fp16.h. Native half arithmetic on cl_khr_fp16 targets is not used"
   - id: generator/warp-reduction
     area: device functions
     status: supported

@@ -43,18 +43,3 @@ rules:
     untouched:
       - "// __popc(mask)"
       - "int my__popc;"
-  - id: warp/half
-    phase: report
-    scope: device
-    status: unsupported
-    description: half precision (__half, __half2) in device code is reported
-    pattern: '\b(?P<t>__half2?|__float2half\w*|__half2float\w*)\b'
-    message: 'half precision (C++ operator overloading on __half) is not translated'
-    hint: generate single precision from the model
-    code: GC2CL-W223
-    examples:
-      - input: "__half h = x;"
-        expect: "__half h = x;"
-    untouched:
-      - "// __half"
-      - "int my__half;"

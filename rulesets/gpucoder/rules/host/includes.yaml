@@ -38,9 +38,9 @@ rules:
     phase: includes
     scope: host
     status: unsupported
-    description: legacy cuBLAS (cublas.h), cuRAND and cuda_fp16 headers are reported (no OpenCL counterpart)
+    description: legacy cuBLAS (cublas.h) and cuRAND headers are reported (no OpenCL counterpart; cuda_fp16.h is helper_runtime's)
     sees: [preprocessor]
-    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas\.h|cuda_fp16\.h|curand\.h)[>"]'
+    pattern: '#[ \t]*include[ \t]*[<"](?P<h>cublas\.h|curand\.h)[>"]'
     message: 'CUDA library header included: its calls are not translated'
     hint: move this part to the host (a CPU BLAS/LAPACK/FFT) or to a hand-written OpenCL kernel
     severity: warning
@@ -53,3 +53,4 @@ rules:
       - "#include \"cufft.h\"\n"
       - "#include \"mycublas.h\"\n"
       - "#include \"cublas_v2.h\"\n"
+      - "#include \"cuda_fp16.h\"\n"
