@@ -310,15 +310,93 @@ static inline GC2CL_ATOMIC_OVL ulong gc2cl_atomicAdd(volatile __global ulong* p,
 static inline GC2CL_ATOMIC_OVL long gc2cl_atomicAdd(volatile __global long* p, long v) {
   return atom_add(p, v);
 }
+static inline GC2CL_ATOMIC_OVL ulong gc2cl_atomicAdd(volatile __local ulong* p, ulong v) {
+  return atom_add(p, v);
+}
+static inline GC2CL_ATOMIC_OVL long gc2cl_atomicAdd(volatile __local long* p, long v) {
+  return atom_add(p, v);
+}
 #ifdef GC2CL_HAS_FP64
 static inline GC2CL_ATOMIC_OVL double gc2cl_atomicAdd(volatile __global double* p, double v) {
   return gc2cl_atomic_add_f64(p, v);
 }
 #endif
 #endif
+
+/* atomicSub/Exch/Min/Max/And/Or/Xor/Inc/Dec under one name each, for every width and address space
+   the device has: 32-bit integers (and float atomicExch) in core OpenCL 1.2 on __global and
+   __local; 64-bit integers where the device has cl_khr_int64_base_atomics (sub, exch, inc, dec)
+   and cl_khr_int64_extended_atomics (min, max, and, or, xor). A width the device lacks has no
+   overload, so the kernel fails its OpenCL build and is reported. */
+#define GC2CL_ATOMIC_OP(NAME, T, SPACE, BUILTIN) \
+  static inline GC2CL_ATOMIC_OVL T NAME(volatile SPACE T* p, T v) { return BUILTIN(p, v); }
+#define GC2CL_ATOMIC_32(NAME, BUILTIN)                  \
+  GC2CL_ATOMIC_OP(NAME, int, __global, BUILTIN)         \
+  GC2CL_ATOMIC_OP(NAME, uint, __global, BUILTIN)        \
+  GC2CL_ATOMIC_OP(NAME, int, __local, BUILTIN)          \
+  GC2CL_ATOMIC_OP(NAME, uint, __local, BUILTIN)
+#define GC2CL_ATOMIC_64(NAME, BUILTIN)                  \
+  GC2CL_ATOMIC_OP(NAME, long, __global, BUILTIN)        \
+  GC2CL_ATOMIC_OP(NAME, ulong, __global, BUILTIN)       \
+  GC2CL_ATOMIC_OP(NAME, long, __local, BUILTIN)         \
+  GC2CL_ATOMIC_OP(NAME, ulong, __local, BUILTIN)
+GC2CL_ATOMIC_32(gc2cl_atomicSub, atomic_sub)
+GC2CL_ATOMIC_32(gc2cl_atomicExch, atomic_xchg)
+GC2CL_ATOMIC_OP(gc2cl_atomicExch, float, __global, atomic_xchg)
+GC2CL_ATOMIC_OP(gc2cl_atomicExch, float, __local, atomic_xchg)
+GC2CL_ATOMIC_32(gc2cl_atomicMin, atomic_min)
+GC2CL_ATOMIC_32(gc2cl_atomicMax, atomic_max)
+GC2CL_ATOMIC_32(gc2cl_atomicAnd, atomic_and)
+GC2CL_ATOMIC_32(gc2cl_atomicOr, atomic_or)
+GC2CL_ATOMIC_32(gc2cl_atomicXor, atomic_xor)
+#ifdef cl_khr_int64_base_atomics
+GC2CL_ATOMIC_64(gc2cl_atomicSub, atom_sub)
+GC2CL_ATOMIC_64(gc2cl_atomicExch, atom_xchg)
+#endif
+#ifdef cl_khr_int64_extended_atomics
+#pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
+GC2CL_ATOMIC_64(gc2cl_atomicMin, atom_min)
+GC2CL_ATOMIC_64(gc2cl_atomicMax, atom_max)
+GC2CL_ATOMIC_64(gc2cl_atomicAnd, atom_and)
+GC2CL_ATOMIC_64(gc2cl_atomicOr, atom_or)
+GC2CL_ATOMIC_64(gc2cl_atomicXor, atom_xor)
+#endif
+/* CUDA's atomicInc / atomicDec wrap at a limit (OpenCL's atomic_inc / atomic_dec do not):
+     inc: *p = (old >= limit) ? 0 : old + 1        dec: *p = (old == 0 || old > limit) ? limit : old - 1
+   as compare-and-swap loops; unsigned int only, as in CUDA. */
+#define GC2CL_ATOMIC_WRAP(SPACE)                                                              \
+  static inline GC2CL_ATOMIC_OVL uint gc2cl_atomicInc(volatile SPACE uint* p, uint limit) {   \
+    uint old = *p, assumed;                                                                   \
+    do {                                                                                      \
+      assumed = old;                                                                          \
+      old = atomic_cmpxchg(p, assumed, assumed >= limit ? 0U : assumed + 1U);                 \
+    } while (assumed != old);                                                                 \
+    return old;                                                                               \
+  }                                                                                           \
+  static inline GC2CL_ATOMIC_OVL uint gc2cl_atomicDec(volatile SPACE uint* p, uint limit) {   \
+    uint old = *p, assumed;                                                                   \
+    do {                                                                                      \
+      assumed = old;                                                                          \
+      old = atomic_cmpxchg(p, assumed, (assumed == 0U || assumed > limit) ? limit : assumed - 1U); \
+    } while (assumed != old);                                                                 \
+    return old;                                                                               \
+  }
+GC2CL_ATOMIC_WRAP(__global)
+GC2CL_ATOMIC_WRAP(__local)
+#undef GC2CL_ATOMIC_WRAP
+#undef GC2CL_ATOMIC_64
+#undef GC2CL_ATOMIC_32
+#undef GC2CL_ATOMIC_OP
 #undef GC2CL_ATOMIC_OVL
-#else
+#else /* without overloading: the 32-bit integer forms only */
 #define gc2cl_atomicAdd atomic_add
+#define gc2cl_atomicSub atomic_sub
+#define gc2cl_atomicExch atomic_xchg
+#define gc2cl_atomicMin atomic_min
+#define gc2cl_atomicMax atomic_max
+#define gc2cl_atomicAnd atomic_and
+#define gc2cl_atomicOr atomic_or
+#define gc2cl_atomicXor atomic_xor
 #endif
 
 /* ---- double atan2/sin/cos: fdlibm 5.3 algorithms (GC2CL_FDLIBM) -----------------------

@@ -3,17 +3,17 @@ rules:
     phase: atomics
     scope: device
     status: supported
-    description: atomicAdd -> gc2cl_atomicAdd (one overloaded name in gc2cl_device.h for int, uint, float, and 64-bit/double where the target has int64 atomics); atomicSub/Exch/Min/Max/And/Or/Xor on int/uint -> atomic_sub/... (OpenCL 1.2 core, __global or __local)
-    note: atomicSub/Min/Max/And/Or/Xor on 64-bit or floating-point data have no OpenCL 1.2 form; such a call fails the OpenCL build and is reported by --check
-    pattern: '\b(?P<f>atomicAdd|atomicSub|atomicExch|atomicMin|atomicMax|atomicAnd|atomicOr|atomicXor)\s*\('
-    replace: '${f|cl}('
-    maps:
-      cl: {atomicAdd: gc2cl_atomicAdd, atomicSub: atomic_sub, atomicExch: atomic_xchg, atomicMin: atomic_min, atomicMax: atomic_max, atomicAnd: atomic_and, atomicOr: atomic_or, atomicXor: atomic_xor}
+    description: atomicAdd/Sub/Exch/Min/Max/And/Or/Xor/Inc/Dec -> gc2cl_atomic* (one overloaded name each in gc2cl_device.h, on __global and __local memory; int/uint in core OpenCL 1.2, float for Add and Exch, long/ulong where the device has cl_khr_int64_base_atomics (Add, Sub, Exch) or cl_khr_int64_extended_atomics (Min, Max, And, Or, Xor), double Add on __global with fp64; Inc/Dec wrap at their limit as CUDA's)
+    note: a width the device lacks has no overload; such a call fails the OpenCL build and is reported by verification
+    pattern: '\b(?P<f>atomicAdd|atomicSub|atomicExch|atomicMin|atomicMax|atomicAnd|atomicOr|atomicXor|atomicInc|atomicDec)\s*\('
+    replace: 'gc2cl_${f}('
     examples:
       - input: "atomicAdd(&count[0], 1);"
         expect: "gc2cl_atomicAdd(&count[0], 1);"
       - input: "(void)atomicMax(&best[0], v);"
-        expect: "(void)atomic_max(&best[0], v);"
+        expect: "(void)gc2cl_atomicMax(&best[0], v);"
+      - input: "old = atomicInc(&ring[0], 15U);"
+        expect: "old = gc2cl_atomicInc(&ring[0], 15U);"
     untouched:
       - "// atomicAdd(&count[0], 1)"
       - "myatomicAdd(x);"
@@ -29,19 +29,6 @@ rules:
         expect: "old = atom_cmpxchg(address_as_up, assumed, v);"
     untouched:
       - "// atomicCAS(p, a, b)"
-  - id: atomics/inc-dec
-    phase: report
-    scope: device
-    status: unsupported
-    description: atomicInc / atomicDec (wrap-around semantics) are reported
-    pattern: '\b(?P<f>atomicInc|atomicDec)\s*\('
-    message: 'atomicInc/atomicDec wrap at a limit; OpenCL atomic_inc does not'
-    code: GC2CL-W226
-    examples:
-      - input: "atomicInc(&c, 10U);"
-        expect: "atomicInc(&c, 10U);"
-    untouched:
-      - "// atomicInc(&c, 10U)"
   - id: atomics/generated-helper-names
     phase: atomics
     scope: device
