@@ -149,7 +149,7 @@ __kernel void reduce_int_kernel(__global const int32_T *x_data, const int32_T n,
   tmpRed1 = b_workGroupReduction(tmpRed1, m, blockStride, gc2cl_partials, gc2cl_lanes, gc2cl_votes);
   if (thBlkId == 0U) {
     gc2cl_atomicAdd(&total[0], tmpRed0);
-    atomic_max(&largest[0], tmpRed1);
+    gc2cl_atomicMax(&largest[0], tmpRed1);
   }
 }
 
