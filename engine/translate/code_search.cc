@@ -38,6 +38,24 @@ bool calls_function(const std::string& code, Span within, const std::string& wor
   return false;
 }
 
+std::vector<std::size_t> call_closing_parens(const std::string& code, Span within,
+                                             const std::string& word) {
+  std::vector<std::size_t> closes;
+  for (std::size_t hit : find_identifier(code, within, word)) {
+    const std::size_t open = skip_space(code, hit + word.size());
+    if (open >= within.end || code[open] != '(') continue;
+    int depth = 0;
+    for (std::size_t i = open; i < within.end; ++i) {
+      if (code[i] == '(') ++depth;
+      if (code[i] == ')' && --depth == 0) {
+        closes.push_back(i);
+        break;
+      }
+    }
+  }
+  return closes;
+}
+
 std::string line_indent(const std::string& bytes, std::size_t offset) {
   std::size_t start = offset;
   while (start > 0 && bytes[start - 1] != '\n') --start;

@@ -17,6 +17,10 @@ std::vector<std::size_t> find_identifier(const std::string& code, Span within,
 // True when `word` followed by optional whitespace and '(' occurs inside `within`.
 bool calls_function(const std::string& code, Span within, const std::string& word);
 
+// For each call `word(...)` inside `within`: the offset of its closing ')'.
+std::vector<std::size_t> call_closing_parens(const std::string& code, Span within,
+                                             const std::string& word);
+
 // Offset of the first non-space byte at or after `pos` (code.size() when none).
 std::size_t skip_space(const std::string& code, std::size_t pos);
 

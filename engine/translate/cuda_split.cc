@@ -13,6 +13,7 @@
 #include "translate/device_types.h"
 #include "translate/kernel_plan.h"
 #include "translate/half_storage.h"
+#include "translate/helper_tables.h"
 #include "translate/launch_call.h"
 #include "translate/warp_reduction.h"
 
@@ -74,6 +75,7 @@ class Splitter {
   void emit_device();
   void emit_host();
   std::vector<Piece> kernel_body_pieces(std::size_t k);
+  std::vector<Piece> helper_body_pieces(const Function& f) const;
 
   const SourceText& m_src;
   const Structure& m_st;
@@ -94,6 +96,7 @@ class Splitter {
   std::vector<int> m_device_globals;         // __device__ / file-scope __shared__ (unsupported)
   std::map<int, std::set<std::string>> m_uses;  // function index -> helpers used, transitively
   std::unique_ptr<WarpReductions> m_warp;     // GPU Coder's reduction helpers, rewritten
+  HelperTables m_tables;                      // run-time __constant__ tables helpers read
   std::vector<KernelPlan> m_plans;            // parallel to m_kernel_defs
   std::vector<std::vector<TextEdit>> m_body_edits;  // parallel: edits inside the kernel body
   std::vector<std::string> m_hoisted;         // parallel: text inserted after the body's '{'
@@ -231,12 +234,6 @@ void Splitter::check_helpers() {
         reason = "calls GPU Coder's warp helper '" + h +
                  "', whose __local scratch only a kernel can declare";
     }
-    for (int gi : m_const_runtime) {
-      const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
-      if (!find_identifier(m_code, f.body, g.name).empty())
-        reason = "reads __constant__ table '" + g.name +
-                 "', which is filled at run time and reaches kernels only as an argument";
-    }
     for (int gi : m_device_globals) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
       if (!find_identifier(m_code, f.body, g.name).empty())
@@ -269,11 +266,19 @@ void Splitter::check_helpers() {
 void Splitter::plan_kernels() {
   for (int fi : m_kernel_defs) {
     const Function& f = m_st.functions[static_cast<std::size_t>(fi)];
+    // The tables the kernel reads, and those the helpers it calls read (passed on to them).
+    std::set<int> table_set;
+    for (int gi : m_const_runtime)
+      if (!find_identifier(m_code, f.body, m_st.globals[static_cast<std::size_t>(gi)].name).empty())
+        table_set.insert(gi);
+    for (const std::string& h : m_uses[fi]) {
+      auto t = m_tables.needed.find(h);
+      if (t != m_tables.needed.end()) table_set.insert(t->second.begin(), t->second.end());
+    }
     std::vector<ConstantTableUse> tables;
-    for (int gi : m_const_runtime) {
+    for (int gi : table_set) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
-      if (!find_identifier(m_code, f.body, g.name).empty())
-        tables.push_back(ConstantTableUse{g.name, g.type, g.array_extent});
+      tables.push_back(ConstantTableUse{g.name, g.type, g.array_extent});
     }
     KernelPlan plan = plan_kernel(f, fi, m_cl_names[fi], tables, m_types, m_opt,
                                   line_of(f.decl.begin));
@@ -357,6 +362,8 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{e.span, e.text, "generator/half-storage"});
       if (!half.unsupported.empty()) plan.unsupported.push_back(half.unsupported);
     }
+    for (const auto& [close, args] : m_tables.call_args(m_code, m_st, f.body))
+      edits.push_back(TextEdit{Span{close, close}, args, "generator/constant-memory"});
     // GPU Coder's warp reductions: __local scratch at kernel scope, passed to each call.
     const WarpKernelRewrite warp = m_warp->rewrite_kernel(f);
     for (const WarpKernelRewrite::Edit& e : warp.edits)
@@ -567,14 +574,32 @@ std::string Splitter::helper_signature(const Function& f) const {
 
 // The signature in the .cl: a rewritten warp helper also takes its __local scratch.
 std::string Splitter::emitted_signature(const Function& f) const {
+  const WarpHelper* warp = m_warp->helper(f.name);
+  std::string extra = m_tables.extra_params(m_st, f.name) + (warp ? warp->extra_params : "");
   std::string s = helper_signature(f);
-  if (const WarpHelper* warp = m_warp->helper(f.name)) {
-    s.pop_back();
-    if (s.size() >= 4 && s.compare(s.size() - 4, 4, "void") == 0 && f.params.empty())
-      s.erase(s.size() - 4);
-    s += warp->extra_params + ")";
+  if (extra.empty()) return s;
+  s.pop_back();
+  if (f.params.empty()) {
+    s.erase(s.size() - 4);  // "void"
+    extra.erase(0, 2);      // ", "
   }
-  return s;
+  return s + extra + ")";
+}
+
+// A helper's body, with the table arguments added to the calls it makes.
+std::vector<Piece> Splitter::helper_body_pieces(const Function& f) const {
+  std::vector<std::pair<std::size_t, std::string>> inserts = m_tables.call_args(m_code, m_st, f.body);
+  std::sort(inserts.begin(), inserts.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Piece> pieces;
+  std::size_t pos = f.body.begin;
+  for (const auto& [at, text] : inserts) {
+    pieces.push_back(Piece::copy(Span{pos, at}));
+    pieces.push_back(Piece::generated(Span{at, at}, text, "generator/constant-memory"));
+    pos = at;
+  }
+  pieces.push_back(Piece::copy(Span{pos, f.body.end}));
+  return pieces;
 }
 
 std::vector<Piece> Splitter::kernel_body_pieces(std::size_t k) {
@@ -688,7 +713,7 @@ void Splitter::emit_device() {
       it.pieces.push_back(Piece::generated(f.body, m_warp->body(static_cast<int>(i)),
                                            "generator/warp-reduction"));
     else
-      it.pieces.push_back(Piece::copy(f.body));
+      for (Piece& p : helper_body_pieces(f)) it.pieces.push_back(p);
     it.pieces.push_back(sep(f.body.end));
     items.push_back(it);
     DeviceFunctionRecord rec;
@@ -854,6 +879,7 @@ SplitResult Splitter::run() {
   m_warp = std::make_unique<WarpReductions>(m_code, m_st, m_helper_defs);
   classify_globals();
   build_call_graph();
+  m_tables = find_helper_tables(m_code, m_st, m_const_runtime, m_helper_defs, m_uses);
   check_helpers();
   plan_kernels();
   resolve_launches();

@@ -49,7 +49,7 @@ constructs:
   - id: generator/constant-memory
     area: memory
     status: supported
-    description: '__constant__ tables with an initialiser -> program-scope __constant; tables filled by cudaMemcpyToSymbol -> extra __constant T * kernel argument bound to the named symbol buffer'
+    description: '__constant__ tables with an initialiser -> program-scope __constant; tables filled by cudaMemcpyToSymbol -> extra __constant T * kernel argument bound to the named symbol buffer; a __device__ helper reading such a table takes it as a `__constant T *NAME` parameter, as does every helper on a call path to it, each call passes it on, and a kernel calling them takes the table as an argument'
   - id: generator/device-globals
     area: memory
     status: unsupported
