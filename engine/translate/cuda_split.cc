@@ -9,6 +9,7 @@
 #include <memory>
 #include <set>
 
+#include "translate/address_space_clones.h"
 #include "translate/code_search.h"
 #include "translate/device_types.h"
 #include "translate/kernel_plan.h"
@@ -70,12 +71,12 @@ class Splitter {
   void plan_kernels();
   void resolve_launches();
   void capability_warnings();
-  std::string helper_signature(const Function& f) const;
-  std::string emitted_signature(const Function& f) const;
+  std::string helper_signature(const Function& f, const HelperClone* clone = nullptr) const;
+  std::string emitted_signature(const Function& f, const HelperClone* clone = nullptr) const;
   void emit_device();
   void emit_host();
   std::vector<Piece> kernel_body_pieces(std::size_t k);
-  std::vector<Piece> helper_body_pieces(const Function& f) const;
+  std::vector<Piece> helper_body_pieces(const Function& f, const std::vector<CallRename>& renames) const;
 
   const SourceText& m_src;
   const Structure& m_st;
@@ -97,6 +98,7 @@ class Splitter {
   std::map<int, std::set<std::string>> m_uses;  // function index -> helpers used, transitively
   std::unique_ptr<WarpReductions> m_warp;     // GPU Coder's reduction helpers, rewritten
   HelperTables m_tables;                      // run-time __constant__ tables helpers read
+  std::unique_ptr<AddressSpaceClones> m_clones;  // helpers called with non-global pointers
   std::vector<KernelPlan> m_plans;            // parallel to m_kernel_defs
   std::vector<std::vector<TextEdit>> m_body_edits;  // parallel: edits inside the kernel body
   std::vector<std::string> m_hoisted;         // parallel: text inserted after the body's '{'
@@ -362,6 +364,9 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{e.span, e.text, "generator/half-storage"});
       if (!half.unsupported.empty()) plan.unsupported.push_back(half.unsupported);
     }
+    for (const CallRename& r : m_clones->kernel_renames(fi))
+      edits.push_back(TextEdit{Span{r.at, r.at + r.length}, r.name, "generator/address-space-clones"});
+    if (!m_clones->kernel_problem(fi).empty()) plan.unsupported.push_back(m_clones->kernel_problem(fi));
     for (const auto& [close, args] : m_tables.call_args(m_code, m_st, f.body))
       edits.push_back(TextEdit{Span{close, close}, args, "generator/constant-memory"});
     // GPU Coder's warp reductions: __local scratch at kernel scope, passed to each call.
@@ -554,17 +559,19 @@ void Splitter::capability_warnings() {
   }
 }
 
-std::string Splitter::helper_signature(const Function& f) const {
+std::string Splitter::helper_signature(const Function& f, const HelperClone* clone) const {
   std::string s;
   if (m_overloaded_helpers.count(f.name) != 0) s += "__attribute__((overloadable)) ";
-  s += f.return_type + " " + f.name + "(";
+  s += f.return_type + " " + (clone ? clone->name : f.name) + "(";
   if (f.params.empty()) s += "void";
   for (std::size_t i = 0; i < f.params.size(); ++i) {
     const Param& p = f.params[i];
     if (i) s += ", ";
     if (p.pointer_depth == 1 || p.is_array) {
-      // Device helpers get global pointers: GPU Coder passes them kernel buffers.
-      s += "__global " + std::string(p.is_const ? "const " : "") + p.type + " *" + p.name;
+      // Device helpers get global pointers: GPU Coder passes them kernel buffers. A clone takes
+      // the address spaces its calls pass.
+      s += (clone ? clone->spaces[i] : std::string("__global")) + " " +
+           std::string(p.is_const ? "const " : "") + p.type + " *" + p.name;
     } else {
       s += normalise_space(m_bytes.substr(p.span.begin, p.span.size()));
     }
@@ -573,10 +580,10 @@ std::string Splitter::helper_signature(const Function& f) const {
 }
 
 // The signature in the .cl: a rewritten warp helper also takes its __local scratch.
-std::string Splitter::emitted_signature(const Function& f) const {
+std::string Splitter::emitted_signature(const Function& f, const HelperClone* clone) const {
   const WarpHelper* warp = m_warp->helper(f.name);
   std::string extra = m_tables.extra_params(m_st, f.name) + (warp ? warp->extra_params : "");
-  std::string s = helper_signature(f);
+  std::string s = helper_signature(f, clone);
   if (extra.empty()) return s;
   s.pop_back();
   if (f.params.empty()) {
@@ -586,17 +593,23 @@ std::string Splitter::emitted_signature(const Function& f) const {
   return s + extra + ")";
 }
 
-// A helper's body, with the table arguments added to the calls it makes.
-std::vector<Piece> Splitter::helper_body_pieces(const Function& f) const {
-  std::vector<std::pair<std::size_t, std::string>> inserts = m_tables.call_args(m_code, m_st, f.body);
-  std::sort(inserts.begin(), inserts.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+// A helper's body, with the table arguments added to the calls it makes and the calls of
+// address-space clones renamed.
+std::vector<Piece> Splitter::helper_body_pieces(const Function& f,
+                                                const std::vector<CallRename>& renames) const {
+  std::vector<TextEdit> edits;
+  for (const auto& [at, text] : m_tables.call_args(m_code, m_st, f.body))
+    edits.push_back(TextEdit{Span{at, at}, text, "generator/constant-memory"});
+  for (const CallRename& r : renames)
+    edits.push_back(TextEdit{Span{r.at, r.at + r.length}, r.name, "generator/address-space-clones"});
+  std::sort(edits.begin(), edits.end(),
+            [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
   std::vector<Piece> pieces;
   std::size_t pos = f.body.begin;
-  for (const auto& [at, text] : inserts) {
-    pieces.push_back(Piece::copy(Span{pos, at}));
-    pieces.push_back(Piece::generated(Span{at, at}, text, "generator/constant-memory"));
-    pos = at;
+  for (const TextEdit& e : edits) {
+    pieces.push_back(Piece::copy(Span{pos, e.span.begin}));
+    pieces.push_back(Piece::generated(e.span, e.text, e.rule));
+    pos = e.span.end;
   }
   pieces.push_back(Piece::copy(Span{pos, f.body.end}));
   return pieces;
@@ -697,10 +710,13 @@ void Splitter::emit_device() {
     const WarpHelper* warp = m_warp->helper(f.name);
     if (warp != nullptr && warp->kind == WarpHelperKind::Shuffle) continue;  // read from __local
     if (!f.is_definition) {
+      std::string prototypes = emitted_signature(f) + ";";
+      for (const HelperClone& c : m_clones->clones())
+        if (m_st.functions[static_cast<std::size_t>(c.function)].name == f.name)
+          prototypes += "\n" + emitted_signature(f, &c) + ";";
       items.push_back(Item{f.decl.begin,
                            {sep(f.decl.begin),
-                            Piece::generated(f.decl, emitted_signature(f) + ";",
-                                             "generator/device-helpers"),
+                            Piece::generated(f.decl, prototypes, "generator/device-helpers"),
                             sep(f.decl.end)}});
       continue;
     }
@@ -713,7 +729,8 @@ void Splitter::emit_device() {
       it.pieces.push_back(Piece::generated(f.body, m_warp->body(static_cast<int>(i)),
                                            "generator/warp-reduction"));
     else
-      for (Piece& p : helper_body_pieces(f)) it.pieces.push_back(p);
+      for (Piece& p : helper_body_pieces(f, m_clones->helper_renames(static_cast<int>(i))))
+        it.pieces.push_back(p);
     it.pieces.push_back(sep(f.body.end));
     items.push_back(it);
     DeviceFunctionRecord rec;
@@ -722,6 +739,20 @@ void Splitter::emit_device() {
     rec.last_line = line_of(f.decl.end > 0 ? f.decl.end - 1 : 0);
     rec.uses.assign(m_uses[static_cast<int>(i)].begin(), m_uses[static_cast<int>(i)].end());
     m_result.device_functions.push_back(rec);
+    for (std::size_t c = 0; c < m_clones->clones().size(); ++c) {
+      const HelperClone& clone = m_clones->clones()[c];
+      if (clone.function != static_cast<int>(i)) continue;
+      Item ci{doc, {sep(doc)}};
+      ci.pieces.push_back(Piece::generated(Span{f.decl.begin, f.body.begin},
+                                           emitted_signature(f, &clone) + "\n",
+                                           "generator/address-space-clones"));
+      for (Piece& p : helper_body_pieces(f, m_clones->clone_renames(c))) ci.pieces.push_back(p);
+      ci.pieces.push_back(sep(f.body.end));
+      items.push_back(ci);
+      DeviceFunctionRecord crec = rec;
+      crec.name = clone.name;
+      m_result.device_functions.push_back(crec);
+    }
   }
   for (std::size_t k = 0; k < m_plans.size(); ++k) {
     if (m_plans[k].record.status != "translated") continue;
@@ -881,6 +912,14 @@ SplitResult Splitter::run() {
   build_call_graph();
   m_tables = find_helper_tables(m_code, m_st, m_const_runtime, m_helper_defs, m_uses);
   check_helpers();
+  std::vector<int> emitted_helpers;
+  for (int hi : m_helper_defs) {
+    const std::string& name = m_st.functions[static_cast<std::size_t>(hi)].name;
+    if (m_helper_unsupported.count(name) == 0 && m_warp->helper(name) == nullptr)
+      emitted_helpers.push_back(hi);
+  }
+  m_clones = std::make_unique<AddressSpaceClones>(m_code, m_st, m_kernel_defs, emitted_helpers,
+                                                  m_overloaded_helpers);
   plan_kernels();
   resolve_launches();
   capability_warnings();

@@ -29,7 +29,7 @@ constructs:
   - id: generator/device-helpers
     area: device functions
     status: supported
-    description: 'static [__inline__] __device__ helpers: qualifiers removed, prototypes kept, pointer parameters __global; overloads kept with __attribute__((overloadable))'
+    description: 'static [__inline__] __device__ helpers: qualifiers removed, prototypes kept, pointer parameters __global; overloads kept with __attribute__((overloadable)); a helper called with pointers into __shared__ tiles, per-thread arrays, scalars or __constant__ tables gets one clone per combination of address spaces its calls use (H_as_lp ...), calls renamed, followed through helpers calling helpers (overloaded helpers are not cloned: such a call is reported)'
   - id: generator/host-device-functions
     area: device functions
     status: supported
