@@ -66,6 +66,7 @@ class Splitter {
   std::size_t doc_comment_begin(std::size_t decl_begin) const;
   void name_kernels();
   void classify_globals();
+  bool shareable_symbol_type(const std::string& type) const;
   void build_call_graph();
   void check_helpers();
   void plan_kernels();
@@ -93,8 +94,9 @@ class Splitter {
   std::set<std::string> m_helper_names;
   std::map<std::string, std::string> m_helper_unsupported;  // name -> reason
   std::vector<int> m_const_init;             // global indices: __constant__ with initialiser
-  std::vector<int> m_const_runtime;          // __constant__ filled at run time
-  std::vector<int> m_device_globals;         // __device__ / file-scope __shared__ (unsupported)
+  std::vector<int> m_const_runtime;          // __constant__ filled at run time, __device__ variables
+  std::set<int> m_writable_symbols;          // ... of which __device__ (a __global symbol buffer)
+  std::vector<int> m_device_globals;         // initialised __device__ / file-scope __shared__
   std::map<int, std::set<std::string>> m_uses;  // function index -> helpers used, transitively
   std::unique_ptr<WarpReductions> m_warp;     // GPU Coder's reduction helpers, rewritten
   HelperTables m_tables;                      // run-time __constant__ tables helpers read
@@ -178,6 +180,18 @@ void Splitter::name_kernels() {
     if (count > 1) m_overloaded_helpers.insert(name);
 }
 
+// A __device__ variable becomes a __global symbol buffer the host fills byte for byte: its type
+// must have one layout on both sides.
+bool Splitter::shareable_symbol_type(const std::string& type) const {
+  const ScalarType scalar = classify_scalar(type);
+  if (scalar.cls != ScalarClass::NotScalar) return scalar.cls != ScalarClass::Bool;
+  std::string name = type;
+  const std::size_t colons = name.rfind("::");
+  if (colons != std::string::npos) name = name.substr(colons + 2);
+  return m_types.struct_size(name) > 0 && !m_types.struct_has_pointers(name) &&
+         !m_types.struct_has_bool(name);
+}
+
 void Splitter::classify_globals() {
   for (std::size_t i = 0; i < m_st.globals.size(); ++i) {
     const GlobalVar& g = m_st.globals[i];
@@ -187,11 +201,22 @@ void Splitter::classify_globals() {
         m_const_init.push_back(static_cast<int>(i));
       else
         m_const_runtime.push_back(static_cast<int>(i));
+    } else if (g.qualifier == "__device__" && decl.find('=') == std::string::npos &&
+               shareable_symbol_type(g.type)) {
+      // A symbol buffer like a run-time __constant__ table, read-write (cudaMemcpyTo/FromSymbol).
+      m_const_runtime.push_back(static_cast<int>(i));
+      m_writable_symbols.insert(static_cast<int>(i));
     } else {
       m_device_globals.push_back(static_cast<int>(i));
       diag("GC2CL-W204", Severity::Warning, g.decl.begin, "generator/device-globals",
            "file-scope " + g.qualifier + " variable '" + g.name +
-               "' has no OpenCL C 1.2 equivalent (program-scope variables must be __constant)",
+               (g.qualifier != "__device__"
+                    ? "' has no OpenCL C 1.2 equivalent (program-scope variables must be __constant)"
+                    : decl.find('=') != std::string::npos
+                          ? "' has an initialiser, which a symbol buffer made at run time cannot keep"
+                          : "' has type " + g.type +
+                                ", whose layout gc2cl cannot reproduce in OpenCL memory (an "
+                                "unknown member type, a pointer or a bool)"),
            "kernels that use it are reported as not translated");
     }
   }
@@ -280,7 +305,8 @@ void Splitter::plan_kernels() {
     std::vector<ConstantTableUse> tables;
     for (int gi : table_set) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
-      tables.push_back(ConstantTableUse{g.name, g.type, g.array_extent});
+      tables.push_back(ConstantTableUse{g.name, g.type, g.array_extent,
+                                        m_writable_symbols.count(gi) != 0});
     }
     KernelPlan plan = plan_kernel(f, fi, m_cl_names[fi], tables, m_types, m_opt,
                                   line_of(f.decl.begin));
@@ -367,6 +393,8 @@ void Splitter::plan_kernels() {
     for (const CallRename& r : m_clones->kernel_renames(fi))
       edits.push_back(TextEdit{Span{r.at, r.at + r.length}, r.name, "generator/address-space-clones"});
     if (!m_clones->kernel_problem(fi).empty()) plan.unsupported.push_back(m_clones->kernel_problem(fi));
+    for (const auto& [span, text] : m_tables.scalar_symbol_edits(m_code, m_st, f.body, table_set))
+      edits.push_back(TextEdit{span, text, "generator/constant-memory"});
     for (const auto& [close, args] : m_tables.call_args(m_code, m_st, f.body))
       edits.push_back(TextEdit{Span{close, close}, args, "generator/constant-memory"});
     // GPU Coder's warp reductions: __local scratch at kernel scope, passed to each call.
@@ -600,6 +628,12 @@ std::vector<Piece> Splitter::helper_body_pieces(const Function& f,
   std::vector<TextEdit> edits;
   for (const auto& [at, text] : m_tables.call_args(m_code, m_st, f.body))
     edits.push_back(TextEdit{Span{at, at}, text, "generator/constant-memory"});
+  auto needed = m_tables.needed.find(f.name);
+  if (needed != m_tables.needed.end()) {
+    const std::set<int> symbols(needed->second.begin(), needed->second.end());
+    for (const auto& [span, text] : m_tables.scalar_symbol_edits(m_code, m_st, f.body, symbols))
+      edits.push_back(TextEdit{span, text, "generator/constant-memory"});
+  }
   for (const CallRename& r : renames)
     edits.push_back(TextEdit{Span{r.at, r.at + r.length}, r.name, "generator/address-space-clones"});
   std::sort(edits.begin(), edits.end(),
@@ -652,6 +686,13 @@ void Splitter::emit_device() {
     collect_identifiers(m_code, f.body, &ids);
     for (const Param& p : f.params)
       if (p.type.compare(0, 9, "emxArray_") != 0) ids.insert(p.type);
+    // Symbol buffers' types (the kernel takes them as generated parameters).
+    for (const BoundaryParam& b : m_plans[k].params)
+      if (b.role == ParamRole::ConstantTable) {
+        ids.insert(b.cuda_type);
+        const std::size_t colons = b.cuda_type.rfind("::");
+        if (colons != std::string::npos) ids.insert(b.cuda_type.substr(colons + 2));
+      }
     device_code += m_code.substr(f.body.begin, f.body.size());
   }
   for (int hi : m_helper_defs) {
@@ -910,7 +951,8 @@ SplitResult Splitter::run() {
   m_warp = std::make_unique<WarpReductions>(m_code, m_st, m_helper_defs);
   classify_globals();
   build_call_graph();
-  m_tables = find_helper_tables(m_code, m_st, m_const_runtime, m_helper_defs, m_uses);
+  m_tables = find_helper_tables(m_code, m_st, m_const_runtime, m_writable_symbols, m_helper_defs,
+                                m_uses);
   check_helpers();
   std::vector<int> emitted_helpers;
   for (int hi : m_helper_defs) {

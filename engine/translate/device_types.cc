@@ -244,6 +244,19 @@ bool DeviceTypes::struct_has_pointers(const std::string& alias) const {
   return false;
 }
 
+bool DeviceTypes::struct_has_bool(const std::string& alias) const {
+  const std::string type = resolve(alias);
+  auto it = m_types.find(type);
+  if (it == m_types.end() || it->second.kind != TypeDefinition::Kind::Block) return false;
+  std::set<std::string> ids;
+  collect_identifiers(it->second.body_code, Span{0, it->second.body_code.size()}, &ids);
+  for (const std::string& id : ids) {
+    if (id == "bool" || id == "boolean_T" || (resolve(id) == "bool")) return true;
+    if (id != type && m_types.count(id) != 0 && struct_has_bool(id)) return true;
+  }
+  return false;
+}
+
 int DeviceTypes::struct_size(const std::string& alias) const {
   const std::string type = resolve(alias);
   const int builtin = builtin_struct_size(type);

@@ -9,6 +9,7 @@ namespace gc2cl {
 
 HelperTables find_helper_tables(const std::string& code, const Structure& structure,
                                 const std::vector<int>& runtime_tables,
+                                const std::set<int>& writable,
                                 const std::vector<int>& helper_defs,
                                 const std::map<int, std::set<std::string>>& uses) {
   std::map<std::string, std::set<int>> direct;
@@ -19,6 +20,7 @@ HelperTables find_helper_tables(const std::string& code, const Structure& struct
         direct[f.name].insert(gi);
   }
   HelperTables out;
+  out.writable = writable;
   for (int hi : helper_defs) {
     const Function& f = structure.functions[static_cast<std::size_t>(hi)];
     std::set<int> all = direct[f.name];
@@ -40,7 +42,8 @@ std::string HelperTables::extra_params(const Structure& structure, const std::st
   std::string s;
   for (int gi : it->second) {
     const GlobalVar& g = structure.globals[static_cast<std::size_t>(gi)];
-    s += ", __constant " + cl_boundary_type(g.type) + " *" + g.name;
+    s += std::string(writable.count(gi) != 0 ? ", __global " : ", __constant ") +
+         cl_boundary_type(g.type) + " *" + g.name;
   }
   return s;
 }
@@ -52,6 +55,24 @@ std::vector<std::pair<std::size_t, std::string>> HelperTables::call_args(
     std::string args;
     for (int gi : tables) args += ", " + structure.globals[static_cast<std::size_t>(gi)].name;
     for (std::size_t close : call_closing_parens(code, within, helper)) out.emplace_back(close, args);
+  }
+  return out;
+}
+
+std::vector<std::pair<Span, std::string>> HelperTables::scalar_symbol_edits(
+    const std::string& code, const Structure& structure, Span within,
+    const std::set<int>& symbols) const {
+  std::vector<std::pair<Span, std::string>> out;
+  for (int gi : symbols) {
+    const GlobalVar& g = structure.globals[static_cast<std::size_t>(gi)];
+    if (g.is_array) continue;
+    for (std::size_t hit : find_identifier(code, within, g.name)) {
+      const std::size_t next = skip_space(code, hit + g.name.size());
+      if (next < within.end && code[next] == '.' && (next + 1 >= code.size() || code[next + 1] != '.'))
+        out.emplace_back(Span{hit, next + 1}, g.name + "->");
+      else
+        out.emplace_back(Span{hit, hit + g.name.size()}, "(*" + g.name + ")");
+    }
   }
   return out;
 }

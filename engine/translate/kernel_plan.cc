@@ -205,7 +205,7 @@ KernelPlan plan_kernel(const Function& kernel, int function_index, const std::st
     b.role = ParamRole::ConstantTable;
     b.name = t.name;
     b.cuda_type = t.type;
-    b.cl_decl = "__constant " + cl_boundary_type(t.type) + " *" + t.name;
+    b.cl_decl = (t.writable ? "__global " : "__constant ") + cl_boundary_type(t.type) + " *" + t.name;
     b.symbol_bytes = "sizeof(" + t.type + (t.extent.empty() ? "" : "[" + t.extent + "]") + ")";
     plan.params.push_back(b);
   }

@@ -38,6 +38,7 @@ struct ConstantTableUse {
   std::string name;          // the __constant__ symbol
   std::string type;          // element type
   std::string extent;        // array extent ("" for a scalar symbol)
+  bool writable = false;     // a __device__ variable: __global, not __constant
 };
 
 struct KernelPlan {

@@ -336,8 +336,9 @@ void host(real_T (*gpu_y)[64])
   CHECK(s.host.find("#define N_ELEMS 64\n") != std::string::npos);
 }
 
-TEST_CASE("split: __shared__ in a helper and device globals are reported", "[split]") {
-  const Split s = split(R"(__device__ real_T g_acc;
+TEST_CASE("split: __shared__ in a helper and initialised device globals are reported", "[split]") {
+  // (An uninitialised __device__ variable is a symbol buffer: golden case device_symbols.)
+  const Split s = split(R"(__device__ real_T g_acc = 1.0;
 static __device__ real_T h(real_T v)
 {
   __shared__ real_T part[32];

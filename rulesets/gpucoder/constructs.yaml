@@ -52,8 +52,8 @@ constructs:
     description: '__constant__ tables with an initialiser -> program-scope __constant; tables filled by cudaMemcpyToSymbol -> extra __constant T * kernel argument bound to the named symbol buffer; a __device__ helper reading such a table takes it as a `__constant T *NAME` parameter, as does every helper on a call path to it, each call passes it on, and a kernel calling them takes the table as an argument'
   - id: generator/device-globals
     area: memory
-    status: unsupported
-    description: 'file-scope __device__ variables (mutable program-scope globals) are reported with the kernels using them'
+    status: supported
+    description: 'file-scope __device__ variables without an initialiser -> named __global symbol buffers (zero-filled, cudaMemcpyToSymbol / cudaMemcpyFromSymbol by name), taken as a kernel argument and threaded through the helpers that use them; a non-array one is reached as (*NAME) / NAME->member. Reported: initialised __device__ variables, file-scope __shared__, and types whose layout gc2cl cannot reproduce (unknown member types, pointers, bool)'
   - id: generator/emx-flatten
     area: structs
     status: supported
