@@ -36,6 +36,8 @@ struct HeaderSource {
   const SourceText* text = nullptr;
 };
 
+struct ExternalHelpers;  // translate/external_helpers.h
+
 struct SplitOptions {
   std::string relative_path;   // "frenet_planner.cu", relative to the export root
   std::string cl_file;         // "frenet_planner.cl": what the host code loads
@@ -44,6 +46,8 @@ struct SplitOptions {
   // Kernels (.cl names) found untranslatable after the device phases (a construct the rules report,
   // a failing `--check` build) -> why. Splitting again with them makes their launches stubs.
   std::map<std::string, std::string> not_translated;
+  // __device__ helpers other TUs of the export define (relocatable device code); may be null.
+  const ExternalHelpers* external = nullptr;
 };
 
 // A function emitted into the .cl, with the .cu lines it came from, so that diagnostics the device

@@ -18,6 +18,7 @@
 #include "pipeline/build_check.h"
 #include "pipeline/mathworks_runtime.h"
 #include "pipeline/sdk_headers.h"
+#include "translate/external_helpers.h"
 #include "pipeline/inventory.h"
 #include "pipeline/json_writer.h"
 #include "pipeline/out_dir.h"
@@ -563,7 +564,8 @@ void note_unterminated(const SourceText& src, std::vector<Diagnostic>* diags) {
 }
 
 void translate_tu(const fs::path& root, const RuleEngine& engine, const TargetProfile& target,
-                  const std::vector<HeaderSource>& headers, const BuildCheck* check, TuWork* w) {
+                  const std::vector<HeaderSource>& headers, const ExternalHelpers* external,
+                  const BuildCheck* check, TuWork* w) {
   const InventoryEntry& e = *w->entry;
   engine.register_rules(&w->hits);
   if (!load_source(root, e, &w->diagnostics, &w->src)) {
@@ -590,6 +592,7 @@ void translate_tu(const fs::path& root, const RuleEngine& engine, const TargetPr
   options.cl_file = fs::path(w->cl).filename().string();
   options.target = target;
   options.headers = headers;
+  options.external = external;
   DeviceCheck device_check;
   if (check && check->build_cl) {
     device_check = [check, w](Document* device, std::vector<KernelRecord>* kernels,
@@ -645,6 +648,19 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       header_sources.emplace(e.relative_path, std::move(src));
     }
   }
+  // __device__ helpers a TU defines for others (relocatable device code), found before any TU
+  // is translated so that each .cl can carry the ones it calls.
+  ExternalHelpers external;
+  {
+    std::vector<std::pair<std::string, std::shared_ptr<const SourceText>>> cuda_tus;
+    for (const InventoryEntry& e : inv.files) {
+      if (e.kind != FileKind::CudaTu) continue;
+      std::vector<Diagnostic> ignored;  // reported when the TU itself is translated
+      std::shared_ptr<const SourceText> src;
+      if (load_source(root, e, &ignored, &src)) cuda_tus.emplace_back(e.relative_path, std::move(src));
+    }
+    if (cuda_tus.size() > 1) external = find_external_helpers(cuda_tus);
+  }
   RuleEngine engine(ruleset);
   RuleHits hits;
   engine.register_rules(&hits);
@@ -679,13 +695,13 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     }
     prepared = i;
     if (batch.size() <= 1 || jobs == 1) {
-      for (TuWork* w : batch) translate_tu(root, engine, target, headers, check, w);
+      for (TuWork* w : batch) translate_tu(root, engine, target, headers, &external, check, w);
       return;
     }
     std::atomic<std::size_t> next{0};
     auto worker = [&]() {
       for (std::size_t k = next++; k < batch.size(); k = next++) {
-        translate_tu(root, engine, target, headers, check, batch[k]);
+        translate_tu(root, engine, target, headers, &external, check, batch[k]);
       }
     };
     std::vector<std::thread> threads;

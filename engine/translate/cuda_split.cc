@@ -12,6 +12,7 @@
 #include "translate/address_space_clones.h"
 #include "translate/code_search.h"
 #include "translate/device_types.h"
+#include "translate/external_helpers.h"
 #include "translate/kernel_plan.h"
 #include "translate/half_storage.h"
 #include "translate/helper_tables.h"
@@ -588,23 +589,8 @@ void Splitter::capability_warnings() {
 }
 
 std::string Splitter::helper_signature(const Function& f, const HelperClone* clone) const {
-  std::string s;
-  if (m_overloaded_helpers.count(f.name) != 0) s += "__attribute__((overloadable)) ";
-  s += f.return_type + " " + (clone ? clone->name : f.name) + "(";
-  if (f.params.empty()) s += "void";
-  for (std::size_t i = 0; i < f.params.size(); ++i) {
-    const Param& p = f.params[i];
-    if (i) s += ", ";
-    if (p.pointer_depth == 1 || p.is_array) {
-      // Device helpers get global pointers: GPU Coder passes them kernel buffers. A clone takes
-      // the address spaces its calls pass.
-      s += (clone ? clone->spaces[i] : std::string("__global")) + " " +
-           std::string(p.is_const ? "const " : "") + p.type + " *" + p.name;
-    } else {
-      s += normalise_space(m_bytes.substr(p.span.begin, p.span.size()));
-    }
-  }
-  return s + ")";
+  return device_helper_signature(f, m_bytes, m_overloaded_helpers.count(f.name) != 0,
+                                 clone ? &clone->spaces : nullptr, clone ? clone->name : "");
 }
 
 // The signature in the .cl: a rewritten warp helper also takes its __local scratch.
@@ -718,6 +704,18 @@ void Splitter::emit_device() {
     else
       header_types += t->text + "\n";
   }
+  // Helpers other TUs define: prototypes here, definitions at the end of the document.
+  std::string external_definitions;
+  if (m_opt.external != nullptr) {
+    std::set<std::string> defined = m_helper_names;
+    for (const auto& [fi, name] : m_cl_names) defined.insert(name);
+    for (const ExternalHelper* h : m_opt.external->needed_by(device_code, defined)) {
+      header_types += "\n/* from " + h->file + ":" + std::to_string(h->line) + " */\n" +
+                      h->signature + ";\n";
+      external_definitions += "\n/* from " + h->file + ":" + std::to_string(h->line) + " */\n" +
+                              h->signature + "\n" + h->body + "\n";
+    }
+  }
   out.push_back(Piece::generated(Span{0, 0}, head + header_types, "generator/device-document"));
 
   struct Item {
@@ -823,6 +821,9 @@ void Splitter::emit_device() {
                    [](const Item& a, const Item& b) { return a.pos < b.pos; });
   for (Item& it : items)
     for (Piece& p : it.pieces) out.push_back(p);
+  if (!external_definitions.empty())
+    out.push_back(Piece::generated(Span{m_bytes.size(), m_bytes.size()}, external_definitions,
+                                   "generator/external-helpers"));
 }
 
 void Splitter::emit_host() {

@@ -30,6 +30,10 @@ constructs:
     area: device functions
     status: supported
     description: 'static [__inline__] __device__ helpers: qualifiers removed, prototypes kept, pointer parameters __global; overloads kept with __attribute__((overloadable)); a helper called with pointers into __shared__ tiles, per-thread arrays, scalars or __constant__ tables gets one clone per combination of address spaces its calls use (H_as_lp ...), calls renamed, followed through helpers calling helpers (overloaded helpers are not cloned: such a call is reported)'
+  - id: generator/external-helpers
+    area: device functions
+    status: supported
+    description: "__device__ helpers another TU of the export defines (relocatable device code, e.g. GPU Coder's reduce_codegen.cu with coder::gpucoder::internal::minFunc_device): each .cl gets a copy of the ones its device code calls, and of those they call, prototypes first and definitions at the end"
   - id: generator/host-device-functions
     area: device functions
     status: supported

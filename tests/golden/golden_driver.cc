@@ -21,6 +21,7 @@
 #include "structure.h"
 #include "target_profile.h"
 #include "pipeline/translate_unit.h"
+#include "translate/external_helpers.h"
 
 namespace fs = std::filesystem;
 using namespace gc2cl;
@@ -72,6 +73,15 @@ bool translate_case(const fs::path& case_dir, const Ruleset& ruleset, const Targ
       headers.push_back(std::make_shared<SourceText>(fs::relative(f, input).generic_string(),
                                                      read_file(f)));
   }
+  // __device__ helpers one TU defines for others, as translate finds them.
+  std::vector<std::pair<std::string, std::shared_ptr<const SourceText>>> cuda_tus;
+  for (const fs::path& f : files)
+    if (f.extension() == ".cu")
+      cuda_tus.emplace_back(fs::relative(f, input).generic_string(),
+                            std::make_shared<SourceText>(fs::relative(f, input).generic_string(),
+                                                         read_file(f)));
+  const ExternalHelpers external =
+      cuda_tus.size() > 1 ? find_external_helpers(cuda_tus) : ExternalHelpers{};
   RuleEngine engine(ruleset);
   RuleHits hits;
   std::string diagnostics_text;
@@ -88,6 +98,7 @@ bool translate_case(const fs::path& case_dir, const Ruleset& ruleset, const Targ
       opt.relative_path = rel;
       opt.cl_file = fs::path(stem + ".cl").filename().string();
       opt.target = target;
+      opt.external = &external;
       for (const auto& h : headers) opt.headers.push_back(HeaderSource{h->path(), h.get()});
       const UnitResult unit = translate_unit(src, st, opt, stem + ".cpp", stem + ".cl", engine, &hits);
       diags = unit.diagnostics;
