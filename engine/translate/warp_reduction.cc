@@ -3,6 +3,7 @@
 #include <re2/re2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "translate/code_search.h"
@@ -120,25 +121,76 @@ std::size_t matching_paren(const std::string& code, std::size_t open, std::size_
   return std::string::npos;
 }
 
-// Why a call at `pos` may not be reached by every work-item of the group; "" when it is: at the
-// kernel's top level, after no `return`, not the operand of ?:, && or ||, not an if/loop body.
-std::string not_uniform(const std::string& code, const Function& kernel, std::size_t pos) {
-  int depth = 0;
-  std::size_t statement = kernel.body.begin;
-  for (std::size_t i = kernel.body.begin; i < pos; ++i) {
-    if (code[i] == '{') ++depth;
-    if (code[i] == '}') --depth;
-    if (code[i] == '{' || code[i] == '}' || code[i] == ';') statement = i + 1;
+// A `for` head every work-item runs alike: it names only its loop variable, type names and
+// literals (for (int32_T o = 16; o > 0; o >>= 1)).
+bool uniform_for(const std::string& head) {
+  static const RE2 for_head(R"(^for\s*\((.*)\)\s*$)");
+  std::string inside;
+  if (!RE2::FullMatch(head, for_head, &inside)) return false;
+  static const std::set<std::string> k_types = {
+      "int", "unsigned", "long", "short", "char", "signed", "const", "uint", "int8_T", "uint8_T",
+      "int16_T", "uint16_T", "int32_T", "uint32_T", "int64_T", "uint64_T"};
+  std::string loop_var;
+  for (std::size_t p = 0; p < inside.size();) {
+    if (!is_ident_char(inside[p]) || std::isdigit(static_cast<unsigned char>(inside[p]))) {
+      // skip a number with its suffix, or one character of punctuation
+      if (std::isdigit(static_cast<unsigned char>(inside[p])))
+        while (p < inside.size() && is_ident_char(inside[p])) ++p;
+      else
+        ++p;
+      continue;
+    }
+    std::size_t e = p;
+    while (e < inside.size() && is_ident_char(inside[e])) ++e;
+    const std::string id = inside.substr(p, e - p);
+    p = e;
+    if (k_types.count(id) != 0) continue;
+    if (loop_var.empty()) loop_var = id;
+    if (id != loop_var) return false;
   }
-  if (depth != 1) return "inside a block of control flow";
+  return !loop_var.empty();
+}
+
+// Why a call at `pos` may not be reached by every work-item of the group; "" when it is: in the
+// kernel's top-level statements or loops of uniform_for, after no `return`, not the operand of
+// ?:, && or ||, not the body of an if/loop without braces.
+std::string not_uniform(const std::string& code, const Function& kernel, std::size_t pos) {
+  std::vector<std::string> open_heads;  // the statement head before each enclosing '{'
+  std::size_t statement = kernel.body.begin + 1;
+  int parens = 0;
+  for (std::size_t i = kernel.body.begin + 1; i < pos; ++i) {
+    const char c = code[i];
+    if (c == '(') ++parens;
+    if (c == ')') --parens;
+    if (parens != 0) continue;
+    if (c == '{') open_heads.push_back(normalise_space(code.substr(statement, i - statement)));
+    if (c == '}' && !open_heads.empty()) open_heads.pop_back();
+    if (c == '{' || c == '}' || c == ';') statement = i + 1;
+  }
+  for (const std::string& head : open_heads)
+    if (!uniform_for(head)) return "inside a block of control flow";
   if (!find_identifier(code, Span{kernel.body.begin, pos}, "return").empty())
     return "after a return";
   const std::string head = normalise_space(code.substr(statement, pos - statement));
   static const RE2 control(R"(^(if|else|for|while|do|switch|case|default)\b)");
   if (RE2::PartialMatch(head, control)) return "in the body of '" + head.substr(0, head.find(' ')) + "'";
-  if (head.find('?') != std::string::npos || head.find("&&") != std::string::npos ||
-      head.find("||") != std::string::npos)
-    return "in a conditional expression";
+  // ?:, && or || still open at the call (not inside a group closed before it) make it an operand
+  // that may not be evaluated.
+  std::vector<int> open_operators;  // paren depth of each pending operator
+  int depth = 0;
+  for (std::size_t i = 0; i < head.size(); ++i) {
+    const char c = head[i];
+    if (c == '(') ++depth;
+    if (c == ')') {
+      while (!open_operators.empty() && open_operators.back() >= depth) open_operators.pop_back();
+      --depth;
+    }
+    const bool logical = i + 1 < head.size() && ((c == '&' && head[i + 1] == '&') ||
+                                                 (c == '|' && head[i + 1] == '|'));
+    if (c == '?' || logical) open_operators.push_back(depth);
+    if (logical) ++i;
+  }
+  if (!open_operators.empty()) return "in a conditional expression";
   return "";
 }
 
@@ -253,9 +305,10 @@ WarpKernelRewrite WarpReductions::rewrite_kernel(const Function& kernel) const {
     const std::string why = not_uniform(m_code, kernel, name_pos);
     if (!why.empty() && out.unsupported.empty())
       out.unsupported = what + " is called " + why +
-                        ", but its barriers must be reached by every work-item of the group";
+                        "; gc2cl translates warp primitives only where every work-item of the "
+                        "group reaches them (their barriers, and CUDA's result, assume it)";
     if (!rename.empty()) out.edits.push_back({Span{name_pos, name_pos + name_len}, rename});
-    out.edits.push_back({Span{close, close}, args});
+    if (!args.empty()) out.edits.push_back({Span{close, close}, args});
     return true;
   };
   for (const auto& [name, h] : m_helpers) {
@@ -273,6 +326,50 @@ WarpKernelRewrite WarpReductions::rewrite_kernel(const Function& kernel) const {
   }
   for (std::size_t hit : find_identifier(m_code, kernel.body, "__ballot_sync"))
     if (place(hit, 13, "__ballot_sync", "gc2cl_ballot", ", gc2cl_votes")) votes = true;
+  // The other warp primitives, called directly by a kernel (gc2cl_device.h's "warp votes").
+  struct Primitive {
+    const char* cuda;
+    const char* cl;
+    bool shuffle;  // takes gc2cl_lanes (and a width, 32 when left out)
+  };
+  static const Primitive k_primitives[] = {
+      {"__shfl_sync", "gc2cl_shfl", true},         {"__shfl_up_sync", "gc2cl_shfl_up", true},
+      {"__shfl_down_sync", "gc2cl_shfl_down", true}, {"__shfl_xor_sync", "gc2cl_shfl_xor", true},
+      {"__any_sync", "gc2cl_any", false},          {"__all_sync", "gc2cl_all", false},
+      {"__activemask", "gc2cl_activemask", false}};
+  for (const Primitive& p : k_primitives) {
+    const std::string cuda = p.cuda;
+    for (std::size_t hit : find_identifier(m_code, kernel.body, cuda)) {
+      const std::size_t open = skip_space(m_code, hit + cuda.size());
+      if (open >= kernel.body.end || m_code[open] != '(') continue;
+      const std::size_t close = matching_paren(m_code, open, kernel.body.end);
+      if (close == std::string::npos) continue;
+      const std::size_t count = split_top_level(m_code, Span{open + 1, close}).size();
+      std::string args;
+      if (p.shuffle) {
+        if (count != 3 && count != 4) continue;  // not CUDA's form: left to warp/shuffle
+        args = std::string(count == 3 ? ", 32" : "") + ", gc2cl_lanes";
+        lanes = true;
+      } else if (cuda != "__activemask") {
+        if (count != 2) continue;
+        args = ", gc2cl_votes";
+        votes = true;
+      }
+      place(hit, cuda.size(), cuda, p.cl, args);
+    }
+  }
+  // __syncwarp: the whole group's barrier (stronger than the warp's; every work-item reaches it).
+  for (std::size_t hit : find_identifier(m_code, kernel.body, "__syncwarp")) {
+    const std::size_t open = skip_space(m_code, hit + 10);
+    if (open >= kernel.body.end || m_code[open] != '(') continue;
+    const std::size_t close = matching_paren(m_code, open, kernel.body.end);
+    if (close == std::string::npos) continue;
+    const std::string why = not_uniform(m_code, kernel, hit);
+    if (!why.empty() && out.unsupported.empty())
+      out.unsupported = "__syncwarp is called " + why +
+                        ", but the barrier it becomes must be reached by every work-item of the group";
+    out.edits.push_back({Span{hit, close + 1}, "barrier(CLK_LOCAL_MEM_FENCE)"});
+  }
   std::sort(out.edits.begin(), out.edits.end(),
             [](const WarpKernelRewrite::Edit& a, const WarpKernelRewrite::Edit& b) {
               return a.span.begin < b.span.begin;

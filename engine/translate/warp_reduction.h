@@ -6,10 +6,12 @@
 //     and a second tree by warp 0)                               hoisted to the kernel, the second
 //                                                                tree run by every warp (warp 0's
 //                                                                kept) so all reach its barriers;
-//   __ballot_sync in a kernel                                 -> gc2cl_ballot over __local votes.
+//   __ballot_sync in a kernel                                 -> gc2cl_ballot over __local votes;
+//   __shfl*_sync, __any/__all_sync, __activemask, __syncwarp  -> gc2cl_device.h's __local forms.
 // Warps stay CUDA's: 32 consecutive linear work-item ids, so the combine order, partial warps and
 // the result are CUDA's for any work-group size. Every barrier must be reached by the whole group,
-// so a kernel calling them under control flow not every work-item takes is reported instead.
+// so a kernel calling them under control flow not every work-item takes is reported instead (loops
+// whose head names only their own variable and literals are taken alike by all).
 #pragma once
 #include <map>
 #include <string>

@@ -168,6 +168,41 @@ static __global__ __launch_bounds__(64, 1) void k2(const int x[64], int *out)
   CHECK(kernel(r, "k2").reason.find("__ballot_sync is called after a return") != std::string::npos);
 }
 
+TEST_CASE("warp reduction: uniform loops and finished conditions do not stop a primitive") {
+  const std::string cu = R"(
+static __global__ __launch_bounds__(64, 1) void k(const float x[64], float *out, int n)
+{
+  float s;
+  unsigned int m;
+  int i;
+  i = static_cast<int>(mwGetGlobalThreadIndex());
+  s = x[i];
+  for (int o = 16; o > 0; o >>= 1) {
+    s += __shfl_xor_sync(MAX_uint32_T, s, o);
+  }
+  m = static_cast<unsigned int>(__any_sync(MAX_uint32_T, (i < n) && (s > 0.0F))) |
+      static_cast<unsigned int>(__all_sync(MAX_uint32_T, i < n));
+  out[i] = s + static_cast<float>(m);
+}
+
+static __global__ __launch_bounds__(64, 1) void k2(const float x[64], float *out, int n)
+{
+  float s;
+  s = x[0];
+  for (int o = 16; o > n; o >>= 1) {
+    s += __shfl_xor_sync(MAX_uint32_T, s, o);
+  }
+  out[0] = (n > 0) && __all_sync(MAX_uint32_T, s > 0.0F) ? s : 0.0F;
+}
+)";
+  const SplitResult r = split(cu);
+  CHECK(kernel(r, "k").status == "translated");
+  // A loop bound that is a kernel argument is the same for every work-item, but gc2cl does not
+  // prove uniformity: only literals and the loop variable make a loop head uniform.
+  CHECK(kernel(r, "k2").status == "unsupported");
+  CHECK(kernel(r, "k2").reason.find("inside a block of control flow") != std::string::npos);
+}
+
 TEST_CASE("warp reduction: a template that differs from GPU Coder's is not rewritten") {
   std::string cu = k_helpers;
   // A hand edit: the tree's halving step changed. The helper keeps its shuffle and is reported.

@@ -241,6 +241,60 @@ static inline uint gc2cl_ballot(uint member_mask, int predicate, __local uint* v
   return bits & member_mask;
 }
 
+/* The lanes of the caller's warp that exist (a partial last warp has fewer): __activemask() where
+   every lane takes the same path, which the translation requires of every warp primitive. */
+static inline uint gc2cl_activemask(void) {
+  const uint lid = (uint)mwGetThreadIndexWithinBlock();
+  const uint left = (uint)mwGetThreadsPerBlock() - (lid & ~31U);
+  return left >= 32U ? 0xFFFFFFFFU : ((1U << left) - 1U);
+}
+static inline int gc2cl_any(uint member_mask, int predicate, __local uint* votes) {
+  return gc2cl_ballot(member_mask, predicate, votes) != 0U;
+}
+static inline int gc2cl_all(uint member_mask, int predicate, __local uint* votes) {
+  return gc2cl_ballot(member_mask, predicate, votes) == (member_mask & gc2cl_activemask());
+}
+/* __shfl_sync / __shfl_up_sync / __shfl_down_sync / __shfl_xor_sync(mask, v, arg, width) through
+   __local lanes (gc2cl_lanes, declared by the kernel): the value of the source lane CUDA names,
+   within segments of `width` lanes; a source outside the caller's segment (or past the block)
+   gives the caller's own value, as CUDA's. Every work-item of the group must call them. */
+static inline uint gc2cl_shfl_source(uint mode, uint lane, uint arg, uint width) {
+  const uint w = width == 0U || width > 32U ? 32U : width;
+  const uint base = lane / w * w;
+  switch (mode) {
+    case 0U: return base + arg % w;                                  /* __shfl_sync */
+    case 1U: return lane - base >= arg ? lane - arg : lane;           /* __shfl_up_sync */
+    case 2U: return lane - base + arg < w ? lane + arg : lane;        /* __shfl_down_sync */
+    default: return (lane ^ arg) < base + w ? lane ^ arg : lane;      /* __shfl_xor_sync */
+  }
+}
+#define GC2CL_SHFL(T)                                                                             \
+  static inline __attribute__((overloadable)) T gc2cl_shfl_mode(uint mode, T v, uint arg,        \
+                                                                uint width, __local ulong* lanes) { \
+    __local T* values = (__local T*)lanes;                                                        \
+    const uint lid = (uint)mwGetThreadIndexWithinBlock();                                         \
+    const uint src = (lid & ~31U) + gc2cl_shfl_source(mode, lid & 31U, arg, width);               \
+    T r;                                                                                          \
+    barrier(CLK_LOCAL_MEM_FENCE); /* the previous exchange has been read */                      \
+    values[lid] = v;                                                                              \
+    barrier(CLK_LOCAL_MEM_FENCE);                                                                 \
+    r = src < (uint)mwGetThreadsPerBlock() ? values[src] : v;                                     \
+    return r;                                                                                     \
+  }
+GC2CL_SHFL(int)
+GC2CL_SHFL(uint)
+GC2CL_SHFL(float)
+GC2CL_SHFL(long)
+GC2CL_SHFL(ulong)
+#ifdef GC2CL_HAS_FP64
+GC2CL_SHFL(double)
+#endif
+#undef GC2CL_SHFL
+#define gc2cl_shfl(m, v, a, w, l) gc2cl_shfl_mode(0U, (v), (uint)(a), (uint)(w), (l))
+#define gc2cl_shfl_up(m, v, a, w, l) gc2cl_shfl_mode(1U, (v), (uint)(a), (uint)(w), (l))
+#define gc2cl_shfl_down(m, v, a, w, l) gc2cl_shfl_mode(2U, (v), (uint)(a), (uint)(w), (l))
+#define gc2cl_shfl_xor(m, v, a, w, l) gc2cl_shfl_mode(3U, (v), (uint)(a), (uint)(w), (l))
+
 /* ---- atomics OpenCL C 1.2 lacks ------------------------------------------------------------- */
 /* float atomic add as a compare-and-swap loop over the bit pattern; returns the old value */
 static inline float gc2cl_atomic_add_f32(volatile __global float* address, float value) {
