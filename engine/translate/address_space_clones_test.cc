@@ -2,40 +2,13 @@
 // reported. Results on a device: tests/golden/helper_address_spaces (run_main.cc).
 #include <catch2/catch.hpp>
 
-#include "cuda_split.h"
-#include "structure.h"
-#include "target_profile.h"
+#include "translate/split_for_test.h"
 
 using namespace gc2cl;
 
-namespace {
-
-struct Out {
-  std::string device;
-  SplitResult result;
-};
-
-Out split(const std::string& cu) {
-  SourceText src("t.cu", cu);
-  const Structure st = scan_structure(src);
-  SplitOptions opt;
-  opt.relative_path = "t.cu";
-  opt.cl_file = "t.cl";
-  TargetLoadResult t =
-      load_target_profile(std::string(GC2CL_SOURCE_ROOT) + "/rulesets/targets/pocl-cpu.yaml");
-  REQUIRE(t.ok);
-  opt.target = t.profile;
-  Out o;
-  o.result = split_cuda_tu(src, st, opt);
-  for (const Piece& p : o.result.device)
-    o.device += p.kind == Piece::Kind::Copy ? src.bytes().substr(p.source.begin, p.source.size()) : p.text;
-  return o;
-}
-
-}  // namespace
 
 TEST_CASE("address-space clones: one per combination used, calls renamed, kernel buffers unchanged") {
-  const Out o = split(R"(
+  const Split o = split(R"(
 static __device__ float first(const float v[])
 {
   return v[0];
@@ -57,7 +30,7 @@ static __global__ __launch_bounds__(32, 1) void k(const float x[32], float y[32]
 }
 
 TEST_CASE("address-space clones: an overloaded helper given local memory is reported") {
-  const Out o = split(R"(
+  const Split o = split(R"(
 static __device__ float first(const float v[])
 {
   return v[0];

@@ -15,41 +15,12 @@
 #include "translate/kernel_plan.h"
 #include "translate/kernel_status.h"
 #include "translate/launch_call.h"
+#include "translate/split_for_test.h"
 #include "translate/type_map.h"
 
 using namespace gc2cl;
 
 namespace {
-
-std::string render(const SourceText& s, const std::vector<Piece>& pieces) {
-  std::string out;
-  for (const Piece& p : pieces)
-    out += p.kind == Piece::Kind::Copy ? s.bytes().substr(p.source.begin, p.source.size()) : p.text;
-  return out;
-}
-
-struct Split {
-  std::string host;
-  std::string device;
-  SplitResult result;
-};
-
-Split split(const std::string& cu, const std::string& target = "pocl-cpu") {
-  SourceText src("t.cu", cu);
-  const Structure st = scan_structure(src);
-  SplitOptions opt;
-  opt.relative_path = "t.cu";
-  opt.cl_file = "t.cl";
-  TargetLoadResult t =
-      load_target_profile(std::string(GC2CL_SOURCE_ROOT) + "/rulesets/targets/" + target + ".yaml");
-  REQUIRE(t.ok);
-  opt.target = t.profile;
-  Split s;
-  s.result = split_cuda_tu(src, st, opt);
-  s.host = render(src, s.result.host);
-  s.device = render(src, s.result.device);
-  return s;
-}
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = std::string("/tmp/gc2cl_translate_test_") + name;

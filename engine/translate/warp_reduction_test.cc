@@ -3,9 +3,7 @@
 // checked on a device by the golden case tests/golden/warp_reduction (run_main.cc).
 #include <catch2/catch.hpp>
 
-#include "cuda_split.h"
-#include "structure.h"
-#include "target_profile.h"
+#include "translate/split_for_test.h"
 
 using namespace gc2cl;
 
@@ -62,35 +60,9 @@ static __device__ int workGroupReduction(int val, unsigned int mask, unsigned in
 }
 )";
 
-SplitResult split(const std::string& cu) {
-  SourceText src("t.cu", cu);
-  const Structure st = scan_structure(src);
-  SplitOptions opt;
-  opt.relative_path = "t.cu";
-  opt.cl_file = "t.cl";
-  TargetLoadResult t =
-      load_target_profile(std::string(GC2CL_SOURCE_ROOT) + "/rulesets/targets/pocl-cpu.yaml");
-  REQUIRE(t.ok);
-  opt.target = t.profile;
-  return split_cuda_tu(src, st, opt);
-}
+SplitResult split_result(const std::string& cu) { return split(cu).result; }
 
-std::string device_text(const std::string& cu) {
-  SourceText src("t.cu", cu);
-  const Structure st = scan_structure(src);
-  SplitOptions opt;
-  opt.relative_path = "t.cu";
-  opt.cl_file = "t.cl";
-  TargetLoadResult t =
-      load_target_profile(std::string(GC2CL_SOURCE_ROOT) + "/rulesets/targets/pocl-cpu.yaml");
-  REQUIRE(t.ok);
-  opt.target = t.profile;
-  const SplitResult r = split_cuda_tu(src, st, opt);
-  std::string out;
-  for (const Piece& p : r.device)
-    out += p.kind == Piece::Kind::Copy ? src.bytes().substr(p.source.begin, p.source.size()) : p.text;
-  return out;
-}
+std::string device_text(const std::string& cu) { return split(cu).device; }
 
 const KernelRecord& kernel(const SplitResult& r, const std::string& name) {
   for (const KernelRecord& k : r.kernels)
@@ -121,7 +93,7 @@ static __global__ __launch_bounds__(256, 1) void k(const int x[100], int *out)
   }
 }
 )";
-  const SplitResult r = split(cu);
+  const SplitResult r = split_result(cu);
   CHECK(kernel(r, "k").status == "translated");
   const std::string cl = device_text(cu);
   CHECK(cl.find("__local ulong gc2cl_lanes[256];") != std::string::npos);
@@ -161,7 +133,7 @@ static __global__ __launch_bounds__(64, 1) void k2(const int x[64], int *out)
   out[0] = (int)mask;
 }
 )";
-  const SplitResult r = split(cu);
+  const SplitResult r = split_result(cu);
   CHECK(kernel(r, "k").status == "unsupported");
   CHECK(kernel(r, "k").reason.find("inside a block of control flow") != std::string::npos);
   CHECK(kernel(r, "k2").status == "unsupported");
@@ -195,7 +167,7 @@ static __global__ __launch_bounds__(64, 1) void k2(const float x[64], float *out
   out[0] = (n > 0) && __all_sync(MAX_uint32_T, s > 0.0F) ? s : 0.0F;
 }
 )";
-  const SplitResult r = split(cu);
+  const SplitResult r = split_result(cu);
   CHECK(kernel(r, "k").status == "translated");
   // A loop bound that is a kernel argument is the same for every work-item, but gc2cl does not
   // prove uniformity: only literals and the loop variable make a loop head uniform.
