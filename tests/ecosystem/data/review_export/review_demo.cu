@@ -47,7 +47,7 @@ static __global__ __launch_bounds__(1024, 1) void review_demo_kernel2(const real
   int32_T k;
   k = static_cast<int32_T>(blockIdx.x * blockDim.x + threadIdx.x);
   v = y[k];
-  v += __shfl_down_sync(MAX_uint32_T, v, 16U);
+  v += __shfl_down(v, 16U);
   if (threadIdx.x == 0U) {
     atomicAdd(total, v);
   }
