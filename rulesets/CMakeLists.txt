@@ -26,3 +26,9 @@ add_test(NAME rules:no-examples-fails
                  $<TARGET_FILE:gc2cl> ${engine_testdata}/no-examples)
 set_tests_properties(rules:no-examples-fails PROPERTIES PASS_REGULAR_EXPRESSION
                      "error\\[GC2CL-E044\\]: no rule examples ran.*exit=2")
+
+# The CPU reference ruleset of `gc2cl verify`.
+add_test(NAME rules:cuda-cpu-reference:examples
+         COMMAND gc2cl rules test --ruleset ${CMAKE_CURRENT_SOURCE_DIR}/cuda-cpu-reference)
+add_test(NAME rules:cuda-cpu-reference:lint
+         COMMAND gc2cl rules lint --ruleset ${CMAKE_CURRENT_SOURCE_DIR}/cuda-cpu-reference)

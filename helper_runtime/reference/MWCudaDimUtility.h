@@ -1,0 +1,2 @@
+// MWCudaDimUtility.h for the CPU reference.
+#include "MWCudaDimUtility.hpp"

@@ -1,0 +1,175 @@
+// cuda_reference.h: CUDA on the CPU, for `gc2cl verify`'s reference build of an export's own .cu
+// sources (each compiled with `-include cuda_reference.h` after the cuda-cpu-reference ruleset has
+// rewritten launches and __shared__). Device memory is host memory, a launch runs block by block
+// (reference_launch.h), device functions are reference_device.h. It also stands in for
+// opencl_helper.h, so helper_runtime/include's MathWorks headers (launch-parameter choosers, memory
+// and error utilities) compile here unchanged: the reference runs the very choosers a translation
+// links.
+#ifndef GC2CL_CUDA_REFERENCE_H
+#define GC2CL_CUDA_REFERENCE_H
+#define GC2CL_OPENCL_HELPER_H  // this header replaces opencl_helper.h for the MathWorks headers
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "reference_launch.h"
+
+// ---- execution-space qualifiers and builtins --------------------------------------------------
+#define __global__
+#define __device__
+#define __host__
+#define __constant__
+#define __forceinline__ inline
+#define __noinline__
+#define __restrict__ __restrict
+#define __launch_bounds__(...)
+#define threadIdx (::gc2cl_ref::g_now.thread_idx)
+#define blockIdx (::gc2cl_ref::g_now.block_idx)
+#define blockDim (::gc2cl_ref::g_now.block)
+#define gridDim (::gc2cl_ref::g_now.grid)
+#define warpSize 32
+
+// ---- runtime API: device memory is host memory -----------------------------------------------
+enum cudaError {
+  cudaSuccess = 0,
+  cudaErrorInvalidValue = 1,
+  cudaErrorMemoryAllocation = 2,
+  cudaErrorInitializationError = 3,
+  cudaErrorCudartUnloading = 4,
+  cudaErrorInvalidConfiguration = 9,
+  cudaErrorInvalidDeviceFunction = 98,
+  cudaErrorNotSupported = 801,
+  cudaErrorUnknown = 999
+};
+typedef enum cudaError cudaError_t;
+enum cudaMemcpyKind {
+  cudaMemcpyHostToHost = 0,
+  cudaMemcpyHostToDevice = 1,
+  cudaMemcpyDeviceToHost = 2,
+  cudaMemcpyDeviceToDevice = 3,
+  cudaMemcpyDefault = 4
+};
+enum : unsigned int { cudaMemAttachGlobal = 0x01U, cudaMemAttachHost = 0x02U };
+struct CUstream_st;
+struct CUevent_st {
+  int unused;
+};
+typedef CUstream_st* cudaStream_t;
+typedef CUevent_st* cudaEvent_t;
+enum cudaFuncCache { cudaFuncCachePreferNone = 0, cudaFuncCachePreferShared = 1, cudaFuncCachePreferL1 = 2 };
+
+namespace gc2cl_ref {
+inline cudaError_t g_last_error = cudaSuccess;
+inline cudaError_t set_error(cudaError_t e) {
+  if (e != cudaSuccess) g_last_error = e;
+  return e;
+}
+// CUDA refuses a launch with an empty grid or block, or more than 1024 threads per block.
+inline bool record_launch_error(dim3 grid, dim3 block) {
+  const unsigned long long threads = 1ULL * block.x * block.y * block.z;
+  if (grid.x == 0 || grid.y == 0 || grid.z == 0 || threads == 0 || threads > 1024ULL ||
+      block.z > 64U || grid.y > 65535U || grid.z > 65535U) {
+    g_last_error = cudaErrorInvalidConfiguration;
+    return true;
+  }
+  return false;
+}
+}  // namespace gc2cl_ref
+
+inline cudaError_t cudaGetLastError() {
+  const cudaError_t e = gc2cl_ref::g_last_error;
+  gc2cl_ref::g_last_error = cudaSuccess;
+  return e;
+}
+inline cudaError_t cudaPeekAtLastError() { return gc2cl_ref::g_last_error; }
+inline const char* cudaGetErrorName(cudaError_t e) {
+  switch (e) {
+    case cudaSuccess: return "cudaSuccess";
+    case cudaErrorInvalidValue: return "cudaErrorInvalidValue";
+    case cudaErrorMemoryAllocation: return "cudaErrorMemoryAllocation";
+    case cudaErrorInvalidConfiguration: return "cudaErrorInvalidConfiguration";
+    default: return "cudaErrorUnknown";
+  }
+}
+inline const char* cudaGetErrorString(cudaError_t e) { return cudaGetErrorName(e); }
+
+inline cudaError_t cudaMalloc(void** p, std::size_t bytes) {
+  *p = std::calloc(bytes == 0 ? 1 : bytes, 1);
+  return *p ? cudaSuccess : gc2cl_ref::set_error(cudaErrorMemoryAllocation);
+}
+template <class T>
+cudaError_t cudaMalloc(T** p, std::size_t bytes) {
+  return cudaMalloc(reinterpret_cast<void**>(p), bytes);
+}
+template <class T>
+cudaError_t cudaMallocManaged(T** p, std::size_t bytes, unsigned = cudaMemAttachGlobal) {
+  return cudaMalloc(reinterpret_cast<void**>(p), bytes);
+}
+template <class T>
+cudaError_t cudaMallocHost(T** p, std::size_t bytes) {
+  return cudaMalloc(reinterpret_cast<void**>(p), bytes);
+}
+template <class T>
+cudaError_t cudaHostAlloc(T** p, std::size_t bytes, unsigned) {
+  return cudaMalloc(reinterpret_cast<void**>(p), bytes);
+}
+inline cudaError_t cudaFree(void* p) { std::free(p); return cudaSuccess; }
+inline cudaError_t cudaFreeHost(void* p) { std::free(p); return cudaSuccess; }
+inline cudaError_t cudaMemcpy(void* dst, const void* src, std::size_t bytes, cudaMemcpyKind) {
+  if (bytes != 0) std::memmove(dst, src, bytes);
+  return cudaSuccess;
+}
+inline cudaError_t cudaMemcpyAsync(void* dst, const void* src, std::size_t bytes, cudaMemcpyKind k,
+                                   cudaStream_t = nullptr) {
+  return cudaMemcpy(dst, src, bytes, k);
+}
+inline cudaError_t cudaMemset(void* p, int value, std::size_t bytes) {
+  std::memset(p, value, bytes);
+  return cudaSuccess;
+}
+inline cudaError_t cudaMemsetAsync(void* p, int value, std::size_t bytes, cudaStream_t = nullptr) {
+  return cudaMemset(p, value, bytes);
+}
+template <class T>
+cudaError_t cudaMemcpyToSymbol(T& symbol, const void* src, std::size_t bytes, std::size_t offset = 0,
+                               cudaMemcpyKind = cudaMemcpyHostToDevice) {
+  std::memcpy(reinterpret_cast<char*>(&symbol) + offset, src, bytes);
+  return cudaSuccess;
+}
+template <class T>
+cudaError_t cudaMemcpyFromSymbol(void* dst, const T& symbol, std::size_t bytes, std::size_t offset = 0,
+                                 cudaMemcpyKind = cudaMemcpyDeviceToHost) {
+  std::memcpy(dst, reinterpret_cast<const char*>(&symbol) + offset, bytes);
+  return cudaSuccess;
+}
+inline cudaError_t cudaDeviceSynchronize() { return cudaSuccess; }
+inline cudaError_t cudaDeviceReset() { return cudaSuccess; }
+inline cudaError_t cudaSetDevice(int) { return cudaSuccess; }
+inline cudaError_t cudaGetDevice(int* d) { *d = 0; return cudaSuccess; }
+inline cudaError_t cudaGetDeviceCount(int* n) { *n = 1; return cudaSuccess; }
+inline cudaError_t cudaStreamCreate(cudaStream_t* s) { *s = nullptr; return cudaSuccess; }
+inline cudaError_t cudaStreamDestroy(cudaStream_t) { return cudaSuccess; }
+inline cudaError_t cudaStreamSynchronize(cudaStream_t) { return cudaSuccess; }
+inline cudaError_t cudaEventCreate(cudaEvent_t* e) { *e = new CUevent_st{0}; return cudaSuccess; }
+inline cudaError_t cudaEventDestroy(cudaEvent_t e) { delete e; return cudaSuccess; }
+inline cudaError_t cudaEventRecord(cudaEvent_t, cudaStream_t = nullptr) { return cudaSuccess; }
+inline cudaError_t cudaEventSynchronize(cudaEvent_t) { return cudaSuccess; }
+inline cudaError_t cudaEventElapsedTime(float* ms, cudaEvent_t, cudaEvent_t) { *ms = 0.0f; return cudaSuccess; }
+template <class F>
+cudaError_t cudaFuncSetCacheConfig(F, cudaFuncCache) { return cudaSuccess; }
+
+// What the MathWorks headers of helper_runtime/include ask of opencl_helper.h.
+namespace gc2cl {
+inline cudaError_t initialize() { return cudaSuccess; }
+inline const char* last_error_detail() { return ""; }
+}  // namespace gc2cl
+
+#include "reference_device.h"
+
+// After a kernel's body, for kernels that need barriers (rules/kernels/cooperative.yaml).
+#define GC2CL_REF_COOPERATIVE(kernel) \
+  static const bool gc2cl_ref_cooperative_##kernel = ::gc2cl_ref::mark_cooperative(&kernel);
+
+#endif  // GC2CL_CUDA_REFERENCE_H

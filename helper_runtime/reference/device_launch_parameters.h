@@ -1,0 +1,2 @@
+// device_launch_parameters.h for the CPU reference: everything is in cuda_reference.h.
+#include "cuda_reference.h"

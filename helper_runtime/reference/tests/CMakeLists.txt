@@ -1,0 +1,16 @@
+# The CPU reference's launch emulation (header-only, helper_runtime/reference): fibers, barriers,
+# shuffles, launch checks, determinism and speed.
+if(NOT TARGET Catch2::Catch2)
+  find_package(Catch2 2.13 REQUIRED)
+endif()
+add_executable(gc2cl_reference_tests reference_launch_test.cc)
+target_include_directories(gc2cl_reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
+target_link_libraries(gc2cl_reference_tests PRIVATE Catch2::Catch2)
+gc2cl_link_catch_main(gc2cl_reference_tests)
+catch_discover_tests(gc2cl_reference_tests TEST_PREFIX "reference.")
+add_test(NAME reference:unmarked-barrier-fails
+         COMMAND sh -c "GC2CL_REF_TEST_UNMARKED=1 \"$0\" '*unmarked*' 2>&1; echo exit=$?"
+                 $<TARGET_FILE:gc2cl_reference_tests>)
+set_tests_properties(reference:unmarked-barrier-fails PROPERTIES PASS_REGULAR_EXPRESSION
+                     "a barrier or warp primitive in a kernel not marked cooperative.*exit=70")
