@@ -1,6 +1,6 @@
 # The gc2cl engine library (one concept per file; sources discovered by folder so that adding a
 # file needs no edit here) and the thin `gc2cl` command line.
-set(engine_areas . rules pipeline translate)
+set(engine_areas . rules pipeline translate verify)
 
 set(engine_sources "")
 foreach(area IN LISTS engine_areas)
@@ -19,6 +19,11 @@ target_link_libraries(gc2cl_engine PUBLIC PkgConfig::RE2 gc2cl_yaml nlohmann_jso
 target_compile_definitions(gc2cl_engine PRIVATE
   GC2CL_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
   GC2CL_VERSION="${PROJECT_VERSION}")
+# `gc2cl verify` links translated code with the runtime of this build (static libraries, in order).
+if("helper_runtime" IN_LIST GC2CL_COMPONENTS)
+  target_compile_definitions(gc2cl_engine PRIVATE
+    "GC2CL_RUNTIME_LIBRARIES=\"$<TARGET_FILE:gc2cl_runtime>|$<TARGET_FILE:gc2cl_runtime_core>\"")
+endif()
 gc2cl_warnings(gc2cl_engine)
 
 # Review outputs (HTML page, SARIF, annotated diff) live in their own library.
@@ -27,6 +32,9 @@ add_subdirectory(review)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
   add_executable(gc2cl main.cc)
   target_link_libraries(gc2cl PRIVATE gc2cl_engine gc2cl_review)
+  if("helper_runtime" IN_LIST GC2CL_COMPONENTS)
+    add_dependencies(gc2cl gc2cl_runtime)  # what `gc2cl verify` links translated code with
+  endif()
   gc2cl_warnings(gc2cl)
 endif()
 

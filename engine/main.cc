@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <thread>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "diagnostic.h"
 #include "pipeline/translate.h"
 #include "review/review_cli.h"
+#include "verify/verify_command.h"
 
 namespace {
 
@@ -27,6 +29,11 @@ const char* k_usage =
     "  gc2cl diff EXPORT [--annotate] [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
+    "  gc2cl verify EXPORT [--entry NAME] [--seed S] [--runs N] [--ulp K | --rtol R] [-o WORKDIR]\n"
+    "               [--report FILE] [--timeout SECONDS] [--include DIR]... [--ruleset DIR]\n"
+    "               [--extra-rules DIR]... [--target NAME|FILE]\n"
+    "      runs the export's CUDA on the CPU (reference) and its translation on the same seeded\n"
+    "      inputs and compares every output; writes verify-report.json; exit 0 only if all pass\n"
     "  gc2cl rules list|test|lint [--ruleset DIR] [--extra-rules DIR]...\n"
     "  gc2cl rules explain ID [--report gc2cl-report.json] [--ruleset DIR] [--extra-rules DIR]...\n"
     "  gc2cl rules new AREA/NAME [--ruleset DIR | --extra-rules DIR]\n"
@@ -58,6 +65,8 @@ struct Args {
   bool no_check = false;
   bool quiet = false, verbose = false;
   std::string jobs;
+  std::string entry, seed, runs, ulp, rtol, timeout;  // verify
+  std::vector<std::string> include_dirs;              // verify --include
 };
 
 // Parses options shared by the subcommands; `allowed` lists the ones this subcommand takes.
@@ -97,6 +106,13 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       else if (a == "--diff") args->diff = v;
       else if (a == "--sarif") args->sarif = v;
       else if (a == "--jobs" || a == "-j") args->jobs = v;
+      else if (a == "--entry") args->entry = v;
+      else if (a == "--include") args->include_dirs.push_back(v);
+      else if (a == "--seed") args->seed = v;
+      else if (a == "--runs") args->runs = v;
+      else if (a == "--ulp") args->ulp = v;
+      else if (a == "--rtol") args->rtol = v;
+      else if (a == "--timeout") args->timeout = v;
       continue;
     }
     args->positional.push_back(a);
@@ -202,6 +218,55 @@ int run(int argc, char** argv) {
     if (args.positional.size() != 1) return usage_error("scan takes one EXPORT folder");
     return finish(gc2cl::run_scan(args.positional[0], {args.ruleset, args.extra_rules},
                                   args.target, args.strict));
+  }
+  if (command == "verify") {
+    if (!parse(argc, argv, 2,
+               {"-o", "--entry", "--seed", "--runs", "--ulp", "--rtol", "--report", "--timeout",
+                "--include", "--ruleset", "--extra-rules", "--target"},
+               &args, &error)) {
+      return usage_error(error);
+    }
+    if (args.positional.size() != 1) return usage_error("verify takes one EXPORT folder");
+    gc2cl::VerifyOptions options;
+    options.export_dir = args.positional[0];
+    options.entry = args.entry;
+    options.rules = {args.ruleset, args.extra_rules};
+    options.target = args.target;
+    options.work_dir = args.out;
+    options.include_dirs = args.include_dirs;
+    if (!args.report.empty()) options.report_path = args.report;
+    auto number = [](const std::string& v, unsigned long long max, unsigned long long* out) {
+      if (v.empty() || v.size() > 19 || v.find_first_not_of("0123456789") != std::string::npos) return false;
+      *out = std::stoull(v);
+      return *out <= max;
+    };
+    unsigned long long n = 0;
+    if (!args.seed.empty()) {
+      if (!number(args.seed, ~0ULL, &n)) return usage_error("--seed takes a non-negative integer");
+      options.seed = n;
+    }
+    if (!args.runs.empty()) {
+      if (!number(args.runs, 1000, &n) || n == 0) return usage_error("--runs takes 1 to 1000");
+      options.runs = static_cast<int>(n);
+    }
+    if (!args.ulp.empty() && !args.rtol.empty()) return usage_error("--ulp and --rtol exclude each other");
+    if (!args.ulp.empty()) {
+      if (!number(args.ulp, 1ULL << 52, &n)) return usage_error("--ulp takes a non-negative integer");
+      options.tolerance.ulp = n;
+    }
+    if (!args.rtol.empty()) {
+      char* end = nullptr;
+      const double r = std::strtod(args.rtol.c_str(), &end);
+      if (end == args.rtol.c_str() || *end != '\0' || !(r > 0.0) || r >= 1.0) {
+        return usage_error("--rtol takes a number in (0, 1)");
+      }
+      options.tolerance.rtol = r;
+    }
+    if (!args.timeout.empty()) {
+      if (!number(args.timeout, 86400, &n) || n == 0) return usage_error("--timeout takes 1 to 86400 seconds");
+      options.timeout_s = static_cast<int>(n);
+    }
+    return finish(gc2cl::run_verify(options));
   }
   if (command == "rules") {
     if (!parse(argc, argv, 2, {"--ruleset", "--extra-rules", "--report"}, &args, &error)) {

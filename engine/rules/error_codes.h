@@ -22,6 +22,14 @@ inline constexpr const char* k_input = "GC2CL-E020";             // export missi
 inline constexpr const char* k_out_refused = "GC2CL-E021";
 inline constexpr const char* k_write_failed = "GC2CL-E022";
 inline constexpr const char* k_own_output = "GC2CL-E023";        // input is gc2cl output
+
+// gc2cl verify (exit code 3 unless the input itself is invalid).
+inline constexpr const char* k_verify_no_entry = "GC2CL-E070";     // no (or no such) entry point
+inline constexpr const char* k_verify_reference = "GC2CL-E071";    // the reference does not build
+inline constexpr const char* k_verify_translated = "GC2CL-E072";   // the translation does not build
+inline constexpr const char* k_verify_run = "GC2CL-E073";          // an executable failed or timed out
+inline constexpr const char* k_verify_unsupported = "GC2CL-W074";  // an entry point verify cannot drive
+inline constexpr const char* k_verify_mismatch = "GC2CL-E075";     // outputs differ
 inline constexpr const char* k_target = "GC2CL-E024";            // target profile not found
 inline constexpr const char* k_symlink = "GC2CL-W025";           // symlink in the export, skipped
 inline constexpr const char* k_ptx_blob = "GC2CL-W026";          // precompiled PTX, unsupported

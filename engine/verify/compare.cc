@@ -1,0 +1,146 @@
+#include "verify/compare.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace gc2cl {
+
+namespace {
+
+template <class T>
+T load(const std::string& bytes, std::uint64_t i) {
+  T v;
+  std::memcpy(&v, bytes.data() + i * sizeof(T), sizeof(T));
+  return v;
+}
+
+// Maps the bit pattern to an integer that orders like the value (-0 and +0 both to 0).
+template <class Bits, class F>
+std::int64_t ordered(F v) {
+  Bits b;
+  std::memcpy(&b, &v, sizeof b);
+  const Bits sign = Bits{1} << (sizeof(Bits) * 8 - 1);
+  return (b & sign) ? -static_cast<std::int64_t>(b & ~sign) : static_cast<std::int64_t>(b);
+}
+
+template <class F>
+std::string show(F v) {
+  std::ostringstream s;
+  s.precision(sizeof(F) == 8 ? 17 : 9);
+  s << v;
+  return s.str();
+}
+
+template <class F>
+void compare_floats(const std::string& ref, const std::string& got, std::uint64_t n,
+                    const Tolerance& tol, OutputComparison* c) {
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const F a = load<F>(ref, i), b = load<F>(got, i);
+    bool equal;
+    if (std::isnan(a) || std::isnan(b)) {
+      equal = std::isnan(a) && std::isnan(b);
+    } else {
+      const std::uint64_t ulps = ulp_distance(a, b);
+      const double abs = std::isinf(a) || std::isinf(b) ? (a == b ? 0.0 : INFINITY)
+                                                        : std::fabs(static_cast<double>(a) - b);
+      if (ulps > c->max_ulp_error) c->max_ulp_error = ulps;
+      if (abs > c->max_abs_error) c->max_abs_error = abs;
+      equal = tol.rtol > 0.0
+                  ? (a == b || abs <= tol.rtol * std::fmax(1.0, std::fmax(std::fabs(static_cast<double>(a)),
+                                                                          std::fabs(static_cast<double>(b)))))
+                  : ulps <= tol.ulp;
+    }
+    if (!equal) {
+      ++c->mismatches;
+      if (c->first_index < 0) {
+        c->first_index = static_cast<std::int64_t>(i);
+        c->reference_value = show(a);
+        c->translated_value = show(b);
+      }
+    }
+  }
+}
+
+template <class I>
+void compare_ints(const std::string& ref, const std::string& got, std::uint64_t n,
+                  OutputComparison* c) {
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const I a = load<I>(ref, i), b = load<I>(got, i);
+    if (a == b) continue;
+    ++c->mismatches;
+    if (c->first_index < 0) {
+      c->first_index = static_cast<std::int64_t>(i);
+      c->reference_value = std::to_string(static_cast<long long>(a));
+      c->translated_value = std::to_string(static_cast<long long>(b));
+      if (!std::is_signed<I>::value) {
+        c->reference_value = std::to_string(static_cast<unsigned long long>(a));
+        c->translated_value = std::to_string(static_cast<unsigned long long>(b));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::uint64_t ulp_distance(double a, double b) {
+  const std::int64_t x = ordered<std::uint64_t>(a), y = ordered<std::uint64_t>(b);
+  return x > y ? static_cast<std::uint64_t>(x) - static_cast<std::uint64_t>(y)
+               : static_cast<std::uint64_t>(y) - static_cast<std::uint64_t>(x);
+}
+std::uint64_t ulp_distance(float a, float b) {
+  const std::int64_t x = ordered<std::uint32_t>(a), y = ordered<std::uint32_t>(b);
+  return static_cast<std::uint64_t>(x > y ? x - y : y - x);
+}
+
+bool read_outputs(const std::string& bytes, const std::vector<ElemType>& types,
+                  std::vector<std::pair<std::uint64_t, std::string>>* out) {
+  std::size_t pos = 0;
+  for (ElemType t : types) {
+    std::uint64_t n = 0;
+    if (bytes.size() - pos < sizeof n) return false;
+    std::memcpy(&n, bytes.data() + pos, sizeof n);
+    pos += sizeof n;
+    const std::size_t size = elem_info(t).bytes;
+    if (n > (bytes.size() - pos) / size) return false;
+    out->push_back({n, bytes.substr(pos, n * size)});
+    pos += n * size;
+  }
+  return pos == bytes.size();
+}
+
+OutputComparison compare_output(const std::string& name, ElemType elem, std::uint64_t ref_count,
+                                const std::string& ref, std::uint64_t got_count,
+                                const std::string& got, const Tolerance& tolerance) {
+  OutputComparison c;
+  c.name = name;
+  c.elem = elem;
+  c.reference_count = ref_count;
+  c.translated_count = got_count;
+  const std::uint64_t n = ref_count < got_count ? ref_count : got_count;
+  switch (elem) {
+    case ElemType::F64: compare_floats<double>(ref, got, n, tolerance, &c); break;
+    case ElemType::F32: compare_floats<float>(ref, got, n, tolerance, &c); break;
+    case ElemType::I8: compare_ints<std::int8_t>(ref, got, n, &c); break;
+    case ElemType::U8: compare_ints<std::uint8_t>(ref, got, n, &c); break;
+    case ElemType::Bool: compare_ints<std::uint8_t>(ref, got, n, &c); break;
+    case ElemType::I16: compare_ints<std::int16_t>(ref, got, n, &c); break;
+    case ElemType::U16: compare_ints<std::uint16_t>(ref, got, n, &c); break;
+    case ElemType::I32: compare_ints<std::int32_t>(ref, got, n, &c); break;
+    case ElemType::U32: compare_ints<std::uint32_t>(ref, got, n, &c); break;
+    case ElemType::I64: compare_ints<std::int64_t>(ref, got, n, &c); break;
+    case ElemType::U64: compare_ints<std::uint64_t>(ref, got, n, &c); break;
+  }
+  if (ref_count != got_count) {
+    c.mismatches += (ref_count > got_count ? ref_count - got_count : got_count - ref_count);
+    if (c.first_index < 0) {
+      c.first_index = static_cast<std::int64_t>(n);
+      c.reference_value = ref_count > n ? "(element)" : "(none: " + std::to_string(ref_count) + " elements)";
+      c.translated_value = got_count > n ? "(element)" : "(none: " + std::to_string(got_count) + " elements)";
+    }
+  }
+  c.pass = c.mismatches == 0;
+  return c;
+}
+
+}  // namespace gc2cl

@@ -1,0 +1,45 @@
+// Comparing the outputs of the reference and the translation: integers and logicals exactly;
+// floating point within `ulp` units in the last place (ordered bit patterns, so +0 and -0 are
+// equal) or, with rtol > 0, |a - b| <= rtol * max(1, |a|, |b|) instead (relative, and absolute
+// below magnitude 1, where cancellation leaves few significant bits: the Frenet case's own
+// check); NaN equals NaN (any payload). Infinities must match exactly.
+// A differing element count (a *_data output of another size) is a mismatch too.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "verify/entry_point.h"
+
+namespace gc2cl {
+
+struct Tolerance {
+  std::uint64_t ulp = 4;
+  double rtol = 0.0;  // > 0: relative tolerance instead of ULPs
+};
+
+struct OutputComparison {
+  std::string name;
+  ElemType elem = ElemType::F64;
+  bool pass = true;
+  std::uint64_t reference_count = 0, translated_count = 0;
+  std::uint64_t mismatches = 0;
+  std::int64_t first_index = -1;         // first differing element (-1: none)
+  std::string reference_value, translated_value;  // at first_index, printed
+  double max_abs_error = 0.0;            // over the compared elements (floating point)
+  std::uint64_t max_ulp_error = 0;
+};
+
+// Splits a harness output file into (count, bytes) per output; false if it is malformed.
+bool read_outputs(const std::string& bytes, const std::vector<ElemType>& types,
+                  std::vector<std::pair<std::uint64_t, std::string>>* out);
+
+OutputComparison compare_output(const std::string& name, ElemType elem, std::uint64_t ref_count,
+                                const std::string& ref, std::uint64_t got_count,
+                                const std::string& got, const Tolerance& tolerance);
+
+// ULP distance between two finite or infinite values of one precision (NaN handled by callers).
+std::uint64_t ulp_distance(double a, double b);
+std::uint64_t ulp_distance(float a, float b);
+
+}  // namespace gc2cl

@@ -1,0 +1,244 @@
+#include "verify/entry_point.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include <re2/re2.h>
+
+#include "file_bytes.h"
+#include "rules/error_codes.h"
+#include "source_text.h"
+#include "structure.h"
+
+namespace fs = std::filesystem;
+
+namespace gc2cl {
+
+namespace {
+
+struct TypeRow {
+  const char* name;
+  ElemType type;
+  int lanes;  // 2 for complex
+};
+const TypeRow k_types[] = {
+    {"real_T", ElemType::F64, 1},     {"double", ElemType::F64, 1},     {"real64_T", ElemType::F64, 1},
+    {"real32_T", ElemType::F32, 1},   {"float", ElemType::F32, 1},      {"creal_T", ElemType::F64, 2},
+    {"creal32_T", ElemType::F32, 2},  {"int8_T", ElemType::I8, 1},      {"char_T", ElemType::I8, 1},
+    {"uint8_T", ElemType::U8, 1},     {"int16_T", ElemType::I16, 1},    {"uint16_T", ElemType::U16, 1},
+    {"int32_T", ElemType::I32, 1},    {"int", ElemType::I32, 1},        {"uint32_T", ElemType::U32, 1},
+    {"unsigned int", ElemType::U32, 1}, {"int64_T", ElemType::I64, 1},  {"uint64_T", ElemType::U64, 1},
+    {"boolean_T", ElemType::Bool, 1}, {"bool", ElemType::Bool, 1},
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Largest N in `name[N]` anywhere in the export's sources (example main, kernel parameters).
+std::uint64_t declared_capacity(const std::string& export_dir, const std::string& name) {
+  const RE2 decl("\\b" + name + "\\s*\\[\\s*(\\d+)\\s*\\]");
+  std::uint64_t best = 0;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string ext = it->path().extension().string();
+    if (!it->is_regular_file(ec) || (ext != ".cu" && ext != ".cpp" && ext != ".c")) continue;
+    std::string text;
+    if (!read_file(it->path().string(), &text)) continue;
+    re2::StringPiece in(text);
+    std::uint64_t n = 0;
+    while (RE2::FindAndConsume(&in, decl, &n)) best = std::max(best, n);
+  }
+  return best;
+}
+
+std::uint64_t extent_count(const std::string& extent, bool* ok) {
+  std::uint64_t count = 1;
+  std::size_t pos = 0;
+  *ok = true;
+  while (pos <= extent.size()) {
+    std::size_t end = extent.find("][", pos);
+    if (end == std::string::npos) end = extent.size();
+    const std::string part = extent.substr(pos, end - pos);
+    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos) {
+      *ok = false;
+      return 0;
+    }
+    count *= std::stoull(part);
+    pos = end + 2;
+  }
+  return count;
+}
+
+bool is_helper_header(const std::string& stem) {
+  for (const char* tail : {"_types", "_initialize", "_terminate", "_data", "_emxAPI", "_emxutil",
+                           "_rtwutil", "_api", "_mex"}) {
+    if (ends_with(stem, tail)) return true;
+  }
+  return stem == "rtwtypes" || stem == "rt_nonfinite" || stem == "rtGetInf" || stem == "rtGetNaN" ||
+         stem.rfind("MW", 0) == 0 || stem == "main";
+}
+
+EntryPoint classify(const Function& f, const std::string& header, const SourceText& text,
+                    const std::string& export_dir) {
+  EntryPoint e;
+  e.name = f.name;
+  e.header = header;
+  e.line = text.line_col(f.name_span.begin).line;
+  e.return_type = f.return_type;
+  int lanes = 1;
+  if (e.return_type != "void" && !elem_type_of(e.return_type, &e.return_elem, &lanes)) {
+    e.unsupported = "returns '" + e.return_type + "', which verify cannot compare";
+  }
+  std::map<std::string, int> by_name;
+  for (const Param& p : f.params) {
+    EntryParam q;
+    q.name = p.name;
+    q.c_type = p.type;
+    q.extent = p.array_extent;
+    q.pointer_depth = p.pointer_depth;
+    by_name[p.name] = static_cast<int>(e.params.size());
+    if (p.type == "emlrtStack" || p.type == "emlrtCTX") {
+      e.unsupported = "a MEX entry point (parameter '" + p.name + "' is an " + p.type + ")";
+    } else if (p.type.rfind("emxArray_", 0) == 0) {
+      e.unsupported = "parameter '" + p.name + "' is an emxArray (not driven by verify yet)";
+    } else if (!elem_type_of(p.type, &q.elem, &lanes)) {
+      e.unsupported = "parameter '" + p.name + "' has type '" + p.type + "' (structs are not driven by verify yet)";
+    } else if (p.is_reference || p.pointer_depth > 1 || (p.pointer_depth == 1 && p.is_array)) {
+      e.unsupported = "parameter '" + p.name + "' is neither a value, an array nor a pointer to one value";
+    } else if (p.is_array && p.array_extent.empty()) {
+      if (p.is_const || !ends_with(p.name, "_data")) {
+        e.unsupported = "parameter '" + p.name + "' is a variable-size input (not driven by verify yet)";
+      }
+      q.role = EntryParam::Role::DataOut;
+      q.count = declared_capacity(export_dir, p.name);
+      if (q.count == 0) q.count = std::uint64_t{1} << 20;
+      q.count *= static_cast<std::uint64_t>(lanes);
+    } else if (p.is_array) {
+      bool ok = false;
+      q.count = extent_count(p.array_extent, &ok) * static_cast<std::uint64_t>(lanes);
+      if (!ok) e.unsupported = "parameter '" + p.name + "' has extent [" + p.array_extent + "]";
+      q.role = p.is_const ? EntryParam::Role::ArrayIn : EntryParam::Role::InOut;
+    } else if (p.pointer_depth == 1) {
+      if (p.is_const) e.unsupported = "parameter '" + p.name + "' is a const pointer of unknown extent";
+      q.role = EntryParam::Role::InOut;
+      q.count = static_cast<std::uint64_t>(lanes);
+    } else {
+      q.role = EntryParam::Role::ScalarIn;
+      q.count = static_cast<std::uint64_t>(lanes);
+    }
+    e.params.push_back(q);
+    if (!e.unsupported.empty()) return e;
+  }
+  // Pair each *_data output with its *_size, which then becomes an output too.
+  for (std::size_t i = 0; i < e.params.size(); ++i) {
+    EntryParam& d = e.params[i];
+    if (d.role != EntryParam::Role::DataOut) continue;
+    const std::string base = d.name.substr(0, d.name.size() - 5);
+    const auto s = by_name.find(base + "_size");
+    if (s == by_name.end() || e.params[s->second].elem != ElemType::I32 ||
+        e.params[s->second].extent.empty()) {
+      e.unsupported = "output '" + d.name + "' has no int32_T " + base + "_size[K] beside it";
+      return e;
+    }
+    d.size_param = s->second;
+    e.params[s->second].role = EntryParam::Role::SizeOut;
+  }
+  return e;
+}
+
+}  // namespace
+
+ElemInfo elem_info(ElemType t) {
+  switch (t) {
+    case ElemType::F64: return {t, 8, true, true};
+    case ElemType::F32: return {t, 4, true, true};
+    case ElemType::I8: return {t, 1, false, true};
+    case ElemType::U8: return {t, 1, false, false};
+    case ElemType::I16: return {t, 2, false, true};
+    case ElemType::U16: return {t, 2, false, false};
+    case ElemType::I32: return {t, 4, false, true};
+    case ElemType::U32: return {t, 4, false, false};
+    case ElemType::I64: return {t, 8, false, true};
+    case ElemType::U64: return {t, 8, false, false};
+    case ElemType::Bool: return {t, 1, false, false};
+  }
+  return {t, 8, true, true};
+}
+
+const char* elem_name(ElemType t) {
+  static const char* names[] = {"double", "single", "int8", "uint8", "int16", "uint16",
+                                "int32", "uint32", "int64", "uint64", "logical"};
+  return names[static_cast<int>(t)];
+}
+
+bool elem_type_of(const std::string& c_type, ElemType* out, int* lanes) {
+  for (const TypeRow& r : k_types) {
+    if (c_type == r.name) {
+      *out = r.type;
+      *lanes = r.lanes;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
+                                          std::vector<Diagnostic>* diagnostics) {
+  std::vector<EntryPoint> found;
+  std::error_code ec;
+  std::vector<fs::path> headers;
+  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file(ec) && it->path().extension() == ".h" &&
+        !is_helper_header(it->path().stem().string())) {
+      headers.push_back(it->path());
+    }
+  }
+  std::sort(headers.begin(), headers.end());
+  for (const fs::path& h : headers) {
+    std::string bytes;
+    if (!read_file(h.string(), &bytes)) continue;
+    const SourceText text(h.filename().string(), std::move(bytes));
+    const Structure s = scan_structure(text);
+    for (const Function& f : s.functions) {
+      if (f.is_definition || f.name != h.stem().string()) continue;
+      found.push_back(classify(f, h.filename().string(), text, export_dir));
+      break;
+    }
+  }
+  if (found.empty()) {
+    // No entry header: NAME.cu defining a non-static host function NAME.
+    std::vector<fs::path> tus;
+    for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->is_regular_file(ec) && it->path().extension() == ".cu") tus.push_back(it->path());
+    }
+    std::sort(tus.begin(), tus.end());
+    for (const fs::path& cu : tus) {
+      std::string bytes;
+      if (!read_file(cu.string(), &bytes)) continue;
+      const SourceText text(cu.filename().string(), std::move(bytes));
+      const Structure s = scan_structure(text);
+      for (const Function& f : s.functions) {
+        if (!f.is_definition || f.is_static || f.kind != FunctionKind::Host ||
+            f.name != cu.stem().string()) {
+          continue;
+        }
+        EntryPoint e = classify(f, cu.filename().string(), text, export_dir);
+        e.prototype = std::string(text.bytes().substr(f.signature.begin, f.signature.end - f.signature.begin)) + ";";
+        e.header.clear();
+        found.push_back(std::move(e));
+        break;
+      }
+    }
+  }
+  if (found.empty() && diagnostics != nullptr) {
+    diagnostics->push_back({codes::k_verify_no_entry, Severity::Error, export_dir, 0, 0, "verify",
+                            "no entry point found: no header NAME.h declaring a function NAME, nor a NAME.cu defining one", ""});
+  }
+  std::sort(found.begin(), found.end(),
+            [](const EntryPoint& a, const EntryPoint& b) { return a.name < b.name; });
+  return found;
+}
+
+}  // namespace gc2cl

@@ -1,0 +1,65 @@
+// Entry points of an export as `gc2cl verify` drives them: the prototype read from the export's
+// header (the function named like its header, GPU Coder's convention), each parameter classified
+// by what the harness must do with it (scalars, fixed-size arrays, *_data + *_size pairs,
+// pointers to scalar outputs). Parameters verify cannot drive (emxArrays, structs, MEX stacks)
+// leave the entry point `unsupported`, with the reason, rather than being guessed at.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "diagnostic.h"
+
+namespace gc2cl {
+
+enum class ElemType { F64, F32, I8, U8, I16, U16, I32, U32, I64, U64, Bool };
+
+struct ElemInfo {
+  ElemType type;
+  std::size_t bytes;
+  bool is_float;
+  bool is_signed;
+};
+ElemInfo elem_info(ElemType t);
+const char* elem_name(ElemType t);
+// "real_T" -> F64 ...; false for a type verify does not know (structs, emxArrays).
+bool elem_type_of(const std::string& c_type, ElemType* out, int* lanes);
+
+struct EntryParam {
+  enum class Role {
+    ScalarIn,     // T x
+    ArrayIn,      // const T x[N]
+    InOut,        // T x[N] or T *x: initialised with inputs, compared after the call
+    DataOut,      // T x_data[] with its T x_size[K]: compared up to prod(size)
+    SizeOut,      // the x_size[K] of a DataOut
+  };
+  std::string name;
+  std::string c_type;    // the spelling of the prototype ("real_T")
+  std::string extent;    // "13" or "2][3" as written; "" for a scalar
+  ElemType elem = ElemType::F64;
+  Role role = Role::ScalarIn;
+  std::uint64_t count = 1;       // elements (complex: 2 per value); DataOut: capacity
+  int pointer_depth = 0;
+  int size_param = -1;           // DataOut: index of its SizeOut
+};
+
+struct EntryPoint {
+  std::string name;
+  std::string header;       // relative to the export; "" for an entry point found in a .cu only
+  std::string prototype;    // header == "": the declaration the harness writes itself
+  int line = 0;
+  std::string return_type;  // "void" or a scalar type
+  ElemType return_elem = ElemType::F64;
+  std::vector<EntryParam> params;
+  std::string unsupported;  // why verify cannot drive it ("" = it can)
+};
+
+// Every entry point of the export (sorted by name), with `unsupported` set where needed. An
+// export without entry headers (a hand-made case) falls back to each top-level NAME.cu's
+// non-static host function NAME. The
+// capacity of a *_data output is the largest `NAME[N]` the export declares for it (its example
+// main, its kernels), else 1 Mi elements.
+std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
+                                          std::vector<Diagnostic>* diagnostics);
+
+}  // namespace gc2cl

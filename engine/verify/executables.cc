@@ -1,0 +1,130 @@
+#include "verify/executables.h"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "file_bytes.h"
+#include "verify/reference_sources.h"
+
+#ifndef GC2CL_RUNTIME_LIBRARIES
+#define GC2CL_RUNTIME_LIBRARIES ""
+#endif
+
+namespace fs = std::filesystem;
+
+namespace gc2cl {
+
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string compiler() {
+  const char* cxx = std::getenv("CXX");
+  return cxx != nullptr && *cxx != '\0' ? cxx : "c++";
+}
+
+std::string tail(const std::string& text, std::size_t max = 4000) {
+  return text.size() <= max ? text : "..." + text.substr(text.size() - max);
+}
+
+int shell(const std::string& command, const std::string& log_path, std::string* log) {
+  const int status = std::system((command + " > " + quote(log_path) + " 2>&1").c_str());
+  read_file(log_path, log);
+  if (status == -1) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+// The reference is compiled without contraction or fast math, so its floating point is the C++
+// abstract machine's; the harness and the export's headers see CUDA through cuda_reference.h.
+std::string flags(Flavor flavor, const std::vector<std::string>& include_dirs) {
+  std::string f = " -std=c++17 -O1 -w -ffp-contract=off -fno-fast-math";
+  if (flavor == Flavor::Reference) f += " -include cuda_reference.h";
+  for (const std::string& d : include_dirs) f += " -I " + quote(d);
+  return f;
+}
+
+}  // namespace
+
+BuildResult compile_objects(Flavor flavor, const std::string& src_dir,
+                            const std::vector<std::string>& sources, const std::string& obj_dir,
+                            const std::vector<std::string>& include_dirs) {
+  BuildResult r;
+  std::error_code ec;
+  fs::create_directories(obj_dir, ec);
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const std::string& s = sources[i];
+    const bool c = s.size() > 2 && s.compare(s.size() - 2, 2, ".c") == 0;
+    const std::string obj = (fs::path(obj_dir) / (std::to_string(i) + ".o")).string();
+    const std::string cmd = compiler() + (c ? " -x c++" : "") + flags(flavor, include_dirs) + " -c " +
+                            quote((fs::path(src_dir) / s).string()) + " -o " + quote(obj);
+    if (shell(cmd, obj + ".log", &r.log) != 0) {
+      r.log = s + ":\n" + tail(r.log);
+      return r;
+    }
+  }
+  r.ok = true;
+  return r;
+}
+
+BuildResult link_executable(Flavor flavor, const std::string& harness, const std::string& obj_dir,
+                            const std::vector<std::string>& include_dirs, const std::string& exe,
+                            const std::vector<std::string>& extra_libs) {
+  BuildResult r;
+  std::string cmd = compiler() + flags(flavor, include_dirs) + " " + quote(harness);
+  std::error_code ec;
+  std::vector<std::string> objects;
+  for (const auto& e : fs::directory_iterator(obj_dir, ec)) {
+    if (e.path().extension() == ".o") objects.push_back(e.path().string());
+  }
+  std::sort(objects.begin(), objects.end());
+  for (const std::string& o : objects) cmd += " " + quote(o);
+  for (const std::string& l : extra_libs) cmd += " " + l;
+  cmd += " -lm -o " + quote(exe);
+  r.ok = shell(cmd, exe + ".log", &r.log) == 0;
+  if (!r.ok) r.log = tail(r.log);
+  return r;
+}
+
+RunResult run_executable(const std::string& exe, const std::string& in, const std::string& out,
+                         const std::vector<std::string>& env, int timeout_s) {
+  std::string cmd = "env";
+  for (const std::string& e : env) cmd += " " + quote(e);
+  cmd += " timeout " + std::to_string(timeout_s) + " " + quote(exe) + " " + quote(in) + " " + quote(out);
+  RunResult r;
+  r.exit_code = shell(cmd, out + ".log", &r.log);
+  r.log = tail(r.log, 2000);
+  return r;
+}
+
+std::vector<std::string> translated_libraries(const std::string& out_dir,
+                                              const std::vector<std::string>& sources) {
+  std::vector<std::string> libs;
+  const std::string all = GC2CL_RUNTIME_LIBRARIES;  // "runtime|core", from CMake
+  std::string text;
+  for (const std::string& s : sources) {
+    std::string t;
+    if (read_file((fs::path(out_dir) / s).string(), &t)) text += t;
+  }
+  std::size_t pos = 0;
+  while (pos < all.size()) {
+    std::size_t end = all.find('|', pos);
+    if (end == std::string::npos) end = all.size();
+    const std::string lib = all.substr(pos, end - pos);
+    pos = end + 1;
+    // Library emulations only where the code calls them (as the out-dir's CMakeLists does).
+    if (lib.find("gc2cl_blas") != std::string::npos && text.find("cublas") == std::string::npos) continue;
+    if (lib.find("gc2cl_solver") != std::string::npos && text.find("cusolver") == std::string::npos) continue;
+    if (lib.find("gc2cl_fft") != std::string::npos && text.find("cufft") == std::string::npos) continue;
+    if (!lib.empty()) libs.push_back(quote(lib));
+  }
+  libs.push_back("-lOpenCL -lpthread -ldl");
+  return libs;
+}
+
+}  // namespace gc2cl

@@ -1,0 +1,105 @@
+#include "verify/harness.h"
+
+namespace gc2cl {
+
+namespace {
+using Role = EntryParam::Role;
+
+std::string var(std::size_t i) { return "p" + std::to_string(i); }
+
+int lanes(const EntryParam& p) { return p.c_type.rfind("creal", 0) == 0 ? 2 : 1; }
+}  // namespace
+
+std::vector<HarnessOutput> harness_outputs(const EntryPoint& entry) {
+  std::vector<HarnessOutput> out;
+  if (entry.return_type != "void") out.push_back({"return", entry.return_elem, -1});
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    const EntryParam& p = entry.params[i];
+    if (p.role == Role::InOut || p.role == Role::DataOut || p.role == Role::SizeOut) {
+      out.push_back({p.name, p.elem, static_cast<int>(i)});
+    }
+  }
+  return out;
+}
+
+std::string make_harness(const EntryPoint& entry, const std::string& project, bool call_initialize) {
+  std::string s;
+  s += "// gc2cl verify harness for '" + entry.name + "' (generated; compiled against the reference\n"
+       "// and against the translation alike).\n"
+       "#include <cstdint>\n#include <cstdio>\n#include <cstdlib>\n\n";
+  if (entry.header.empty()) {
+    s += "#include \"rtwtypes.h\"\n\n" + entry.prototype + "\n\n";
+  } else {
+    s += "#include \"" + entry.header + "\"\n";
+  }
+  if (!project.empty()) {
+    if (call_initialize) s += "#include \"" + project + "_initialize.h\"\n";
+    s += "#include \"" + project + "_terminate.h\"\n";
+  }
+  s += "\nstatic std::FILE* in_file;\nstatic std::FILE* out_file;\n"
+       "static void take(void* p, std::size_t bytes) {\n"
+       "  if (std::fread(p, 1, bytes, in_file) != bytes) {\n"
+       "    std::fprintf(stderr, \"verify harness: input file too short\\n\");\n"
+       "    std::exit(65);\n  }\n}\n"
+       "static void give(const void* p, std::uint64_t count, std::size_t elem) {\n"
+       "  std::fwrite(&count, sizeof count, 1, out_file);\n"
+       "  if (count != 0) std::fwrite(p, elem, count, out_file);\n}\n\n";
+  // Parameters live in static storage: data buffers may be large.
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    const EntryParam& p = entry.params[i];
+    if (p.role == Role::DataOut) {
+      s += "static " + p.c_type + " " + var(i) + "[" + std::to_string(p.count / lanes(p)) + "];\n";
+    } else if (!p.extent.empty()) {
+      s += "static " + p.c_type + " " + var(i) + "[" + p.extent + "];\n";
+    } else {
+      s += "static " + p.c_type + " " + var(i) + ";\n";
+    }
+  }
+  s += "\nint main(int argc, char** argv) {\n"
+       "  if (argc != 3) return 64;\n"
+       "  in_file = std::fopen(argv[1], \"rb\");\n"
+       "  out_file = std::fopen(argv[2], \"wb\");\n"
+       "  if (!in_file || !out_file) return 66;\n";
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    const EntryParam& p = entry.params[i];
+    if (p.role != Role::DataOut && p.role != Role::SizeOut) {
+      s += "  take(&" + var(i) + ", sizeof " + var(i) + ");\n";
+    }
+  }
+  if (call_initialize) s += "  " + project + "_initialize();\n";
+  s += "  ";
+  if (entry.return_type != "void") s += "const " + entry.return_type + " result = ";
+  s += entry.name + "(";
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    const EntryParam& p = entry.params[i];
+    if (i) s += ", ";
+    s += (p.pointer_depth == 1 ? "&" : "") + var(i);
+  }
+  s += ");\n";
+  if (entry.return_type != "void") {
+    const int n = entry.return_type.rfind("creal", 0) == 0 ? 2 : 1;
+    s += "  give(&result, " + std::to_string(n) + ", " +
+         std::to_string(elem_info(entry.return_elem).bytes) + ");\n";
+  }
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    const EntryParam& p = entry.params[i];
+    const std::string elem = std::to_string(elem_info(p.elem).bytes);
+    if (p.role == Role::InOut || p.role == Role::SizeOut) {
+      s += "  give(&" + var(i) + ", " + std::to_string(p.count) + ", " + elem + ");\n";
+    } else if (p.role == Role::DataOut) {
+      const EntryParam& z = entry.params[static_cast<std::size_t>(p.size_param)];
+      const std::string size = var(static_cast<std::size_t>(p.size_param));
+      s += "  {\n    long long n = 1;\n";
+      s += "    for (int k = 0; k < " + std::to_string(z.count) + "; ++k) n *= " + size +
+           "[k] < 0 ? 0 : " + size + "[k];\n";
+      s += "    const long long cap = " + std::to_string(p.count / lanes(p)) + ";\n";
+      s += "    give(" + var(i) + ", static_cast<std::uint64_t>(n < cap ? n : cap) * " +
+           std::to_string(lanes(p)) + ", " + elem + ");\n  }\n";
+    }
+  }
+  if (!project.empty()) s += "  " + project + "_terminate();\n";
+  s += "  return std::fclose(out_file) == 0 ? 0 : 74;\n}\n";
+  return s;
+}
+
+}  // namespace gc2cl

@@ -1,0 +1,18 @@
+// Seeded inputs for one verify run: the bytes the harness reads, in parameter order (every input
+// and in/out parameter; *_data/*_size outputs start zeroed and take none). Run kinds cycle:
+// "uniform" draws from [0, 10) (counts, sizes and lengths are non-negative in most entry points,
+// so the kernels have work), "zeros", "edge" (signed zeros, +-1, tiny and huge magnitudes, NaN and
+// +-Inf for floating point; 0, +-1, +-2 and small counts for integers) and "signed" from
+// [-10, 10). The same seed and run give the same bytes everywhere.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "verify/entry_point.h"
+
+namespace gc2cl {
+
+const char* run_kind(int run);  // "uniform", "zeros", "edge", "signed"
+std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run);
+
+}  // namespace gc2cl

@@ -1,0 +1,31 @@
+// `gc2cl verify EXPORT`: translates the export, builds its CPU reference (the export's own CUDA on
+// cuda_reference.h) and the translation into two executables per entry point with one generated
+// harness, runs both on the same seeded inputs and compares every output. Exit 0 only when every
+// entry point passes every run; 3 when one differs or cannot be verified; 2 for invalid input.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/translate.h"
+#include "verify/compare.h"
+
+namespace gc2cl {
+
+struct VerifyOptions {
+  std::string export_dir;
+  std::string entry;            // "" = every entry point
+  std::uint64_t seed = 1;
+  int runs = 4;                 // one of each input kind (inputs.h)
+  Tolerance tolerance;
+  RulesetChoice rules;          // for the translation
+  std::string target;           // for the translation
+  std::vector<std::string> include_dirs;  // extra header folders for both builds (-I)
+  std::string work_dir;         // "" = a temporary folder, removed afterwards
+  std::string report_path = "verify-report.json";
+  int timeout_s = 300;          // per executable run
+};
+
+CommandResult run_verify(const VerifyOptions& options);
+
+}  // namespace gc2cl

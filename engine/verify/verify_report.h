@@ -1,0 +1,51 @@
+// What `gc2cl verify` found, as verify-report.json (keys sorted, no timestamps, paths as given) and
+// as the terminal summary: per entry point and run, pass/fail; per differing output the first
+// differing index, both values, the largest errors and the kernels that wrote it.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "verify/compare.h"
+#include "verify/output_writers.h"
+
+namespace gc2cl {
+
+struct OutputResult {
+  OutputComparison comparison;
+  std::vector<KernelRef> kernels;
+  std::vector<std::string> kernel_status;  // translation report status of each kernel
+};
+
+struct RunRecord {
+  int run = 0;
+  std::string kind;           // uniform | zeros | edge
+  bool pass = false;
+  std::string error;          // an executable failed ("" = both ran)
+  std::vector<OutputResult> outputs;
+};
+
+struct EntryRecord {
+  std::string name;
+  std::string header;
+  int line = 0;
+  std::string status;         // pass | fail | unsupported | error
+  std::string reason;         // unsupported / error: why
+  std::vector<RunRecord> runs;
+};
+
+struct VerifyRecord {
+  std::string export_dir;
+  std::string ruleset;        // translation ruleset folder ("" = built-in)
+  std::string target;         // as given ("" = the ruleset's default)
+  std::uint64_t seed = 1;
+  int runs = 4;                 // one of each input kind (inputs.h)
+  Tolerance tolerance;
+  std::vector<EntryRecord> entries;
+  bool all_pass() const;
+};
+
+std::string verify_report_json(const VerifyRecord& record);
+std::string verify_summary(const VerifyRecord& record, const std::string& report_path);
+
+}  // namespace gc2cl

@@ -1,0 +1,61 @@
+# gc2cl verify end to end: the Frenet export on both targets, golden exports as controls, three
+# deliberately wrong rules (mutations/) that verify must catch on those same exports, determinism
+# of the reference, and bad input. Each run translates, builds two executables and runs them on
+# PoCL: seconds each. `sh -c '...; echo exit=$?'` lets a test pin the exit code and the message.
+if(NOT TARGET gc2cl)
+  return()
+endif()
+set(golden ${PROJECT_SOURCE_DIR}/tests/golden)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+
+# name, expected regex, then the verify arguments.
+function(gc2cl_verify_test name regex)
+  add_test(NAME verify:${name}
+           COMMAND sh -c "\"$0\" verify \"$@\" 2>&1; echo exit=$?" $<TARGET_FILE:gc2cl> ${ARGN}
+                   -o ${work}/work-${name} --report ${work}/${name}-report.json)
+  set_tests_properties(verify:${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+
+# The Frenet export: every run compares hundreds of candidate costs, and passes. --rtol, because
+# OpenCL's atan2 may differ by up to 6 ulp (the spec's bound) and the costs sum many terms.
+foreach(target pocl-cpu kalray-mppa-coolidge2)
+  gc2cl_verify_test(frenet:${target}
+    "run 0 \\(uniform, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*run 3 \\(signed, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*1/1 entry points pass, 4/4 runs.*exit=0"
+    ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export --rtol 1e-13 --target ${target})
+endforeach()
+# The same export under the default 4-ulp bound fails, naming the kernel: the bound is real.
+gc2cl_verify_test(frenet:default-ulp-bound
+  "cost_data\\[[0-9]+\\]: reference .* max [0-9]+ ulp; written by frenet_planner_kernel2 \\(frenet_planner.cu:81, translated\\).*exit=3"
+  ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export)
+
+# Golden exports, correct rules: pass (the controls of the mutations below).
+gc2cl_verify_test(golden:shared_barrier "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/shared_barrier/input --include ${golden}/common)
+gc2cl_verify_test(golden:nested_casts "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/nested_casts/input --include ${golden}/common)
+
+# Mutations: each wrong rule is caught, at the output it corrupts and the kernel that wrote it.
+gc2cl_verify_test(mutation:thread-idx-axis
+  "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
+  ${golden}/shared_barrier/input --include ${golden}/common
+  --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/thread-idx-axis)
+gc2cl_verify_test(mutation:dropped-barrier
+  "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
+  ${golden}/shared_barrier/input --include ${golden}/common
+  --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/dropped-barrier)
+gc2cl_verify_test(mutation:dropped-cast
+  "run 0 \\(uniform, seed 1\\): FAIL.*b\\[[0-9]+\\]: reference 0, translated 1;.*written by nested_kernel1.*exit=3"
+  ${golden}/nested_casts/input --include ${golden}/common
+  --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/dropped-cast)
+
+# The reference is deterministic: two verify runs with one seed give the same inputs and the
+# same reference output bytes.
+add_test(NAME verify:reference-deterministic
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.sh $<TARGET_FILE:gc2cl>
+                 ${golden}/shared_barrier/input ${golden}/common ${work}/deterministic)
+
+# Bad input: a clear error, exit 2, no report.
+gc2cl_verify_test(no-such-entry "error\\[GC2CL-E070\\].*no entry point 'nope' in the export.*exit=2"
+  ${golden}/nested_casts/input --entry nope)
+gc2cl_verify_test(no-export "error\\[GC2CL-E020\\].*export folder not found.*exit=2"
+  ${work}/does-not-exist)
