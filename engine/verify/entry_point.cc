@@ -87,6 +87,8 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
   e.header = header;
   e.line = text.line_col(f.name_span.begin).line;
   e.return_type = f.return_type;
+  // An export macro before the type (CODEGEN_EXPORT_SYM void) is not part of it.
+  RE2::GlobalReplace(&e.return_type, "^(?:[A-Z][A-Z0-9_]*\\s+)+", "");
   int lanes = 1;
   if (e.return_type != "void" && !elem_type_of(e.return_type, &e.return_elem, &lanes)) {
     e.unsupported = "returns '" + e.return_type + "', which verify cannot compare";
@@ -103,6 +105,10 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
       e.unsupported = "a MEX entry point (parameter '" + p.name + "' is an " + p.type + ")";
     } else if (p.type.rfind("emxArray_", 0) == 0) {
       e.unsupported = "parameter '" + p.name + "' is an emxArray (not driven by verify yet)";
+    } else if (p.pointer_depth == 1 && !p.is_const && !p.is_array &&
+               p.type.find("Stack") != std::string::npos) {
+      q.role = EntryParam::Role::Workspace;  // GPU Coder's large-stack struct, passed as SD
+      q.count = 0;
     } else if (!elem_type_of(p.type, &q.elem, &lanes)) {
       e.unsupported = "parameter '" + p.name + "' has type '" + p.type + "' (structs are not driven by verify yet)";
     } else if (p.is_reference || p.pointer_depth > 1 || (p.pointer_depth == 1 && p.is_array)) {

@@ -32,6 +32,7 @@ struct EntryParam {
     InOut,        // T x[N] or T *x: initialised with inputs, compared after the call
     DataOut,      // T x_data[] with its T x_size[K]: compared up to prod(size)
     SizeOut,      // the x_size[K] of a DataOut
+    Workspace,    // GPU Coder's `NAMEStackData *SD`: zeroed scratch memory, neither input nor output
   };
   std::string name;
   std::string c_type;    // the spelling of the prototype ("real_T")

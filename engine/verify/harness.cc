@@ -62,7 +62,7 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
        "  if (!in_file || !out_file) return 66;\n";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
-    if (p.role != Role::DataOut && p.role != Role::SizeOut) {
+    if (p.role != Role::DataOut && p.role != Role::SizeOut && p.role != Role::Workspace) {
       s += "  take(&" + var(i) + ", sizeof " + var(i) + ");\n";
     }
   }

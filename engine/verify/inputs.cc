@@ -77,7 +77,10 @@ std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run) {
   Rng r{seed * 1000003ULL + static_cast<std::uint64_t>(run)};
   std::string out;
   for (const EntryParam& p : entry.params) {
-    if (p.role == EntryParam::Role::DataOut || p.role == EntryParam::Role::SizeOut) continue;
+    if (p.role == EntryParam::Role::DataOut || p.role == EntryParam::Role::SizeOut ||
+        p.role == EntryParam::Role::Workspace) {
+      continue;
+    }
     for (std::uint64_t i = 0; i < p.count; ++i) append_value(&out, p.elem, r, run % 4);
   }
   return out;

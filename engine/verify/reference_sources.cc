@@ -20,11 +20,17 @@ namespace {
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
-bool defines_main(const std::string& text) {
-  return text.find("main(") != std::string::npos &&
-         (text.find("int main(") != std::string::npos || text.find("int32_T main(") != std::string::npos);
-}
 }  // namespace
+
+bool left_out_of_build(const std::string& relative_path, const std::string& text) {
+  const std::string stem = fs::path(relative_path).stem().string();
+  if (stem.find("mexapi_version") != std::string::npos || ends_with(stem, "_mex") ||
+      ends_with(stem, "_api")) {
+    return true;
+  }
+  return text.find("mexFunction(") != std::string::npos || text.find("int main(") != std::string::npos ||
+         text.find("int32_T main(") != std::string::npos;
+}
 
 std::string reference_ruleset_dir() {
   return (fs::path(builtin_ruleset_dir()) / ".." / "cuda-cpu-reference").lexically_normal().string();
@@ -76,12 +82,14 @@ ReferenceSources make_reference_sources(const std::string& export_dir, const Rul
         out.failed = true;
         return out;
       }
-      if (top_level) out.compile.push_back(cpp);
+      if (top_level && !left_out_of_build(e.relative_path, source->bytes())) out.compile.push_back(cpp);
       out.files.push_back({cpp, std::move(done.document).take_text()});
       continue;
     }
     const bool c_source = ends_with(e.relative_path, ".cpp") || ends_with(e.relative_path, ".c");
-    if (c_source && top_level && !defines_main(bytes)) out.compile.push_back(e.relative_path);
+    if (c_source && top_level && !left_out_of_build(e.relative_path, bytes)) {
+      out.compile.push_back(e.relative_path);
+    }
     out.files.push_back({e.relative_path, std::move(bytes)});
   }
   return out;

@@ -24,6 +24,11 @@ struct ReferenceSources {
 
 ReferenceSources make_reference_sources(const std::string& export_dir, const Ruleset& ruleset);
 
+// Sources neither executable links: a main of its own (example or application mains), and the MEX
+// gateway (NAME_mex, NAME_api, *mexapi_version), which needs MATLAB; the harness calls the entry
+// point directly instead.
+bool left_out_of_build(const std::string& relative_path, const std::string& text);
+
 std::string reference_ruleset_dir();  // rulesets/cuda-cpu-reference of the source tree or install
 std::string reference_include_dir();  // helper_runtime/reference
 

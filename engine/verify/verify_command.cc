@@ -7,6 +7,7 @@
 #include <map>
 
 #include <nlohmann/json.hpp>
+#include <re2/re2.h>
 
 #include "file_bytes.h"
 #include "pipeline/build_check.h"
@@ -97,7 +98,11 @@ std::vector<std::string> top_level_sources(const std::string& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string ext = e.path().extension().string();
-    if (e.is_regular_file(ec) && (ext == ".cpp" || ext == ".c")) out.push_back(e.path().filename().string());
+    std::string text;
+    if (e.is_regular_file(ec) && (ext == ".cpp" || ext == ".c") && read_file(e.path().string(), &text) &&
+        !left_out_of_build(e.path().filename().string(), text)) {
+      out.push_back(e.path().filename().string());
+    }
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -115,6 +120,27 @@ std::map<std::string, std::string> kernel_statuses(const std::string& report_pat
     }
   }
   return status;
+}
+
+// The MEX gateway's headers are often left out of a copied export while the initialize TU
+// still includes them; verify does not build the gateway, so empty headers stand in.
+std::string write_missing_gateway_headers(const std::string& export_dir, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const RE2 include("#\\s*include\\s*\"(_coder_\\w+\\.h)\"");
+  for (const auto& e : fs::directory_iterator(export_dir, ec)) {
+    std::string text;
+    if (!e.is_regular_file() || !read_file(e.path().string(), &text)) continue;
+    re2::StringPiece in(text);
+    std::string name;
+    while (RE2::FindAndConsume(&in, include, &name)) {
+      if (!fs::exists(fs::path(export_dir) / name, ec)) {
+        write_file_atomically((fs::path(dir) / name).string(),
+                              "// Empty stand-in (gc2cl verify): the export does not contain " + name + ".\n");
+      }
+    }
+  }
+  return dir;
 }
 
 struct Built {
@@ -267,7 +293,12 @@ CommandResult run_verify(const VerifyOptions& o) {
   std::vector<std::string> ref_includes = {ref_dir.string(), reference_include_dir(),
                                            helper_runtime_dir("include")};
   std::vector<std::string> cl_includes = {(w / "translated").string(), helper_runtime_dir("include")};
-  for (const std::string& d : o.include_dirs) {
+  // Last: the MATLAB runtime stand-ins (emlrt.h, mex.h) MEX-target code includes, and empty
+  // MEX gateway headers (_coder_NAME_mex.h/_api.h) where the export includes ones it lacks.
+  std::vector<std::string> extra = o.include_dirs;
+  extra.push_back(write_missing_gateway_headers(o.export_dir, (w / "gateway-stand-ins").string()));
+  extra.push_back((fs::path(reference_include_dir()) / "mex").string());
+  for (const std::string& d : extra) {
     const std::string abs = fs::absolute(d, ec).string();
     ref_includes.push_back(abs);
     cl_includes.push_back(abs);

@@ -159,6 +159,11 @@ inline float __saturatef(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : 
 inline double __dsqrt_rn(double x) { return std::sqrt(x); }
 inline int __float2int_rn(float x) { return static_cast<int>(std::nearbyint(x)); }
 inline int __double2int_rn(double x) { return static_cast<int>(std::nearbyint(x)); }
+// CUDA declares the classification functions in the global namespace.
+using std::isfinite;
+using std::isinf;
+using std::isnan;
+using std::signbit;
 // CUDA's integer min/max overloads (device code calls min/max unqualified).
 inline int min(int a, int b) { return a < b ? a : b; }
 inline int max(int a, int b) { return a > b ? a : b; }

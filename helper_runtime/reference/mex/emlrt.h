@@ -1,0 +1,107 @@
+// emlrt.h stand-in for `gc2cl verify` only: what MEX-target GPU Coder code calls of MATLAB's
+// runtime library, enough to run an entry point outside MATLAB. Both verify builds (reference and
+// translation) see this same header, so they stay comparable; nothing else ships it. Bookkeeping
+// calls do nothing, allocation is the C heap, errors print and exit (75), emlrtRandn is a fixed
+// seeded generator.
+#ifndef GC2CL_VERIFY_EMLRT_H
+#define GC2CL_VERIFY_EMLRT_H
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
+#ifndef CODEGEN_EXPORT_SYM
+#define CODEGEN_EXPORT_SYM
+#endif
+
+typedef void* emlrtCTX;
+typedef const void* emlrtConstCTX;
+struct emlrtStack {
+  const void* site;
+  emlrtCTX tls;
+  const emlrtStack* prev;
+};
+struct emlrtContext {
+  bool bFirstTime;
+  bool bInitialized;
+  unsigned int fVersionInfo;
+  void* fErrorFunction;
+  const char* fFunctionName;
+  const void* fRTCallStack;
+  bool bDebugMode;
+  unsigned int fSigWrd[4];
+  void* fSigMem;
+};
+// Source-location records of run-time checks: their fields are only ever printed.
+struct emlrtRTEInfo {
+  int lineNo;
+  int colNo;
+  const char* fName;
+  const char* pName;
+};
+struct emlrtRSInfo {
+  int lineNo;
+  const char* fcnName;
+  const char* pathName;
+};
+
+namespace gc2cl_verify {
+[[noreturn]] inline void mex_error(const char* what) {
+  std::fprintf(stderr, "MATLAB runtime error (verify stand-in): %s\n", what ? what : "");
+  std::exit(75);
+}
+}  // namespace gc2cl_verify
+
+#define GC2CL_VERIFY_NOOP(name) \
+  template <class... A>         \
+  inline void name(A&&...) {}
+GC2CL_VERIFY_NOOP(emlrtEnterRtStackR2012b)
+GC2CL_VERIFY_NOOP(emlrtLeaveRtStackR2012b)
+GC2CL_VERIFY_NOOP(emlrtFirstTimeR2012b)
+GC2CL_VERIFY_NOOP(emlrtClearAllocCountR2012b)
+GC2CL_VERIFY_NOOP(emlrtLicenseCheckR2012b)
+GC2CL_VERIFY_NOOP(emlrtLicenseCheckR2022a)
+GC2CL_VERIFY_NOOP(emlrtExitTimeCleanup)
+GC2CL_VERIFY_NOOP(emlrtPushHeapReferenceStackR2012b)
+GC2CL_VERIFY_NOOP(emlrtPushHeapReferenceStackR2021a)
+GC2CL_VERIFY_NOOP(emlrtPushHeapReferenceStackEmxArray)
+GC2CL_VERIFY_NOOP(emlrtHeapReferenceStackEnterFcnR2012b)
+GC2CL_VERIFY_NOOP(emlrtHeapReferenceStackLeaveFcnR2012b)
+GC2CL_VERIFY_NOOP(emlrtCreateRootTLSR2022a)
+GC2CL_VERIFY_NOOP(mexFunctionCreateRootTLS)
+GC2CL_VERIFY_NOOP(emlrtMEXProfilingFunctionEntry)
+GC2CL_VERIFY_NOOP(emlrtMEXProfilingFunctionExit)
+GC2CL_VERIFY_NOOP(emlrtMEXProfilingStatement)
+GC2CL_VERIFY_NOOP(mwGpuCoderRuntimeLog)
+#undef GC2CL_VERIFY_NOOP
+inline void emlrtDestroyRootTLS(emlrtCTX* tls) { *tls = nullptr; }
+
+inline void* emlrtMallocMex(std::size_t bytes) { return std::malloc(bytes ? bytes : 1); }
+inline void* emlrtCallocMex(std::size_t n, std::size_t size) { return std::calloc(n ? n : 1, size ? size : 1); }
+inline void emlrtFreeMex(void* p) { std::free(p); }
+
+template <class... A>
+[[noreturn]] void emlrtThinCUDAError(A&&...) { gc2cl_verify::mex_error("CUDA error"); }
+template <class... A>
+[[noreturn]] void emlrtCUDAError(A&&...) { gc2cl_verify::mex_error("CUDA error"); }
+template <class... A>
+[[noreturn]] void emlrtErrorWithMessageIdR2018a(A&&...) { gc2cl_verify::mex_error("run-time check failed"); }
+
+// Standard normal numbers from a fixed generator (splitmix64 + Box-Muller): the same sequence in
+// both builds, so entry points that draw them stay comparable.
+inline void emlrtRandn(double* r, int n) {
+  static std::uint64_t state = 0x5eedULL;
+  auto next = [] {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double u = 1.0 - next(), v = next();
+    r[i] = std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
+  }
+}
+
+#endif  // GC2CL_VERIFY_EMLRT_H
