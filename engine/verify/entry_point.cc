@@ -53,6 +53,46 @@ std::uint64_t declared_capacity(const std::string& export_dir, const std::string
   return best;
 }
 
+// The fields of `typedef struct { T a; U b; } NAME;` in the export's headers, when every field is
+// a scalar of a known type; empty otherwise.
+std::vector<std::pair<std::string, ElemType>> struct_fields(const std::string& export_dir,
+                                                           const std::string& name) {
+  std::error_code ec;
+  const RE2 field("^\\s*(\\w+(?:\\s+\\w+)?)\\s+(\\w+)\\s*$");
+  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_regular_file(ec) || it->path().extension() != ".h") continue;
+    std::string bytes;
+    if (!read_file(it->path().string(), &bytes)) continue;
+    const SourceText text(it->path().filename().string(), std::move(bytes));
+    for (const TypeBlock& t : scan_structure(text).types) {
+      if (t.name != name) continue;
+      const std::string decl = text.code_view().substr(t.decl.begin, t.decl.end - t.decl.begin);
+      const std::size_t open = decl.find('{'), close = decl.rfind('}');
+      if (decl.find("struct") == std::string::npos || open == std::string::npos || close < open) return {};
+      std::vector<std::pair<std::string, ElemType>> fields;
+      const std::string body = decl.substr(open + 1, close - open - 1);
+      std::size_t pos = 0;
+      while (pos < body.size()) {
+        std::size_t end = body.find(';', pos);
+        if (end == std::string::npos) end = body.size();
+        const std::string part = body.substr(pos, end - pos);
+        pos = end + 1;
+        if (part.find_first_not_of(" \t\r\n") == std::string::npos) continue;
+        std::string type, member;
+        ElemType elem;
+        int lanes = 1;
+        if (!RE2::FullMatch(part, field, &type, &member) || !elem_type_of(type, &elem, &lanes) ||
+            lanes != 1) {
+          return {};
+        }
+        fields.push_back({member, elem});
+      }
+      return fields;
+    }
+  }
+  return {};
+}
+
 std::uint64_t extent_count(const std::string& extent, bool* ok) {
   std::uint64_t count = 1;
   std::size_t pos = 0;
@@ -109,8 +149,10 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
                p.type.find("Stack") != std::string::npos) {
       q.role = EntryParam::Role::Workspace;  // GPU Coder's large-stack struct, passed as SD
       q.count = 0;
-    } else if (!elem_type_of(p.type, &q.elem, &lanes)) {
-      e.unsupported = "parameter '" + p.name + "' has type '" + p.type + "' (structs are not driven by verify yet)";
+    } else if (!elem_type_of(p.type, &q.elem, &lanes) &&
+               (q.fields = struct_fields(export_dir, p.type)).empty()) {
+      e.unsupported = "parameter '" + p.name + "' has type '" + p.type +
+                      "' (only structs of scalars are driven by verify)";
     } else if (p.is_reference || p.pointer_depth > 1 || (p.pointer_depth == 1 && p.is_array)) {
       e.unsupported = "parameter '" + p.name + "' is neither a value, an array nor a pointer to one value";
     } else if (p.is_array && p.array_extent.empty()) {

@@ -42,6 +42,8 @@ struct EntryParam {
   std::uint64_t count = 1;       // elements (complex: 2 per value); DataOut: capacity
   int pointer_depth = 0;
   int size_param = -1;           // DataOut: index of its SizeOut
+  // A struct of scalars (GPU Coder's structN_T): one record per element, compared field by field.
+  std::vector<std::pair<std::string, ElemType>> fields;
 };
 
 struct EntryPoint {

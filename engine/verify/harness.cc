@@ -8,6 +8,24 @@ using Role = EntryParam::Role;
 std::string var(std::size_t i) { return "p" + std::to_string(i); }
 
 int lanes(const EntryParam& p) { return p.c_type.rfind("creal", 0) == 0 ? 2 : 1; }
+
+// The parameter's storage as a flat array of its records.
+std::string record(const EntryParam& p, std::size_t i) {
+  return "reinterpret_cast<" + p.c_type + "*>(&" + var(i) + ")";
+}
+
+// A *_data output's element count: prod(size), clamped to [0, capacity].
+std::string clamped_count(const EntryPoint& entry, const EntryParam& p) {
+  const EntryParam& z = entry.params[static_cast<std::size_t>(p.size_param)];
+  const std::string size = var(static_cast<std::size_t>(p.size_param));
+  std::string n = "1LL";
+  for (std::uint64_t k = 0; k < z.count; ++k) {
+    const std::string v = size + "[" + std::to_string(k) + "]";
+    n += " * (" + v + " < 0 ? 0LL : static_cast<long long>(" + v + "))";
+  }
+  const std::string cap = std::to_string(p.count / static_cast<std::uint64_t>(lanes(p)));
+  return "static_cast<std::uint64_t>((" + n + ") < " + cap + "LL ? (" + n + ") : " + cap + "LL)";
+}
 }  // namespace
 
 std::vector<HarnessOutput> harness_outputs(const EntryPoint& entry) {
@@ -15,9 +33,9 @@ std::vector<HarnessOutput> harness_outputs(const EntryPoint& entry) {
   if (entry.return_type != "void") out.push_back({"return", entry.return_elem, -1});
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
-    if (p.role == Role::InOut || p.role == Role::DataOut || p.role == Role::SizeOut) {
-      out.push_back({p.name, p.elem, static_cast<int>(i)});
-    }
+    if (p.role != Role::InOut && p.role != Role::DataOut && p.role != Role::SizeOut) continue;
+    if (p.fields.empty()) out.push_back({p.name, p.elem, static_cast<int>(i)});
+    for (const auto& f : p.fields) out.push_back({p.name + "." + f.first, f.second, static_cast<int>(i)});
   }
   return out;
 }
@@ -62,9 +80,17 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
        "  if (!in_file || !out_file) return 66;\n";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
-    if (p.role != Role::DataOut && p.role != Role::SizeOut && p.role != Role::Workspace) {
+    if (p.role == Role::DataOut || p.role == Role::SizeOut || p.role == Role::Workspace) continue;
+    if (p.fields.empty()) {
       s += "  take(&" + var(i) + ", sizeof " + var(i) + ");\n";
+      continue;
     }
+    // Records field by field, so the file does not depend on the struct's padding.
+    s += "  for (std::uint64_t k = 0; k < " + std::to_string(p.count) + "; ++k) {\n";
+    for (const auto& f : p.fields) {
+      s += "    take(&" + record(p, i) + "[k]." + f.first + ", sizeof " + record(p, i) + "[k]." + f.first + ");\n";
+    }
+    s += "  }\n";
   }
   if (call_initialize) s += "  " + project + "_initialize();\n";
   s += "  ";
@@ -84,7 +110,16 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
     const std::string elem = std::to_string(elem_info(p.elem).bytes);
-    if (p.role == Role::InOut || p.role == Role::SizeOut) {
+    if (!p.fields.empty() && (p.role == Role::InOut || p.role == Role::DataOut)) {
+      std::string n = std::to_string(p.count);
+      if (p.role == Role::DataOut) n = clamped_count(entry, p);
+      for (const auto& f : p.fields) {
+        s += "  {\n    const std::uint64_t n = " + n + ";\n";
+        s += "    std::fwrite(&n, sizeof n, 1, out_file);\n";
+        s += "    for (std::uint64_t k = 0; k < n; ++k) std::fwrite(&" + record(p, i) + "[k]." + f.first +
+             ", sizeof " + record(p, i) + "[k]." + f.first + ", 1, out_file);\n  }\n";
+      }
+    } else if (p.role == Role::InOut || p.role == Role::SizeOut) {
       s += "  give(&" + var(i) + ", " + std::to_string(p.count) + ", " + elem + ");\n";
     } else if (p.role == Role::DataOut) {
       const EntryParam& z = entry.params[static_cast<std::size_t>(p.size_param)];

@@ -81,7 +81,10 @@ std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run) {
         p.role == EntryParam::Role::Workspace) {
       continue;
     }
-    for (std::uint64_t i = 0; i < p.count; ++i) append_value(&out, p.elem, r, run % 4);
+    for (std::uint64_t i = 0; i < p.count; ++i) {
+      if (p.fields.empty()) append_value(&out, p.elem, r, run % 4);
+      for (const auto& f : p.fields) append_value(&out, f.second, r, run % 4);
+    }
   }
   return out;
 }

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <re2/re2.h>
+
 #include "file_bytes.h"
 #include "pipeline/build_check.h"
 #include "pipeline/inventory.h"
@@ -74,6 +76,13 @@ ReferenceSources make_reference_sources(const std::string& export_dir, const Rul
       continue;
     }
     if (e.kind == FileKind::CudaTu) {
+      // CUDA's libraries run on the device: the reference has no host version of them yet.
+      static const RE2 library("\\b(cufft|cublas|cusolver)[A-Z]\\w*\\s*\\(");
+      std::string lib;
+      if (out.unsupported.empty() && RE2::PartialMatch(bytes, library, &lib)) {
+        out.unsupported = e.relative_path + " calls " + lib +
+                          ", which the reference does not emulate (no host cuFFT/cuBLAS/cuSOLVER)";
+      }
       auto source = std::make_shared<const SourceText>(e.relative_path, std::move(bytes));
       const std::string cpp = e.relative_path.substr(0, e.relative_path.size() - 3) + ".cpp";
       ApplyOutcome done = engine.apply(Document::from_source(cpp, source), Scope::Host, &hits);

@@ -315,7 +315,7 @@ CommandResult run_verify(const VerifyOptions& o) {
 
   std::string build_error;
   if (!ref.unsupported.empty()) {
-    build_error = "unsupported: " + ref.unsupported;
+    build_error = ref.unsupported;
   } else {
     BuildResult b = compile_objects(Flavor::Reference, ref_dir.string(), ref.compile,
                                     (w / "obj-reference").string(), ref_includes);

@@ -31,6 +31,24 @@
 #define gridDim (::gc2cl_ref::g_now.grid)
 #define warpSize 32
 
+// ---- vector types (GPU Coder's 64-bit shuffles go through int2) ---------------------------------
+#define GC2CL_REF_VECTOR(T, name)                        \
+  struct name##2 { T x, y; };                            \
+  struct name##3 { T x, y, z; };                         \
+  struct alignas(4 * sizeof(T)) name##4 { T x, y, z, w; }; \
+  inline name##2 make_##name##2(T x, T y) { return {x, y}; } \
+  inline name##3 make_##name##3(T x, T y, T z) { return {x, y, z}; } \
+  inline name##4 make_##name##4(T x, T y, T z, T w) { return {x, y, z, w}; }
+GC2CL_REF_VECTOR(int, int)
+GC2CL_REF_VECTOR(float, float)
+GC2CL_REF_VECTOR(double, double)
+GC2CL_REF_VECTOR(long long, longlong)
+#undef GC2CL_REF_VECTOR
+struct uint2 { unsigned int x, y; };
+struct alignas(16) uint4 { unsigned int x, y, z, w; };
+inline uint2 make_uint2(unsigned int x, unsigned int y) { return {x, y}; }
+inline uint3 make_uint3(unsigned int x, unsigned int y, unsigned int z) { return {x, y, z}; }
+
 // ---- runtime API: device memory is host memory -----------------------------------------------
 enum cudaError {
   cudaSuccess = 0,

@@ -40,6 +40,17 @@ struct emlrtRTEInfo {
   const char* fName;
   const char* pName;
 };
+struct emlrtMCInfo {
+  int lineNo;
+  int colNo;
+  const char* fName;
+  const char* pName;
+};
+struct emlrtMsgIdentifier {
+  const char* fIdentifier;
+  const emlrtMsgIdentifier* fParent;
+  bool bParentIsCell;
+};
 struct emlrtRSInfo {
   int lineNo;
   const char* fcnName;
