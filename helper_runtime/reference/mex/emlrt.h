@@ -92,8 +92,17 @@ inline void* emlrtMallocMex(std::size_t bytes) { return std::malloc(bytes ? byte
 inline void* emlrtCallocMex(std::size_t n, std::size_t size) { return std::calloc(n ? n : 1, size ? size : 1); }
 inline void emlrtFreeMex(void* p) { std::free(p); }
 
-template <class... A>
-[[noreturn]] void emlrtThinCUDAError(A&&...) { gc2cl_verify::mex_error("CUDA error"); }
+// GPU Coder calls it after a failed CUDA call with the error's name and text.
+[[noreturn]] inline void emlrtThinCUDAError(unsigned int code, const char* name, const char* text,
+                                            const char* where = "", emlrtCTX = nullptr) {
+  std::fprintf(stderr, "CUDA error %u (%s: %s) in %s\n", code, name ? name : "?", text ? text : "?",
+               where ? where : "?");
+  gc2cl_verify::mex_error("CUDA error");
+}
+// The newer form: (whether an error occurred, context).
+inline void emlrtThinCUDAError(bool failed, emlrtCTX) {
+  if (failed) gc2cl_verify::mex_error("CUDA error");
+}
 template <class... A>
 [[noreturn]] void emlrtCUDAError(A&&...) { gc2cl_verify::mex_error("CUDA error"); }
 template <class... A>
