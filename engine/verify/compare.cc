@@ -32,10 +32,19 @@ std::string show(F v) {
   return s.str();
 }
 
+// Element i of the reference is defined when both poisonings gave the same bytes.
+bool defined(const std::string* alt, const std::string& ref, std::uint64_t i, std::size_t size) {
+  return alt == nullptr || alt->compare(i * size, size, ref, i * size, size) == 0;
+}
+
 template <class F>
 void compare_floats(const std::string& ref, const std::string& got, std::uint64_t n,
-                    const Tolerance& tol, OutputComparison* c) {
+                    const Tolerance& tol, const std::string* alt, OutputComparison* c) {
   for (std::uint64_t i = 0; i < n; ++i) {
+    if (!defined(alt, ref, i, sizeof(F))) {
+      ++c->undefined;
+      continue;
+    }
     const F a = load<F>(ref, i), b = load<F>(got, i);
     bool equal;
     if (std::isnan(a) || std::isnan(b)) {
@@ -64,8 +73,12 @@ void compare_floats(const std::string& ref, const std::string& got, std::uint64_
 
 template <class I>
 void compare_ints(const std::string& ref, const std::string& got, std::uint64_t n,
-                  OutputComparison* c) {
+                  const std::string* alt, OutputComparison* c) {
   for (std::uint64_t i = 0; i < n; ++i) {
+    if (!defined(alt, ref, i, sizeof(I))) {
+      ++c->undefined;
+      continue;
+    }
     const I a = load<I>(ref, i), b = load<I>(got, i);
     if (a == b) continue;
     ++c->mismatches;
@@ -111,25 +124,27 @@ bool read_outputs(const std::string& bytes, const std::vector<ElemType>& types,
 
 OutputComparison compare_output(const std::string& name, ElemType elem, std::uint64_t ref_count,
                                 const std::string& ref, std::uint64_t got_count,
-                                const std::string& got, const Tolerance& tolerance) {
+                                const std::string& got, const Tolerance& tolerance,
+                                const std::string* ref_alt) {
   OutputComparison c;
   c.name = name;
   c.elem = elem;
   c.reference_count = ref_count;
   c.translated_count = got_count;
   const std::uint64_t n = ref_count < got_count ? ref_count : got_count;
+  const std::string* alt = ref_alt != nullptr && ref_alt->size() == ref.size() ? ref_alt : nullptr;
   switch (elem) {
-    case ElemType::F64: compare_floats<double>(ref, got, n, tolerance, &c); break;
-    case ElemType::F32: compare_floats<float>(ref, got, n, tolerance, &c); break;
-    case ElemType::I8: compare_ints<std::int8_t>(ref, got, n, &c); break;
-    case ElemType::U8: compare_ints<std::uint8_t>(ref, got, n, &c); break;
-    case ElemType::Bool: compare_ints<std::uint8_t>(ref, got, n, &c); break;
-    case ElemType::I16: compare_ints<std::int16_t>(ref, got, n, &c); break;
-    case ElemType::U16: compare_ints<std::uint16_t>(ref, got, n, &c); break;
-    case ElemType::I32: compare_ints<std::int32_t>(ref, got, n, &c); break;
-    case ElemType::U32: compare_ints<std::uint32_t>(ref, got, n, &c); break;
-    case ElemType::I64: compare_ints<std::int64_t>(ref, got, n, &c); break;
-    case ElemType::U64: compare_ints<std::uint64_t>(ref, got, n, &c); break;
+    case ElemType::F64: compare_floats<double>(ref, got, n, tolerance, alt, &c); break;
+    case ElemType::F32: compare_floats<float>(ref, got, n, tolerance, alt, &c); break;
+    case ElemType::I8: compare_ints<std::int8_t>(ref, got, n, alt, &c); break;
+    case ElemType::U8: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;
+    case ElemType::Bool: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;
+    case ElemType::I16: compare_ints<std::int16_t>(ref, got, n, alt, &c); break;
+    case ElemType::U16: compare_ints<std::uint16_t>(ref, got, n, alt, &c); break;
+    case ElemType::I32: compare_ints<std::int32_t>(ref, got, n, alt, &c); break;
+    case ElemType::U32: compare_ints<std::uint32_t>(ref, got, n, alt, &c); break;
+    case ElemType::I64: compare_ints<std::int64_t>(ref, got, n, alt, &c); break;
+    case ElemType::U64: compare_ints<std::uint64_t>(ref, got, n, alt, &c); break;
   }
   if (ref_count != got_count) {
     c.mismatches += (ref_count > got_count ? ref_count - got_count : got_count - ref_count);

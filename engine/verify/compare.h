@@ -28,15 +28,20 @@ struct OutputComparison {
   std::string reference_value, translated_value;  // at first_index, printed
   double max_abs_error = 0.0;            // over the compared elements (floating point)
   std::uint64_t max_ulp_error = 0;
+  std::uint64_t undefined = 0;           // reference elements that depend on unwritten memory
 };
 
 // Splits a harness output file into (count, bytes) per output; false if it is malformed.
 bool read_outputs(const std::string& bytes, const std::vector<ElemType>& types,
                   std::vector<std::pair<std::uint64_t, std::string>>* out);
 
+// `ref_alt` (optional, same count) is the reference run again with device memory poisoned with
+// another byte: elements where the two differ were never written on the device (the program
+// copies back memory no kernel wrote), are undefined on CUDA too, and are not compared.
 OutputComparison compare_output(const std::string& name, ElemType elem, std::uint64_t ref_count,
                                 const std::string& ref, std::uint64_t got_count,
-                                const std::string& got, const Tolerance& tolerance);
+                                const std::string& got, const Tolerance& tolerance,
+                                const std::string* ref_alt = nullptr);
 
 // ULP distance between two finite or infinite values of one precision (NaN handled by callers).
 std::uint64_t ulp_distance(double a, double b);

@@ -184,9 +184,15 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
     const std::string base = (fs::path(work) / (e.name + "-" + std::to_string(run))).string();
     write_file_atomically(base + ".in", make_inputs(e, o.seed, run));
     const RunResult a = run_executable(ref_exe, base + ".in", base + ".reference.out", {}, o.timeout_s);
+    // Again with device memory poisoned with 0xff: what differs was never written on the device.
+    const RunResult a2 = run_executable(ref_exe, base + ".in", base + ".reference-poisoned.out",
+                                        {"GC2CL_REF_POISON=255"}, o.timeout_s);
     const RunResult c = run_executable(cl_exe, base + ".in", base + ".translated.out", cl_env, o.timeout_s);
     std::string ref_bytes, cl_bytes;
-    std::vector<std::pair<std::uint64_t, std::string>> ref_out, cl_out;
+    std::vector<std::pair<std::uint64_t, std::string>> ref_out, cl_out, alt_out;
+    std::string alt_bytes;
+    const bool have_alt = a2.exit_code == 0 && read_file(base + ".reference-poisoned.out", &alt_bytes) &&
+                          read_outputs(alt_bytes, types, &alt_out);
     if (a.exit_code != 0) {
       rr.error = "the reference exited with " + std::to_string(a.exit_code) +
                  (a.exit_code == 124 ? " (timed out)" : "") + (a.log.empty() ? "" : ": " + a.log);
@@ -202,8 +208,10 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
     if (rr.pass) {
       for (std::size_t i = 0; i < outs.size(); ++i) {
         OutputResult r;
+        const std::string* alt =
+            have_alt && alt_out[i].first == ref_out[i].first ? &alt_out[i].second : nullptr;
         r.comparison = compare_output(outs[i].name, outs[i].elem, ref_out[i].first, ref_out[i].second,
-                                      cl_out[i].first, cl_out[i].second, o.tolerance);
+                                      cl_out[i].first, cl_out[i].second, o.tolerance, alt);
         r.kernels = writers_of(writers, outs[i].name);
         for (const KernelRef& k : r.kernels) {
           const auto s = statuses.find(k.name);

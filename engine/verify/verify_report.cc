@@ -24,7 +24,8 @@ nlohmann::json output_json(const OutputResult& o) {
                       {"status", c.pass ? "pass" : "fail"},
                       {"reference_count", c.reference_count},
                       {"translated_count", c.translated_count},
-                      {"mismatches", c.mismatches}};
+                      {"mismatches", c.mismatches},
+                      {"undefined", c.undefined}};
   if (elem_info(c.elem).is_float) {
     j["max_abs_error"] = std::isfinite(c.max_abs_error) ? nlohmann::json(c.max_abs_error)
                                                         : nlohmann::json("inf");
@@ -111,9 +112,14 @@ std::string verify_summary(const VerifyRecord& r, const std::string& report_path
         << "): " << (run.pass ? "pass" : "FAIL");
       if (!run.error.empty()) s << ": " << run.error;
       if (run.pass) {
-        std::uint64_t values = 0;
-        for (const OutputResult& o : run.outputs) values += o.comparison.reference_count;
-        s << " (" << run.outputs.size() << " outputs, " << values << " values)";
+        std::uint64_t values = 0, undefined = 0;
+        for (const OutputResult& o : run.outputs) {
+          values += o.comparison.reference_count - o.comparison.undefined;
+          undefined += o.comparison.undefined;
+        }
+        s << " (" << run.outputs.size() << " outputs, " << values << " values";
+        if (undefined != 0) s << "; " << undefined << " never written on the device, not compared";
+        s << ")";
       }
       s << "\n";
       for (const OutputResult& o : run.outputs) {

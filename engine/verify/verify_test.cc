@@ -127,3 +127,13 @@ TEST_CASE("verify: inputs are seeded, per run kind", "[verify]") {
   CHECK(first < 10.0);
   CHECK(std::string(run_kind(3)) == "signed");
 }
+
+TEST_CASE("verify: elements the two poisoned reference runs disagree on are not compared", "[verify]") {
+  const Tolerance t;
+  const std::string ref = bytes_of<int32_t>({1, 0, 3});
+  const std::string alt = bytes_of<int32_t>({1, -1, 3});  // element 1: never written
+  const OutputComparison c = compare_output("b", ElemType::I32, 3, ref, 3, bytes_of<int32_t>({1, 77, 3}), t, &alt);
+  CHECK(c.pass);
+  CHECK(c.undefined == 1);
+  CHECK_FALSE(compare_output("b", ElemType::I32, 3, ref, 3, bytes_of<int32_t>({2, 77, 3}), t, &alt).pass);
+}

@@ -5,6 +5,7 @@
 #define GC2CL_MW_CUDA_DIM_UTILITY_HPP  // helper_runtime/include's host version must not follow
 
 #include "cuda_reference.h"
+#include "math_constants.h"  // MathWorks' header brings CUDART_NAN & co. with it
 
 #define MW_GC_DEVICE
 #define MW_GC_INLINE inline

@@ -113,9 +113,18 @@ inline const char* cudaGetErrorName(cudaError_t e) {
 }
 inline const char* cudaGetErrorString(cudaError_t e) { return cudaGetErrorName(e); }
 
+// Device memory starts as GC2CL_REF_POISON's byte (default 0): verify runs the reference with two
+// different bytes, so an output element that depends on memory the device never wrote is seen
+// as undefined instead of being compared.
 inline cudaError_t cudaMalloc(void** p, std::size_t bytes) {
-  *p = std::calloc(bytes == 0 ? 1 : bytes, 1);
-  return *p ? cudaSuccess : gc2cl_ref::set_error(cudaErrorMemoryAllocation);
+  static const int poison = [] {
+    const char* v = std::getenv("GC2CL_REF_POISON");
+    return v != nullptr ? std::atoi(v) & 0xff : 0;
+  }();
+  *p = std::malloc(bytes == 0 ? 1 : bytes);
+  if (*p == nullptr) return gc2cl_ref::set_error(cudaErrorMemoryAllocation);
+  std::memset(*p, poison, bytes);
+  return cudaSuccess;
 }
 template <class T>
 cudaError_t cudaMalloc(T** p, std::size_t bytes) {
