@@ -197,6 +197,6 @@ inline const char* last_error_detail() { return ""; }
 
 // After a kernel's body, for kernels that need barriers (rules/kernels/cooperative.yaml).
 #define GC2CL_REF_COOPERATIVE(kernel) \
-  static const bool gc2cl_ref_cooperative_##kernel = ::gc2cl_ref::mark_cooperative(&kernel);
+  static const bool gc2cl_ref_cooperative_##kernel = ::gc2cl_ref::mark_cooperative(#kernel);
 
 #endif  // GC2CL_CUDA_REFERENCE_H

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <set>
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -42,14 +43,15 @@ struct Builtins {
 };
 inline Builtins g_now;
 
-// Kernels that need barriers, marked by the ruleset's GC2CL_REF_COOPERATIVE(kernel) after their body.
-inline std::set<std::uintptr_t>& cooperative_kernels() {
-  static std::set<std::uintptr_t> kernels;
+// Kernels that need barriers, by name, marked by the ruleset's GC2CL_REF_COOPERATIVE(kernel) after
+// their body. A name shared by kernels of two TUs only makes the other one run as fibers too,
+// which is slower, never wrong.
+inline std::set<std::string>& cooperative_kernels() {
+  static std::set<std::string> kernels;
   return kernels;
 }
-template <class K>
-bool mark_cooperative(K* kernel) {
-  cooperative_kernels().insert(reinterpret_cast<std::uintptr_t>(kernel));
+inline bool mark_cooperative(const char* kernel) {
+  cooperative_kernels().insert(kernel);
   return true;
 }
 
@@ -193,19 +195,20 @@ void run_block_loop(F& thread_body) {
 bool record_launch_error(dim3 grid, dim3 block);  // cuda_reference.h: CUDA's launch checks
 
 // `kernel<<<grid, block[, shared, stream]>>>(args...)` becomes
-// `gc2cl_ref::launch(kernel, grid, block[, shared, stream])(args...)`: the arguments are converted to
-// the kernel's parameter types once, at the launch, as CUDA does, then every thread gets a copy.
-template <class... P>
+// `gc2cl_ref::launch("kernel", [](auto... a) { kernel(a...); }, grid, block[, ...])(args...)`: the
+// arguments are evaluated once, at the launch, as CUDA does; every thread calls the kernel with
+// copies of them, so overloads resolve as they do in CUDA.
+template <class Call>
 struct KernelCall {
-  void (*kernel)(P...);
+  const char* name;
+  Call call;
   dim3 grid, block;
   template <class... A>
   void operator()(A&&... args) const {
     if (record_launch_error(grid, block)) return;
-    const std::tuple<std::decay_t<P>...> values(std::forward<A>(args)...);
-    auto thread_body = [&] { std::apply(kernel, values); };
-    const bool cooperative =
-        cooperative_kernels().count(reinterpret_cast<std::uintptr_t>(kernel)) != 0;
+    const std::tuple<std::decay_t<A>...> values(std::forward<A>(args)...);
+    auto thread_body = [&] { std::apply(call, values); };
+    const bool cooperative = cooperative_kernels().count(name) != 0;
     const Builtins saved = g_now;
     g_now.grid = grid;
     g_now.block = block;
@@ -220,9 +223,9 @@ struct KernelCall {
   }
 };
 
-template <class... P, class... Rest>
-KernelCall<P...> launch(void (*kernel)(P...), dim3 grid, dim3 block, Rest...) {
-  return KernelCall<P...>{kernel, grid, block};
+template <class Call, class... Rest>
+KernelCall<Call> launch(const char* name, Call call, dim3 grid, dim3 block, Rest...) {
+  return KernelCall<Call>{name, call, grid, block};
 }
 
 // ---- barriers and warp primitives -------------------------------------------------------------

@@ -57,13 +57,26 @@ __global__ void scale(double* x, double f, int n) {
 
 __global__ void needs_barrier_unmarked() { __syncthreads(); }
 
+// Overloads: the launch resolves them by the arguments, as CUDA does.
+__global__ void fill(double* x, double v) { x[threadIdx.x] = v; }
+__global__ void fill(int* x, int v) { x[threadIdx.x] = v + 1; }
+
 }  // namespace
+
+TEST_CASE("reference: overloaded kernels resolve by their arguments", "[reference]") {
+  std::vector<double> d(4, 0.0);
+  std::vector<int> i(4, 0);
+  gc2cl_ref::launch("fill", [](auto... a) { fill(a...); }, dim3(1U), dim3(4U))(d.data(), 2.5);
+  gc2cl_ref::launch("fill", [](auto... a) { fill(a...); }, dim3(1U), dim3(4U))(i.data(), 2);
+  CHECK(d[3] == 2.5);
+  CHECK(i[3] == 3);
+}
 
 TEST_CASE("reference: a barrier orders the block's threads", "[reference]") {
   const int n = 2500;
   std::vector<double> in(n), out(n, -1.0);
   std::iota(in.begin(), in.end(), 0.0);
-  gc2cl_ref::launch(reverse_blocks, dim3(3U), dim3(1000U))(in.data(), out.data(), n);
+  gc2cl_ref::launch("reverse_blocks", [](auto... a) { reverse_blocks(a...); }, dim3(3U), dim3(1000U))(in.data(), out.data(), n);
   REQUIRE(cudaGetLastError() == cudaSuccess);
   for (int b = 0; b < 2; ++b) {
     for (int t = 0; t < 1000; ++t) CHECK(out[b * 1000 + t] == 2.0 * in[b * 1000 + 999 - t]);
@@ -75,7 +88,7 @@ TEST_CASE("reference: a 1,000-thread tree sum with barriers is exact and fast", 
   std::vector<double> in(blocks * threads), sums(blocks, 0.0);
   for (std::size_t i = 0; i < in.size(); ++i) in[i] = static_cast<double>(i % 97U);
   const auto start = std::chrono::steady_clock::now();
-  gc2cl_ref::launch(block_sum, dim3(blocks), dim3(threads))(in.data(), sums.data());
+  gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(blocks), dim3(threads))(in.data(), sums.data());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (unsigned b = 0; b < blocks; ++b) {
@@ -90,19 +103,19 @@ TEST_CASE("reference: a 1,000-thread tree sum with barriers is exact and fast", 
 TEST_CASE("reference: warp shuffles exchange lanes", "[reference]") {
   std::vector<int> in(128), out(4, 0);
   std::iota(in.begin(), in.end(), 1);
-  gc2cl_ref::launch(warp_sum, dim3(2U), dim3(64U))(in.data(), out.data());
+  gc2cl_ref::launch("warp_sum", [](auto... a) { warp_sum(a...); }, dim3(2U), dim3(64U))(in.data(), out.data());
   for (int w = 0; w < 4; ++w) CHECK(out[w] == 32 * (32 * w + 1) + 31 * 32 / 2);
 }
 
 TEST_CASE("reference: a kernel without barriers runs every thread once", "[reference]") {
   std::vector<double> x(1000, 1.5);
-  gc2cl_ref::launch(scale, dim3(4U), dim3(256U))(x.data(), 2.0, 1000);
+  gc2cl_ref::launch("scale", [](auto... a) { scale(a...); }, dim3(4U), dim3(256U))(x.data(), 2.0, 1000);
   for (double v : x) CHECK(v == 3.0);
 }
 
 TEST_CASE("reference: CUDA's launch checks set the last error", "[reference]") {
   std::vector<double> x(1, 1.0);
-  gc2cl_ref::launch(scale, dim3(1U), dim3(2048U))(x.data(), 2.0, 1);
+  gc2cl_ref::launch("scale", [](auto... a) { scale(a...); }, dim3(1U), dim3(2048U))(x.data(), 2.0, 1);
   CHECK(cudaGetLastError() == cudaErrorInvalidConfiguration);
   CHECK(x[0] == 1.0);
   CHECK(cudaGetLastError() == cudaSuccess);
@@ -111,13 +124,13 @@ TEST_CASE("reference: CUDA's launch checks set the last error", "[reference]") {
 TEST_CASE("reference: runs are deterministic", "[reference]") {
   std::vector<double> in(3000), a(3), b(3);
   for (std::size_t i = 0; i < in.size(); ++i) in[i] = 1.0 / static_cast<double>(i + 1);
-  gc2cl_ref::launch(block_sum, dim3(3U), dim3(1000U))(in.data(), a.data());
-  gc2cl_ref::launch(block_sum, dim3(3U), dim3(1000U))(in.data(), b.data());
+  gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), a.data());
+  gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), b.data());
   CHECK(std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0);
 }
 
 TEST_CASE("reference: a barrier in an unmarked kernel fails loudly", "[reference]") {
   // Exit code 70 with an explanation; checked by CTest (reference:unmarked-barrier-fails).
   if (std::getenv("GC2CL_REF_TEST_UNMARKED") == nullptr) return;
-  gc2cl_ref::launch(needs_barrier_unmarked, dim3(1U), dim3(2U))();
+  gc2cl_ref::launch("needs_barrier_unmarked", [](auto... a) { needs_barrier_unmarked(a...); }, dim3(1U), dim3(2U))();
 }
