@@ -23,6 +23,10 @@ target_compile_definitions(gc2cl_engine PRIVATE
 if("helper_runtime" IN_LIST GC2CL_COMPONENTS)
   target_compile_definitions(gc2cl_engine PRIVATE
     "GC2CL_RUNTIME_LIBRARIES=\"$<TARGET_FILE:gc2cl_runtime>|$<TARGET_FILE:gc2cl_runtime_core>\"")
+  if(GC2CL_SANITIZE)  # an instrumented runtime links only with the sanitizer runtimes
+    target_compile_definitions(gc2cl_engine PRIVATE
+      "GC2CL_RUNTIME_LINK_FLAGS=\"-fsanitize=${GC2CL_SANITIZE}\"")
+  endif()
 endif()
 gc2cl_warnings(gc2cl_engine)
 

@@ -11,6 +11,9 @@
 #ifndef GC2CL_RUNTIME_LIBRARIES
 #define GC2CL_RUNTIME_LIBRARIES ""
 #endif
+#ifndef GC2CL_RUNTIME_LINK_FLAGS
+#define GC2CL_RUNTIME_LINK_FLAGS ""
+#endif
 
 namespace fs = std::filesystem;
 
@@ -124,6 +127,7 @@ std::vector<std::string> translated_libraries(const std::string& out_dir,
     if (!lib.empty()) libs.push_back(quote(lib));
   }
   libs.push_back("-lOpenCL -lpthread -ldl");
+  if (*GC2CL_RUNTIME_LINK_FLAGS != '\0') libs.push_back(GC2CL_RUNTIME_LINK_FLAGS);
   return libs;
 }
 
