@@ -143,11 +143,6 @@ std::string write_missing_gateway_headers(const std::string& export_dir, const s
   return dir;
 }
 
-struct Built {
-  bool ok = false;
-  std::string log;
-};
-
 void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string& work,
                   const std::string& project, bool call_initialize,
                   const std::vector<std::string>& ref_includes,

@@ -96,8 +96,13 @@ TEST_CASE("reference: a 1,000-thread tree sum with barriers is exact and fast", 
     for (unsigned t = 0; t < threads; ++t) expect += in[b * threads + t];
     CHECK(sums[b] == expect);
   }
-  // 8 blocks x 1,000 fibers x 11 barriers; well under a second (measured: a few milliseconds).
+  // 8 blocks x 1,000 fibers x 11 barriers: well under a second (measured 0.06-0.12 s in Release
+  // on a loaded 2-core machine). An instrumented build is slower (0.7 s under ASan): not timed.
+#if !defined(__SANITIZE_ADDRESS__)
   CHECK(seconds < 0.5);
+#else
+  (void)seconds;
+#endif
 }
 
 TEST_CASE("reference: warp shuffles exchange lanes", "[reference]") {
