@@ -30,8 +30,8 @@ const char* k_usage =
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
     "  gc2cl verify EXPORT [--entry NAME] [--seed S] [--runs N] [--ulp K | --rtol R] [-o WORKDIR]\n"
-    "               [--report FILE] [--timeout SECONDS] [--include DIR]... [--ruleset DIR]\n"
-    "               [--extra-rules DIR]... [--target NAME|FILE]\n"
+    "               [--inputs FILE] [--report FILE] [--timeout SECONDS] [--include DIR]...\n"
+    "               [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "      runs the export's CUDA on the CPU (reference) and its translation on the same seeded\n"
     "      inputs and compares every output; writes verify-report.json; exit 0 only if all pass\n"
     "  gc2cl rules list|test|lint [--ruleset DIR] [--extra-rules DIR]...\n"
@@ -67,6 +67,7 @@ struct Args {
   std::string jobs;
   std::string entry, seed, runs, ulp, rtol, timeout;  // verify
   std::vector<std::string> include_dirs;              // verify --include
+  std::string inputs;                                 // verify --inputs
 };
 
 // Parses options shared by the subcommands; `allowed` lists the ones this subcommand takes.
@@ -108,6 +109,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       else if (a == "--jobs" || a == "-j") args->jobs = v;
       else if (a == "--entry") args->entry = v;
       else if (a == "--include") args->include_dirs.push_back(v);
+      else if (a == "--inputs") args->inputs = v;
       else if (a == "--seed") args->seed = v;
       else if (a == "--runs") args->runs = v;
       else if (a == "--ulp") args->ulp = v;
@@ -222,7 +224,7 @@ int run(int argc, char** argv) {
   if (command == "verify") {
     if (!parse(argc, argv, 2,
                {"-o", "--entry", "--seed", "--runs", "--ulp", "--rtol", "--report", "--timeout",
-                "--include", "--ruleset", "--extra-rules", "--target"},
+                "--include", "--inputs", "--ruleset", "--extra-rules", "--target"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -234,6 +236,8 @@ int run(int argc, char** argv) {
     options.target = args.target;
     options.work_dir = args.out;
     options.include_dirs = args.include_dirs;
+    options.inputs_file = args.inputs;
+    if (!args.inputs.empty() && !args.runs.empty()) return usage_error("--inputs and --runs exclude each other");
     if (!args.report.empty()) options.report_path = args.report;
     auto number = [](const std::string& v, unsigned long long max, unsigned long long* out) {
       if (v.empty() || v.size() > 19 || v.find_first_not_of("0123456789") != std::string::npos) return false;

@@ -89,4 +89,18 @@ std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run) {
   return out;
 }
 
+std::uint64_t input_bytes(const EntryPoint& entry) {
+  std::uint64_t bytes = 0;
+  for (const EntryParam& p : entry.params) {
+    if (p.role == EntryParam::Role::DataOut || p.role == EntryParam::Role::SizeOut ||
+        p.role == EntryParam::Role::Workspace) {
+      continue;
+    }
+    std::uint64_t record = p.fields.empty() ? elem_info(p.elem).bytes : 0;
+    for (const auto& f : p.fields) record += elem_info(f.second).bytes;
+    bytes += p.count * record;
+  }
+  return bytes;
+}
+
 }  // namespace gc2cl

@@ -14,5 +14,9 @@ namespace gc2cl {
 
 const char* run_kind(int run);  // "uniform", "zeros", "edge", "signed"
 std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run);
+// The size of an input file for `entry` (what make_inputs writes and `--inputs FILE` must hold):
+// every input and in/out parameter's elements in prototype order, little-endian, structs field
+// by field.
+std::uint64_t input_bytes(const EntryPoint& entry);
 
 }  // namespace gc2cl

@@ -172,12 +172,17 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
   for (const HarnessOutput& h : outs) types.push_back(h.elem);
   const std::vector<std::string> cl_env = {"GC2CL_KERNEL_DIR=" + (fs::path(work) / "translated").string()};
   bool all = true;
-  for (int run = 0; run < o.runs; ++run) {
+  const int runs = o.inputs_file.empty() ? o.runs : 1;
+  for (int run = 0; run < runs; ++run) {
     RunRecord rr;
     rr.run = run;
-    rr.kind = run_kind(run);
+    rr.kind = o.inputs_file.empty() ? run_kind(run) : "user";
     const std::string base = (fs::path(work) / (e.name + "-" + std::to_string(run))).string();
-    write_file_atomically(base + ".in", make_inputs(e, o.seed, run));
+    if (o.inputs_file.empty()) {
+      write_file_atomically(base + ".in", make_inputs(e, o.seed, run));
+    } else {
+      fs::copy_file(o.inputs_file, base + ".in", fs::copy_options::overwrite_existing);
+    }
     const RunResult a = run_executable(ref_exe, base + ".in", base + ".reference.out", {}, o.timeout_s);
     // Again with device memory poisoned with 0xff: what differs was never written on the device.
     const RunResult a2 = run_executable(ref_exe, base + ".in", base + ".reference-poisoned.out",
@@ -253,6 +258,24 @@ CommandResult run_verify(const VerifyOptions& o) {
   if (entries.empty()) {
     result.exit_code = k_exit_invalid;
     return result;
+  }
+  if (!o.inputs_file.empty()) {
+    // A user's input file: for one entry point, of exactly the size its parameters take.
+    std::uintmax_t size = fs::file_size(o.inputs_file, ec);
+    std::string why;
+    if (ec) why = "cannot be read";
+    else if (entries.size() != 1) why = "needs --entry NAME (the export has several entry points)";
+    else if (!entries[0].unsupported.empty()) why = "is for an entry point verify cannot drive: " + entries[0].unsupported;
+    else if (size != input_bytes(entries[0])) {
+      why = "has " + std::to_string(size) + " bytes; '" + entries[0].name + "' takes " +
+            std::to_string(input_bytes(entries[0])) +
+            " (every input and in/out parameter in prototype order, little-endian)";
+    }
+    if (!why.empty()) {
+      result.diagnostics.push_back(error(codes::k_input, o.inputs_file, "--inputs file " + why));
+      result.exit_code = k_exit_invalid;
+      return result;
+    }
   }
 
   std::string work;

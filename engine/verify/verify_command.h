@@ -24,6 +24,7 @@ struct VerifyOptions {
   std::string work_dir;         // "" = a temporary folder, removed afterwards
   std::string report_path = "verify-report.json";
   int timeout_s = 300;          // per executable run
+  std::string inputs_file;      // --inputs FILE: one run on these bytes (inputs.h) instead of seeded ones
 };
 
 CommandResult run_verify(const VerifyOptions& options);

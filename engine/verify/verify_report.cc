@@ -108,8 +108,9 @@ std::string verify_summary(const VerifyRecord& r, const std::string& report_path
     for (const RunRecord& run : e.runs) {
       ++runs;
       if (run.pass) ++runs_ok;
-      s << "verify " << e.name << " run " << run.run << " (" << run.kind << ", seed " << r.seed
-        << "): " << (run.pass ? "pass" : "FAIL");
+      s << "verify " << e.name << " run " << run.run << " (" << run.kind;
+      if (run.kind != "user") s << ", seed " << r.seed;
+      s << "): " << (run.pass ? "pass" : "FAIL");
       if (!run.error.empty()) s << ": " << run.error;
       if (run.pass) {
         std::uint64_t values = 0, undefined = 0;

@@ -76,3 +76,10 @@ gc2cl_verify_test(no-such-entry "error\\[GC2CL-E070\\].*no entry point 'nope' in
   ${golden}/nested_casts/input --entry nope)
 gc2cl_verify_test(no-export "error\\[GC2CL-E020\\].*export folder not found.*exit=2"
   ${work}/does-not-exist)
+
+# A user's input file replaces the seeded inputs; one of the wrong size is refused.
+add_test(NAME verify:user-inputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/user_inputs.sh $<TARGET_FILE:gc2cl>
+                 ${golden}/nested_casts/input ${golden}/common ${work}/user-inputs)
+set_tests_properties(verify:user-inputs PROPERTIES PASS_REGULAR_EXPRESSION
+  "run 0 \\(user\\): pass \\(2 outputs, 74 values\\).*exit=0.*error\\[GC2CL-E020\\].*--inputs file has 5 bytes; 'nested' takes 296.*exit=2")
