@@ -28,6 +28,7 @@ const char* k_usage =
     "      --check makes a missing OpenCL platform an error\n"
     "  gc2cl diff EXPORT [--annotate] [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
+    "               [--verify-report FILE]   (default: ./verify-report.json when it names EXPORT)\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
     "  gc2cl verify EXPORT [--entry NAME] [--seed S] [--runs N] [--ulp K | --rtol R] [-o WORKDIR]\n"
     "               [--inputs FILE] [--report FILE] [--timeout SECONDS] [--include DIR]...\n"
@@ -68,6 +69,7 @@ struct Args {
   std::string entry, seed, runs, ulp, rtol, timeout;  // verify
   std::vector<std::string> include_dirs;              // verify --include
   std::string inputs;                                 // verify --inputs
+  std::string verify_report;                          // review --verify-report
 };
 
 // Parses options shared by the subcommands; `allowed` lists the ones this subcommand takes.
@@ -110,6 +112,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       else if (a == "--entry") args->entry = v;
       else if (a == "--include") args->include_dirs.push_back(v);
       else if (a == "--inputs") args->inputs = v;
+      else if (a == "--verify-report") args->verify_report = v;
       else if (a == "--seed") args->seed = v;
       else if (a == "--runs") args->runs = v;
       else if (a == "--ulp") args->ulp = v;
@@ -204,13 +207,14 @@ int run(int argc, char** argv) {
                                   gc2cl::color_mode_for(STDOUT_FILENO)));
   }
   if (command == "review") {
-    if (!parse(argc, argv, 2, {"-o", "--ruleset", "--extra-rules", "--target"}, &args, &error)) {
+    if (!parse(argc, argv, 2, {"-o", "--ruleset", "--extra-rules", "--target", "--verify-report"},
+               &args, &error)) {
       return usage_error(error);
     }
     if (args.positional.size() != 1) return usage_error("review takes one EXPORT folder");
     if (args.out.empty()) return usage_error("review needs -o REVIEW.html");
     return finish(gc2cl::run_review(args.positional[0], {args.ruleset, args.extra_rules}, args.target,
-                                    args.out));
+                                    args.out, args.verify_report));
   }
   if (command == "scan") {
     if (!parse(argc, argv, 2, {"--ruleset", "--extra-rules", "--target", "--strict"}, &args,

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "rules/ruleset.h"
 
 namespace gc2cl {
@@ -65,12 +67,35 @@ bool usable(const CommandResult& r) { return r.exit_code == k_exit_ok || r.exit_
 }  // namespace
 
 CommandResult run_review(const std::string& export_dir, const RulesetChoice& rules,
-                         const std::string& target, const std::string& html_path) {
+                         const std::string& target, const std::string& html_path,
+                         const std::string& verify_report) {
+  std::string verify_json;
+  if (!verify_report.empty()) {
+    std::ifstream in(verify_report, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) {
+      CommandResult bad;
+      bad.diagnostics.push_back({"GC2CL-E020", Severity::Error, verify_report, 0, 0, "",
+                                 "cannot read the verify report", ""});
+      bad.exit_code = k_exit_invalid;
+      return bad;
+    }
+    verify_json = text.str();
+  } else {
+    // A verify-report.json here, made for this export, is shown as well.
+    std::ifstream in("verify-report.json", std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+    if (j.is_object() && j.value("export", std::string()) == export_dir) verify_json = text.str();
+  }
   TempDir temp;
   CommandResult result = translate_into(temp, export_dir, rules, target, false);
   if (!usable(result)) return result;
   std::unique_ptr<Ruleset> ruleset = load_choice(rules);
-  ReviewWriteResult page = write_review_html(export_dir, temp.path() + "/out", ruleset.get(), html_path);
+  ReviewWriteResult page =
+      write_review_html(export_dir, temp.path() + "/out", ruleset.get(), html_path, verify_json);
   result.diagnostics.insert(result.diagnostics.end(), page.errors.begin(), page.errors.end());
   if (!page.ok) {
     result.exit_code = k_exit_write;

@@ -11,10 +11,14 @@
 
 namespace gc2cl {
 
-// `gc2cl review EXPORT -o HTML [--ruleset DIR] [--extra-rules DIR]... [--target T]`.
-// Exit code: translate's (2 invalid input/ruleset, 4 the page could not be written).
+// `gc2cl review EXPORT -o HTML [--ruleset DIR] [--extra-rules DIR]... [--target T]
+// [--verify-report FILE]`. The page shows a `gc2cl verify` report: FILE, or else a
+// verify-report.json in the working directory when it names this export.
+// Exit code: translate's (2 invalid input/ruleset or an unreadable FILE, 4 the page could not be
+// written).
 CommandResult run_review(const std::string& export_dir, const RulesetChoice& rules,
-                         const std::string& target, const std::string& html_path);
+                         const std::string& target, const std::string& html_path,
+                         const std::string& verify_report = "");
 
 // `gc2cl diff EXPORT [--annotate] [--ruleset DIR] [--extra-rules DIR]... [--target T]`: `out` is
 // the unified diff (annotated with rule ids when asked, coloured per `color`).

@@ -45,10 +45,11 @@ std::vector<RuleInfo> described(const Ruleset* ruleset) {
 namespace {
 
 ReviewWriteResult write_loaded(ReviewLoadResult loaded, const Ruleset* ruleset,
-                               const std::string& html_path) {
+                               const std::string& html_path, const std::string& verify_report_json) {
   ReviewWriteResult result;
   result.errors = loaded.errors;
   if (!loaded.ok) return result;
+  loaded.input.verify_report_json = verify_report_json;
   merge_rule_descriptions(&loaded.input, described(ruleset));
   Diagnostic error;
   if (!write_atomically(html_path, render_review_html(loaded.input), &error)) {
@@ -62,14 +63,15 @@ ReviewWriteResult write_loaded(ReviewLoadResult loaded, const Ruleset* ruleset,
 }  // namespace
 
 ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& out_dir,
-                                    const Ruleset* ruleset, const std::string& html_path) {
-  return write_loaded(load_review_input(export_dir, out_dir), ruleset, html_path);
+                                    const Ruleset* ruleset, const std::string& html_path,
+                                    const std::string& verify_report_json) {
+  return write_loaded(load_review_input(export_dir, out_dir), ruleset, html_path, verify_report_json);
 }
 
 ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& report_json,
                                     const std::vector<OutputFile>& outputs, const Ruleset* ruleset,
                                     const std::string& html_path) {
-  return write_loaded(parse_review_report(report_json, export_dir, outputs), ruleset, html_path);
+  return write_loaded(parse_review_report(report_json, export_dir, outputs), ruleset, html_path, "");
 }
 
 ReviewWriteResult write_sarif_file(const std::vector<Diagnostic>& diagnostics, const Ruleset* ruleset,

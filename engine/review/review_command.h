@@ -19,9 +19,10 @@ struct ReviewWriteResult {
 };
 
 // `gc2cl review`: reads OUT_DIR's report and texts, describes the rules from `ruleset` (may be
-// null), writes the page to `html_path`.
+// null), writes the page to `html_path`, with a Verify section when `verify_report_json` is given.
 ReviewWriteResult write_review_html(const std::string& export_dir, const std::string& out_dir,
-                                    const Ruleset* ruleset, const std::string& html_path);
+                                    const Ruleset* ruleset, const std::string& html_path,
+                                    const std::string& verify_report_json = "");
 
 // Same for a translation held in memory (`gc2cl review EXPORT -o F` translating on the fly):
 // `report_json` and `outputs` as the pipeline produced them.

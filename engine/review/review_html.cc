@@ -3,6 +3,7 @@
 // the rule and to both sides. Nested spans (a later phase rewriting generated text) show the
 // innermost edit.
 #include "review/review_html.h"
+#include "review/verify_section.h"
 
 #include <algorithm>
 #include <map>
@@ -297,6 +298,7 @@ main{padding:12px 20px}
 h2{font-size:16px;margin:22px 0 8px;border-bottom:1px solid var(--line);padding-bottom:4px}
 h3{font-size:14px;margin:14px 0 6px;font-family:ui-monospace,monospace}
 table{border-collapse:collapse;margin:4px 0 10px;font-size:13px}
+#verify .ok{color:#1a7f37;font-weight:600}#verify .bad{color:#b3261e;font-weight:600}
 th,td{border:1px solid var(--line);padding:3px 8px;text-align:left;vertical-align:top}
 th{background:#f6f8fa}
 .num{text-align:right}
@@ -443,6 +445,7 @@ std::string render_review_html(const ReviewInput& input) {
     out += "<a href=\"#f" + std::to_string(f) + "\">" + esc(input.files[f].source_path) + "</a>";
   }
   out += "</nav></section>\n";
+  if (!input.verify_report_json.empty()) out += render_verify_section(input.verify_report_json);
 
   out += "<section id=\"diagnostics\"><h2>Diagnostics (" + std::to_string(input.diagnostics.size()) +
          ")</h2>";

@@ -50,6 +50,7 @@ struct ReviewInput {
   std::vector<KernelRecord> kernels;
   std::vector<Diagnostic> diagnostics;
   std::vector<RuleInfo> rules; // every rule of the ruleset, fired or not, sorted by id
+  std::string verify_report_json;  // a `gc2cl verify` report to show ("" = none)
 };
 
 struct ReviewLoadResult {

@@ -439,3 +439,24 @@ TEST_CASE("parse_review_report reads outputs from memory when given the translat
   REQUIRE_FALSE(missing.ok);
   CHECK(missing.errors.at(0).file == "mini.h");
 }
+
+TEST_CASE("render_review_html: a verify report becomes the Verify section") {
+  gc2cl::ReviewInput in = fixture_input();
+  CHECK(gc2cl::render_review_html(in).find("id=\"verify\"") == std::string::npos);
+  in.verify_report_json = R"({"seed": 1, "target": "pocl-cpu", "summary": {"all_pass": false},
+    "entry_points": [{"name": "k<1>", "status": "fail", "runs": [
+      {"run": 0, "kind": "uniform", "status": "fail", "outputs": [
+        {"name": "out", "status": "fail", "first_index": 7, "reference_value": "1.5",
+         "translated_value": "2", "mismatches": 3,
+         "kernels": [{"name": "stencil_kernel1", "file": "a.cu", "line": 12}]}]},
+      {"run": 1, "kind": "zeros", "status": "pass", "outputs": []}]}]})";
+  const std::string html = gc2cl::render_review_html(in);
+  CHECK(html.find("<section id=\"verify\">") != std::string::npos);
+  CHECK(html.find("not every entry point passes") != std::string::npos);
+  CHECK(html.find("<code>k&lt;1&gt;</code>") != std::string::npos);  // escaped
+  CHECK(html.find("1 / 2") != std::string::npos);
+  CHECK(html.find("<code>out[7]</code> reference 1.5, translated 2 (3 differ); written by "
+                  "<code>stencil_kernel1</code> (a.cu:12)") != std::string::npos);
+  in.verify_report_json = "{not json";
+  CHECK(gc2cl::render_review_html(in).find("verify-report.json is malformed") != std::string::npos);
+}

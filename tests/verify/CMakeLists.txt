@@ -83,3 +83,12 @@ add_test(NAME verify:user-inputs
                  ${golden}/nested_casts/input ${golden}/common ${work}/user-inputs)
 set_tests_properties(verify:user-inputs PROPERTIES PASS_REGULAR_EXPRESSION
   "run 0 \\(user\\): pass \\(2 outputs, 74 values\\).*exit=0.*error\\[GC2CL-E020\\].*--inputs file has 5 bytes; 'nested' takes 296.*exit=2")
+
+# The review page shows a verify report: given with --verify-report, or ./verify-report.json
+# when it names the same export.
+add_test(NAME verify:review-page
+         COMMAND sh -c "rm -f verify-report.json && \"$0\" verify \"$1\" --include \"$2\" --runs 1 >/dev/null 2>&1; \"$0\" review \"$1\" -o page.html >/dev/null 2>&1 && grep -o '<section id=\"verify\">.*1 / 1' page.html"
+                 $<TARGET_FILE:gc2cl> ${golden}/nested_casts/input ${golden}/common
+         WORKING_DIRECTORY ${work})
+set_tests_properties(verify:review-page PROPERTIES PASS_REGULAR_EXPRESSION
+  "every entry point passes every run.*<code>nested</code></td><td>pass</td><td>1 / 1")
