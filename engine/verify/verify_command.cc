@@ -296,8 +296,18 @@ CommandResult run_verify(const VerifyOptions& o) {
   t.target = o.target;
   t.noise = TranslateOptions::Noise::Quiet;
   CommandResult translated = run_translate(t);
+  bool no_platform = false;
   for (Diagnostic& d : translated.diagnostics) {
+    if (d.code == codes::k_check_skipped && d.message.find("no OpenCL") != std::string::npos) no_platform = true;
     if (d.severity == Severity::Error) result.diagnostics.push_back(std::move(d));
+  }
+  if (no_platform) {
+    // The translation cannot run here: nothing can be verified (not a pass, not a mismatch).
+    result.diagnostics.push_back(error(codes::k_check_no_platform, o.export_dir,
+                                       "no OpenCL platform: the translation cannot run, nothing verified"));
+    result.exit_code = k_exit_strict;
+    if (temporary) fs::remove_all(work, ec);
+    return result;
   }
   if (translated.exit_code != k_exit_ok) {
     result.exit_code = translated.exit_code;

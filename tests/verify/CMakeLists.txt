@@ -14,6 +14,11 @@ function(gc2cl_verify_test name regex)
            COMMAND sh -c "\"$0\" verify \"$@\" 2>&1; echo exit=$?" $<TARGET_FILE:gc2cl> ${ARGN}
                    -o ${work}/work-${name} --report ${work}/${name}-report.json)
   set_tests_properties(verify:${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+  # Without an OpenCL platform nothing can be verified: a skip, unless CI requires the device.
+  if(GC2CL_DEVICE_SKIP_RETURN_CODE EQUAL 77)
+    set_tests_properties(verify:${name} PROPERTIES SKIP_REGULAR_EXPRESSION
+                         "no OpenCL platform: the translation cannot run")
+  endif()
 endfunction()
 
 # The Frenet export: every run compares hundreds of candidate costs, and passes. --rtol, because
