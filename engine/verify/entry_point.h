@@ -59,9 +59,8 @@ struct EntryPoint {
 
 // Every entry point of the export (sorted by name), with `unsupported` set where needed. An
 // export without entry headers (a hand-made case) falls back to each top-level NAME.cu's
-// non-static host function NAME. The
-// capacity of a *_data output is the largest `NAME[N]` the export declares for it (its example
-// main, its kernels), else 1 Mi elements.
+// non-static host function NAME. The capacity of a *_data output is the largest `NAME[N]` the
+// export declares for it (its example main, its kernels), else 1 Mi elements.
 std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
                                           std::vector<Diagnostic>* diagnostics);
 

@@ -2,11 +2,11 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "file_bytes.h"
-#include "verify/reference_sources.h"
 
 #ifndef GC2CL_RUNTIME_LIBRARIES
 #define GC2CL_RUNTIME_LIBRARIES ""
