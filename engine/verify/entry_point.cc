@@ -73,10 +73,10 @@ std::vector<std::pair<std::string, ElemType>> struct_fields(const std::string& e
       const std::string body = decl.substr(open + 1, close - open - 1);
       std::size_t pos = 0;
       while (pos < body.size()) {
-        std::size_t end = body.find(';', pos);
-        if (end == std::string::npos) end = body.size();
-        const std::string part = body.substr(pos, end - pos);
-        pos = end + 1;
+        std::size_t semicolon = body.find(';', pos);
+        if (semicolon == std::string::npos) semicolon = body.size();
+        const std::string part = body.substr(pos, semicolon - pos);
+        pos = semicolon + 1;
         if (part.find_first_not_of(" \t\r\n") == std::string::npos) continue;
         std::string type, member;
         ElemType elem;

@@ -149,6 +149,16 @@ inline bool release(Cooperative& c) {
   return true;
 }
 
+// getcontext "returns twice" for the compiler (like setjmp); kept out of line so the scheduler's
+// loop variables are not thought clobbered. The saved context is only a template for makecontext.
+__attribute__((noinline)) inline void prepare_fiber(ucontext_t* context, void* stack, ucontext_t* link) {
+  getcontext(context);
+  context->uc_stack.ss_sp = stack;
+  context->uc_stack.ss_size = k_stack_bytes;
+  context->uc_link = link;
+  makecontext(context, fiber_entry, 0);
+}
+
 template <class F>
 void run_block_cooperative(F& thread_body) {
   Cooperative c;
@@ -159,13 +169,8 @@ void run_block_cooperative(F& thread_body) {
   for (unsigned z = 0; z < b.z; ++z)
     for (unsigned y = 0; y < b.y; ++y)
       for (unsigned x = 0; x < b.x; ++x, ++i) {
-        Fiber& f = c.fibers[i];
-        f.thread_idx = uint3{x, y, z};
-        getcontext(&f.context);
-        f.context.uc_stack.ss_sp = stack_for(i);
-        f.context.uc_stack.ss_size = k_stack_bytes;
-        f.context.uc_link = &c.scheduler;
-        makecontext(&f.context, fiber_entry, 0);
+        c.fibers[i].thread_idx = uint3{x, y, z};
+        prepare_fiber(&c.fibers[i].context, stack_for(i), &c.scheduler);
       }
   g_cooperative = &c;
   g_fiber_start = {[](void* p) { (*static_cast<F*>(p))(); }, &thread_body};

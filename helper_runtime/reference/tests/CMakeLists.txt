@@ -8,6 +8,7 @@ target_include_directories(gc2cl_reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
                            ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
 target_link_libraries(gc2cl_reference_tests PRIVATE Catch2::Catch2)
 gc2cl_link_catch_main(gc2cl_reference_tests)
+gc2cl_warnings(gc2cl_reference_tests)
 catch_discover_tests(gc2cl_reference_tests TEST_PREFIX "reference.")
 add_test(NAME reference:unmarked-barrier-fails
          COMMAND sh -c "GC2CL_REF_TEST_UNMARKED=1 \"$0\" '*unmarked*' 2>&1; echo exit=$?"

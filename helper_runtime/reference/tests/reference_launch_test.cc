@@ -127,11 +127,11 @@ TEST_CASE("reference: CUDA's launch checks set the last error", "[reference]") {
 }
 
 TEST_CASE("reference: runs are deterministic", "[reference]") {
-  std::vector<double> in(3000), a(3), b(3);
+  std::vector<double> in(3000), first(3), second(3);
   for (std::size_t i = 0; i < in.size(); ++i) in[i] = 1.0 / static_cast<double>(i + 1);
-  gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), a.data());
-  gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), b.data());
-  CHECK(std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0);
+  gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), first.data());
+  gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), second.data());
+  CHECK(std::memcmp(first.data(), second.data(), sizeof(double) * 3) == 0);
 }
 
 TEST_CASE("reference: a barrier in an unmarked kernel fails loudly", "[reference]") {
