@@ -1,30 +1,17 @@
 // split_cuda_tu: plans every kernel (kernel_plan), then writes the device document (types,
-// constants, helpers, kernels in source order) and the host document (device code removed, launches
-// replaced by launch_call, the program reference and packed structs near the top).
+// constants, helpers, kernels in source order; split_device_document.cc) and the host document
+// (device code removed, launches replaced by launch_call; split_host_document.cc).
 #include "cuda_split.h"
 
 #include <algorithm>
 #include <cstdlib>
-#include <map>
-#include <set>
 
 #include "translate/code_search.h"
-#include "translate/device_types.h"
-#include "translate/kernel_plan.h"
-#include "translate/launch_call.h"
+#include "translate/half_storage.h"
+#include "translate/splitter.h"
 
 namespace gc2cl {
-namespace {
-
-struct TextEdit {
-  Span span;
-  std::string text;
-  std::string rule;
-};
-
-bool is_device_function(const Function& f) {
-  return f.kind == FunctionKind::Device || f.kind == FunctionKind::HostDevice;
-}
+namespace split_detail {
 
 std::string strip_token(std::string text, const std::string& token) {
   std::size_t pos = 0;
@@ -41,60 +28,6 @@ std::string strip_token(std::string text, const std::string& token) {
   }
   return text;
 }
-
-class Splitter {
- public:
-  Splitter(const SourceText& source, const Structure& structure, const SplitOptions& options)
-      : m_src(source),
-        m_st(structure),
-        m_opt(options),
-        m_code(source.code_view()),
-        m_bytes(source.bytes()),
-        m_types(source, structure, options) {}
-
-  SplitResult run();
-
- private:
-  void diag(const char* code, Severity severity, std::size_t offset, const std::string& rule,
-            const std::string& message, const std::string& hint = "");
-  int line_of(std::size_t offset) const { return m_src.line_col(offset).line; }
-  std::size_t doc_comment_begin(std::size_t decl_begin) const;
-  void name_kernels();
-  void classify_globals();
-  void build_call_graph();
-  void check_helpers();
-  void plan_kernels();
-  void resolve_launches();
-  void capability_warnings();
-  std::string helper_signature(const Function& f) const;
-  void emit_device();
-  void emit_host();
-  std::vector<Piece> kernel_body_pieces(std::size_t k);
-
-  const SourceText& m_src;
-  const Structure& m_st;
-  const SplitOptions& m_opt;
-  const std::string& m_code;
-  const std::string& m_bytes;
-  DeviceTypes m_types;
-  SplitResult m_result;
-
-  std::vector<int> m_kernel_defs;            // function indices
-  std::vector<int> m_helper_defs;
-  std::map<int, std::string> m_cl_names;     // kernel def -> OpenCL name
-  std::set<std::string> m_overloaded_helpers;
-  std::set<std::string> m_helper_names;
-  std::map<std::string, std::string> m_helper_unsupported;  // name -> reason
-  std::vector<int> m_const_init;             // global indices: __constant__ with initialiser
-  std::vector<int> m_const_runtime;          // __constant__ filled at run time
-  std::vector<int> m_device_globals;         // __device__ / file-scope __shared__ (unsupported)
-  std::map<int, std::set<std::string>> m_uses;  // function index -> helpers used, transitively
-  std::vector<KernelPlan> m_plans;            // parallel to m_kernel_defs
-  std::vector<std::vector<TextEdit>> m_body_edits;  // parallel: edits inside the kernel body
-  std::vector<std::string> m_hoisted;         // parallel: text inserted after the body's '{'
-  std::map<int, int> m_launch_plan;           // launch index -> plan index
-  std::vector<std::vector<int>> m_plan_launches;
-};
 
 void Splitter::diag(const char* code, Severity severity, std::size_t offset,
                     const std::string& rule, const std::string& message, const std::string& hint) {
@@ -168,6 +101,18 @@ void Splitter::name_kernels() {
     if (count > 1) m_overloaded_helpers.insert(name);
 }
 
+// A __device__ variable becomes a __global symbol buffer the host fills byte for byte: its type
+// must have one layout on both sides.
+bool Splitter::shareable_symbol_type(const std::string& type) const {
+  const ScalarType scalar = classify_scalar(type);
+  if (scalar.cls != ScalarClass::NotScalar) return scalar.cls != ScalarClass::Bool;
+  std::string name = type;
+  const std::size_t colons = name.rfind("::");
+  if (colons != std::string::npos) name = name.substr(colons + 2);
+  return m_types.struct_size(name) > 0 && !m_types.struct_has_pointers(name) &&
+         !m_types.struct_has_bool(name);
+}
+
 void Splitter::classify_globals() {
   for (std::size_t i = 0; i < m_st.globals.size(); ++i) {
     const GlobalVar& g = m_st.globals[i];
@@ -177,11 +122,22 @@ void Splitter::classify_globals() {
         m_const_init.push_back(static_cast<int>(i));
       else
         m_const_runtime.push_back(static_cast<int>(i));
+    } else if (g.qualifier == "__device__" && decl.find('=') == std::string::npos &&
+               shareable_symbol_type(g.type)) {
+      // A symbol buffer like a run-time __constant__ table, read-write (cudaMemcpyTo/FromSymbol).
+      m_const_runtime.push_back(static_cast<int>(i));
+      m_writable_symbols.insert(static_cast<int>(i));
     } else {
       m_device_globals.push_back(static_cast<int>(i));
       diag("GC2CL-W204", Severity::Warning, g.decl.begin, "generator/device-globals",
            "file-scope " + g.qualifier + " variable '" + g.name +
-               "' has no OpenCL C 1.2 equivalent (program-scope variables must be __constant)",
+               (g.qualifier != "__device__"
+                    ? "' has no OpenCL C 1.2 equivalent (program-scope variables must be __constant)"
+                    : decl.find('=') != std::string::npos
+                          ? "' has an initialiser, which a symbol buffer made at run time cannot keep"
+                          : "' has type " + g.type +
+                                ", whose layout gc2cl cannot reproduce in OpenCL memory (an "
+                                "unknown member type, a pointer or a bool)"),
            "kernels that use it are reported as not translated");
     }
   }
@@ -217,13 +173,14 @@ void Splitter::check_helpers() {
     std::string reason;
     for (const Param& p : f.params)
       if (p.is_reference) reason = "parameter '" + p.name + "' is a C++ reference";
-    if (!find_identifier(m_code, f.body, "__shared__").empty())
+    const WarpHelper* warp = m_warp->helper(f.name);
+    if (warp == nullptr && !find_identifier(m_code, f.body, "__shared__").empty())
       reason = "declares __shared__ memory, which OpenCL allows only at kernel function scope";
-    for (int gi : m_const_runtime) {
-      const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
-      if (!find_identifier(m_code, f.body, g.name).empty())
-        reason = "reads __constant__ table '" + g.name +
-                 "', which is filled at run time and reaches kernels only as an argument";
+    for (const std::string& h : m_uses[hi]) {
+      const WarpHelper* used = m_warp->helper(h);
+      if (warp == nullptr && used != nullptr && calls_function(m_code, f.body, h))
+        reason = "calls GPU Coder's warp helper '" + h +
+                 "', whose __local scratch only a kernel can declare";
     }
     for (int gi : m_device_globals) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
@@ -257,11 +214,20 @@ void Splitter::check_helpers() {
 void Splitter::plan_kernels() {
   for (int fi : m_kernel_defs) {
     const Function& f = m_st.functions[static_cast<std::size_t>(fi)];
+    // The tables the kernel reads, and those the helpers it calls read (passed on to them).
+    std::set<int> table_set;
+    for (int gi : m_const_runtime)
+      if (!find_identifier(m_code, f.body, m_st.globals[static_cast<std::size_t>(gi)].name).empty())
+        table_set.insert(gi);
+    for (const std::string& h : m_uses[fi]) {
+      auto t = m_tables.needed.find(h);
+      if (t != m_tables.needed.end()) table_set.insert(t->second.begin(), t->second.end());
+    }
     std::vector<ConstantTableUse> tables;
-    for (int gi : m_const_runtime) {
+    for (int gi : table_set) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
-      if (!find_identifier(m_code, f.body, g.name).empty())
-        tables.push_back(ConstantTableUse{g.name, g.type, g.array_extent});
+      tables.push_back(ConstantTableUse{g.name, g.type, g.array_extent,
+                                        m_writable_symbols.count(gi) != 0});
     }
     KernelPlan plan = plan_kernel(f, fi, m_cl_names[fi], tables, m_types, m_opt,
                                   line_of(f.decl.begin));
@@ -337,6 +303,27 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{Span{hit, semi + 1}, "", "generator/shared-hoist"});
       }
     }
+    // Half precision as storage: loads, rounding stores, float locals.
+    if (!plan.half_buffers.empty() || !plan.half_emx.empty() ||
+        !find_identifier(m_code, f.body, "__half").empty()) {
+      const HalfRewrite half = rewrite_half_storage(m_code, f.body, plan.half_buffers, plan.half_emx);
+      for (const HalfEdit& e : half.edits)
+        edits.push_back(TextEdit{e.span, e.text, "generator/half-storage"});
+      if (!half.unsupported.empty()) plan.unsupported.push_back(half.unsupported);
+    }
+    for (const CallRename& r : m_clones->kernel_renames(fi))
+      edits.push_back(TextEdit{Span{r.at, r.at + r.length}, r.name, "generator/address-space-clones"});
+    if (!m_clones->kernel_problem(fi).empty()) plan.unsupported.push_back(m_clones->kernel_problem(fi));
+    for (const auto& [span, text] : m_tables.scalar_symbol_edits(m_code, m_st, f.body, table_set))
+      edits.push_back(TextEdit{span, text, "generator/constant-memory"});
+    for (const auto& [close, args] : m_tables.call_args(m_code, m_st, f.body))
+      edits.push_back(TextEdit{Span{close, close}, args, "generator/constant-memory"});
+    // GPU Coder's warp reductions: __local scratch at kernel scope, passed to each call.
+    const WarpKernelRewrite warp = m_warp->rewrite_kernel(f);
+    for (const WarpKernelRewrite::Edit& e : warp.edits)
+      edits.push_back(TextEdit{e.span, e.text, "generator/warp-reduction"});
+    hoisted += warp.hoisted;
+    if (!warp.unsupported.empty()) plan.unsupported.push_back(warp.unsupported);
     for (int gi : m_device_globals) {
       const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
       if (!find_identifier(m_code, f.body, g.name).empty())
@@ -364,8 +351,11 @@ void Splitter::plan_kernels() {
                ? std::to_string(plan.unsupported.size() - 1) + " more reason(s) in the report"
                : "");
     }
-    std::sort(edits.begin(), edits.end(),
-              [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
+    // Insertions before a replacement at the same offset; insertions among themselves as made.
+    std::stable_sort(edits.begin(), edits.end(), [](const TextEdit& a, const TextEdit& b) {
+      if (a.span.begin != b.span.begin) return a.span.begin < b.span.begin;
+      return a.span.size() == 0 && b.span.size() != 0;
+    });
     m_plans.push_back(plan);
     m_body_edits.push_back(edits);
     m_hoisted.push_back(hoisted);
@@ -518,295 +508,23 @@ void Splitter::capability_warnings() {
   }
 }
 
-std::string Splitter::helper_signature(const Function& f) const {
-  std::string s;
-  if (m_overloaded_helpers.count(f.name) != 0) s += "__attribute__((overloadable)) ";
-  s += f.return_type + " " + f.name + "(";
-  if (f.params.empty()) s += "void";
-  for (std::size_t i = 0; i < f.params.size(); ++i) {
-    const Param& p = f.params[i];
-    if (i) s += ", ";
-    if (p.pointer_depth == 1 || p.is_array) {
-      // Device helpers get global pointers: GPU Coder passes them kernel buffers.
-      s += "__global " + std::string(p.is_const ? "const " : "") + p.type + " *" + p.name;
-    } else {
-      s += normalise_space(m_bytes.substr(p.span.begin, p.span.size()));
-    }
-  }
-  return s + ")";
-}
-
-std::vector<Piece> Splitter::kernel_body_pieces(std::size_t k) {
-  const Function& f = m_st.functions[static_cast<std::size_t>(m_kernel_defs[k])];
-  std::vector<Piece> pieces;
-  pieces.push_back(Piece::copy(Span{f.body.begin, f.body.begin + 1}));
-  const std::string inserted = kernel_unpack_prologue(m_plans[k], "  ") + m_hoisted[k];
-  if (!inserted.empty())
-    pieces.push_back(Piece::generated(Span{f.body.begin + 1, f.body.begin + 1}, inserted,
-                                      m_plans[k].packed ? "generator/arg-packing"
-                                                        : "generator/shared-hoist"));
-  std::size_t pos = f.body.begin + 1;
-  for (const TextEdit& e : m_body_edits[k]) {
-    if (e.span.begin < pos) continue;
-    if (e.span.begin > pos) pieces.push_back(Piece::copy(Span{pos, e.span.begin}));
-    pieces.push_back(Piece::generated(e.span, e.text, e.rule));
-    pos = e.span.end;
-  }
-  pieces.push_back(Piece::copy(Span{pos, f.body.end}));
-  return pieces;
-}
-
-void Splitter::emit_device() {
-  if (m_kernel_defs.empty() && m_helper_defs.empty() && m_const_init.empty()) return;
-  std::vector<Piece>& out = m_result.device;
-  std::string base = m_opt.relative_path;
-  if (base.rfind('/') != std::string::npos) base = base.substr(base.rfind('/') + 1);
-  std::string head = "/* Generated by gc2cl from " + base + " \xE2\x80\x94 do not edit. */\n";
-  head += "#include \"gc2cl_device.h\"\n";
-
-  // What device code refers to: selects types and macros.
-  std::set<std::string> ids;
-  std::string device_code;
-  for (std::size_t k = 0; k < m_plans.size(); ++k) {
-    if (m_plans[k].record.status != "translated") continue;
-    const Function& f = m_st.functions[static_cast<std::size_t>(m_kernel_defs[k])];
-    collect_identifiers(m_code, f.body, &ids);
-    for (const Param& p : f.params)
-      if (p.type.compare(0, 9, "emxArray_") != 0) ids.insert(p.type);
-    device_code += m_code.substr(f.body.begin, f.body.size());
-  }
-  for (int hi : m_helper_defs) {
-    const Function& f = m_st.functions[static_cast<std::size_t>(hi)];
-    if (m_helper_unsupported.count(f.name) != 0) continue;
-    collect_identifiers(m_code, f.decl, &ids);
-    device_code += m_code.substr(f.decl.begin, f.decl.size());
-  }
-  for (int gi : m_const_init) collect_identifiers(m_code, m_st.globals[gi].decl, &ids);
-  if (device_code.find("atomicCAS") != std::string::npos &&
-      (device_code.find("long long") != std::string::npos ||
-       device_code.find("__double_as_longlong") != std::string::npos))
-    head += "#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable\n";
-
-  std::vector<const TypeDefinition*> types = m_types.needed(ids);
-  std::string header_types;
-  for (const TypeDefinition* t : types) {
-    if (t->from_tu) continue;
-    header_types += "\n/* from " + t->origin + " */\n";
-    // A header macro may also be one gc2cl_device.h defines (rtwtypes' limits, CUDART_*).
-    if (t->kind == TypeDefinition::Kind::Macro)
-      header_types += "#ifndef " + t->name + "\n" + t->text + "\n#endif\n";
-    else
-      header_types += t->text + "\n";
-  }
-  out.push_back(Piece::generated(Span{0, 0}, head + header_types, "generator/device-document"));
-
-  struct Item {
-    std::size_t pos;
-    std::vector<Piece> pieces;
-  };
-  std::vector<Item> items;
-  auto sep = [](std::size_t at) { return Piece::generated(Span{at, at}, "\n", "generator/device-document"); };
-  for (const TypeDefinition* t : types) {
-    if (!t->from_tu) continue;
-    Item it{t->tu_span.begin, {sep(t->tu_span.begin), Piece::copy(t->tu_span)}};
-    if (t->text.size() > t->tu_span.size())
-      it.pieces.push_back(Piece::generated(Span{t->tu_span.end, t->tu_span.end},
-                                           t->text.substr(t->tu_span.size()),
-                                           "generator/device-types"));
-    it.pieces.push_back(sep(t->tu_span.end));
-    items.push_back(it);
-  }
-  for (int gi : m_const_init) {
-    const GlobalVar& g = m_st.globals[static_cast<std::size_t>(gi)];
-    std::string text = m_bytes.substr(g.decl.begin, g.decl.size());
-    text = strip_token(strip_token(text, "static"), "__constant__");
-    items.push_back(Item{g.decl.begin,
-                         {sep(g.decl.begin),
-                          Piece::generated(g.decl, "__constant " + text, "generator/constant-memory"),
-                          sep(g.decl.end)}});
-  }
-  for (std::size_t i = 0; i < m_st.functions.size(); ++i) {
-    const Function& f = m_st.functions[i];
-    if (!is_device_function(f) || m_helper_unsupported.count(f.name) != 0) continue;
-    if (!f.is_definition) {
-      items.push_back(Item{f.decl.begin,
-                           {sep(f.decl.begin),
-                            Piece::generated(f.decl, helper_signature(f) + ";",
-                                             "generator/device-helpers"),
-                            sep(f.decl.end)}});
-      continue;
-    }
-    const std::size_t doc = doc_comment_begin(f.decl.begin);
-    Item it{doc, {sep(doc)}};
-    if (doc < f.decl.begin) it.pieces.push_back(Piece::copy(Span{doc, f.decl.begin}));
-    it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.body.begin}, helper_signature(f) + "\n",
-                                         "generator/device-helpers"));
-    it.pieces.push_back(Piece::copy(f.body));
-    it.pieces.push_back(sep(f.body.end));
-    items.push_back(it);
-    DeviceFunctionRecord rec;
-    rec.name = f.name;
-    rec.first_line = line_of(f.decl.begin);
-    rec.last_line = line_of(f.decl.end > 0 ? f.decl.end - 1 : 0);
-    rec.uses.assign(m_uses[static_cast<int>(i)].begin(), m_uses[static_cast<int>(i)].end());
-    m_result.device_functions.push_back(rec);
-  }
-  for (std::size_t k = 0; k < m_plans.size(); ++k) {
-    if (m_plans[k].record.status != "translated") continue;
-    const Function& f = m_st.functions[static_cast<std::size_t>(m_kernel_defs[k])];
-    const std::size_t doc = doc_comment_begin(f.decl.begin);
-    Item it{doc, {sep(doc)}};
-    if (m_plans[k].packed)
-      it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.decl.begin},
-                                           packed_struct_cl(m_plans[k].layout) + "\n",
-                                           "generator/arg-packing"));
-    if (doc < f.decl.begin) it.pieces.push_back(Piece::copy(Span{doc, f.decl.begin}));
-    it.pieces.push_back(Piece::generated(Span{f.decl.begin, f.body.begin},
-                                         kernel_signature_cl(m_plans[k]) + "\n",
-                                         "generator/kernel-signature"));
-    for (Piece& p : kernel_body_pieces(k)) it.pieces.push_back(p);
-    it.pieces.push_back(sep(f.body.end));
-    items.push_back(it);
-    DeviceFunctionRecord rec;
-    rec.name = m_plans[k].cl_name;
-    rec.is_kernel = true;
-    rec.first_line = line_of(f.decl.begin);
-    rec.last_line = line_of(f.decl.end > 0 ? f.decl.end - 1 : 0);
-    rec.uses.assign(m_uses[m_kernel_defs[k]].begin(), m_uses[m_kernel_defs[k]].end());
-    m_result.device_functions.push_back(rec);
-  }
-  std::stable_sort(items.begin(), items.end(),
-                   [](const Item& a, const Item& b) { return a.pos < b.pos; });
-  for (Item& it : items)
-    for (Piece& p : it.pieces) out.push_back(p);
-}
-
-void Splitter::emit_host() {
-  std::vector<TextEdit> edits;
-  std::string base = m_opt.cl_file;
-  // A prototype goes with its line and one blank line after it, when nothing else is on them.
-  auto whole_lines = [&](Span span) {
-    std::size_t b = span.begin;
-    while (b > 0 && (m_bytes[b - 1] == ' ' || m_bytes[b - 1] == '\t')) --b;
-    if (b > 0 && m_bytes[b - 1] != '\n') return span;
-    std::size_t e = span.end;
-    while (e < m_bytes.size() && (m_bytes[e] == ' ' || m_bytes[e] == '\t' || m_bytes[e] == '\r')) ++e;
-    if (e < m_bytes.size() && m_bytes[e] != '\n') return span;
-    if (e < m_bytes.size()) ++e;
-    std::size_t blank = e;
-    while (blank < m_bytes.size() && (m_bytes[blank] == ' ' || m_bytes[blank] == '\t' || m_bytes[blank] == '\r')) ++blank;
-    if (blank < m_bytes.size() && m_bytes[blank] == '\n') e = blank + 1;
-    return Span{b, e};
-  };
-  std::size_t first_removed = m_bytes.size();
-  bool first_is_prototype = false;
-  for (std::size_t i = 0; i < m_st.functions.size(); ++i) {
-    const Function& f = m_st.functions[i];
-    if (f.kind != FunctionKind::Global && f.kind != FunctionKind::Device) continue;
-    if (!f.is_definition) {
-      const Span gone = whole_lines(f.decl);
-      edits.push_back(TextEdit{gone, "", "generator/host-document"});
-      if (gone.begin < first_removed) {
-        first_removed = gone.begin;
-        first_is_prototype = true;
-      }
-      continue;
-    }
-    const Span span{doc_comment_begin(f.decl.begin), f.decl.end};
-    std::string name = f.name;
-    auto cl = m_cl_names.find(static_cast<int>(i));
-    if (cl != m_cl_names.end()) name = cl->second;
-    edits.push_back(TextEdit{span,
-                         "/* gc2cl: " + std::string(f.kind == FunctionKind::Global ? "kernel " : "") +
-                             name + " moved to " + base + " */",
-                         "generator/host-document"});
-    if (span.begin < first_removed) {
-      first_removed = span.begin;
-      first_is_prototype = false;
-    }
-  }
-  for (const GlobalVar& g : m_st.globals) {
-    // The host reaches the symbol by name (cudaMemcpyToSymbol("NAME", ...), symbol_address).
-    edits.push_back(TextEdit{g.decl, "/* gc2cl: " + g.qualifier + " " + g.name + " moved to " + base +
-                                     " */",
-                         "generator/constant-memory"});
-    if (g.decl.begin < first_removed) {
-      first_removed = g.decl.begin;
-      first_is_prototype = false;
-    }
-  }
-  for (const auto& [li, k] : m_launch_plan) {
-    const Launch& l = m_st.launches[static_cast<std::size_t>(li)];
-    const int lines = count_newlines(m_bytes, l.statement) + 1;
-    const KernelPlan& plan = m_plans[static_cast<std::size_t>(k)];
-    const std::string indent = line_indent(m_bytes, l.statement.begin);
-    const std::size_t col = static_cast<std::size_t>(m_src.line_col(l.statement.begin).col - 1);
-    const std::string text = plan.record.status == "translated"
-                                 ? launch_call_text(plan, l, indent + "    ", lines, col)
-                                 : unsupported_launch_text(l, plan.cl_name, indent, lines, col);
-    edits.push_back(TextEdit{l.statement, text, "generator/launch"});
-  }
-  // Nothing is inserted before a UTF-8 byte-order mark: it must stay the file's first bytes.
-  const std::size_t text_start = m_bytes.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
-  // The program reference and packed structs: in place of the first prototype when it follows
-  // the includes, else right after the last include.
-  if (!m_kernel_defs.empty()) {
-    std::string anchor = "static const gc2cl::ProgramRef gc2cl_program{\"" + base + "\", nullptr};";
-    for (const KernelPlan& p : m_plans)
-      if (p.packed && p.record.status == "translated") anchor += "\n" + packed_struct_cpp(p.layout);
-    if (!anchor.empty() && anchor.back() == '\n') anchor.pop_back();
-    std::size_t last_include_end = text_start;
-    for (const Include& inc : m_st.includes)
-      if (inc.span.begin < first_removed) last_include_end = std::max(last_include_end, inc.span.end);
-    bool merged = false;
-    // Only at file scope: a prototype inside `namespace coder { ... }` would hide the reference.
-    int depth_at_first = 0;
-    for (std::size_t i = 0; i < first_removed && i < m_code.size(); ++i) {
-      if (m_code[i] == '{') ++depth_at_first;
-      if (m_code[i] == '}') --depth_at_first;
-    }
-    if (first_is_prototype && first_removed >= last_include_end && depth_at_first == 0) {
-      for (TextEdit& e : edits)
-        if (e.span.begin == first_removed) {
-          e.text = anchor + "\n\n";
-          merged = true;
-        }
-    }
-    if (!merged)
-      edits.push_back(TextEdit{Span{last_include_end, last_include_end},
-                           (last_include_end == text_start ? "" : "\n") + anchor +
-                               (last_include_end == text_start ? "\n" : ""),
-                           "generator/host-document"});
-  }
-  // nvcc includes cuda_runtime.h implicitly; the host file needs its replacement explicitly.
-  bool has_runtime_include = false;
-  for (const Include& inc : m_st.includes)
-    if (inc.target == "cuda_runtime.h" || inc.target == "cuda.h" ||
-        inc.target == "cuda_runtime_api.h" || inc.target == "opencl_helper.h")
-      has_runtime_include = true;
-  if (!has_runtime_include) {
-    const std::size_t at = m_st.includes.empty() ? text_start : m_st.includes.front().span.begin;
-    edits.insert(edits.begin(),
-                 TextEdit{Span{at, at}, "#include \"opencl_helper.h\"\n", "generator/host-document"});
-  }
-  std::stable_sort(edits.begin(), edits.end(),
-                   [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
-  std::size_t pos = 0;
-  for (const TextEdit& e : edits) {
-    if (e.span.begin < pos) continue;  // nested in an edit already made (launch inside a kernel)
-    if (e.span.begin > pos) m_result.host.push_back(Piece::copy(Span{pos, e.span.begin}));
-    m_result.host.push_back(Piece::generated(e.span, e.text, e.rule));
-    pos = e.span.end;
-  }
-  if (pos < m_bytes.size()) m_result.host.push_back(Piece::copy(Span{pos, m_bytes.size()}));
-}
-
 SplitResult Splitter::run() {
   for (const Diagnostic& d : m_st.problems) m_result.diagnostics.push_back(d);
   name_kernels();
+  m_warp = std::make_unique<WarpReductions>(m_code, m_st, m_helper_defs);
   classify_globals();
   build_call_graph();
+  m_tables = find_helper_tables(m_code, m_st, m_const_runtime, m_writable_symbols, m_helper_defs,
+                                m_uses);
   check_helpers();
+  std::vector<int> emitted_helpers;
+  for (int hi : m_helper_defs) {
+    const std::string& name = m_st.functions[static_cast<std::size_t>(hi)].name;
+    if (m_helper_unsupported.count(name) == 0 && m_warp->helper(name) == nullptr)
+      emitted_helpers.push_back(hi);
+  }
+  m_clones = std::make_unique<AddressSpaceClones>(m_code, m_st, m_kernel_defs, emitted_helpers,
+                                                  m_overloaded_helpers);
   plan_kernels();
   resolve_launches();
   capability_warnings();
@@ -828,7 +546,9 @@ SplitResult Splitter::run() {
   return m_result;
 }
 
-}  // namespace
+}  // namespace split_detail
+
+using split_detail::Splitter;
 
 SplitResult split_cuda_tu(const SourceText& source, const Structure& structure,
                           const SplitOptions& options) {

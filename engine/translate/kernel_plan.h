@@ -38,6 +38,7 @@ struct ConstantTableUse {
   std::string name;          // the __constant__ symbol
   std::string type;          // element type
   std::string extent;        // array extent ("" for a scalar symbol)
+  bool writable = false;     // a __device__ variable: __global, not __constant
 };
 
 struct KernelPlan {
@@ -53,6 +54,8 @@ struct KernelPlan {
   PackedLayout layout;
   std::vector<std::string> emx_names;  // emxArray params flattened to NAME_data
   std::vector<std::string> resident_emx_names;  // NAME->data / NAME->size -> NAME_data / NAME_size
+  std::vector<std::string> half_buffers;  // half pointer/array parameters (half_storage.h)
+  std::vector<std::string> half_emx;      // half emxArrays by value (among emx_names)
   std::string reqd_work_group_size;    // "32, 1, 1" or ""
   int cuda_param_count = 0;
   std::vector<std::string> unsupported;  // reasons this kernel cannot be translated

@@ -223,6 +223,78 @@ static inline long __double_as_longlong(double x) { return as_long(x); }
 static inline double __longlong_as_double(long x) { return as_double(x); }
 #endif
 
+/* ---- warp votes ------------------------------------------------------------------------------
+   CUDA's warps are 32 consecutive linear thread ids of a block; a partial last warp has fewer
+   lanes. __ballot_sync(member_mask, predicate): bit j set when lane j of the caller's warp voted
+   true. Through __local votes (gc2cl_votes, one per work-item, declared by the kernel), so every
+   work-item of the group must call it: its barriers need the whole group. */
+static inline uint gc2cl_ballot(uint member_mask, int predicate, __local uint* votes) {
+  const uint lid = (uint)(get_local_id(0) +
+                          get_local_size(0) * (get_local_id(1) + get_local_size(1) * get_local_id(2)));
+  const uint size = (uint)(get_local_size(0) * get_local_size(1) * get_local_size(2));
+  const uint base = lid & ~31U;
+  uint bits = 0U;
+  barrier(CLK_LOCAL_MEM_FENCE); /* the previous vote has been read */
+  votes[lid] = predicate ? 1U : 0U;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  for (uint j = 0U; j < 32U && base + j < size; ++j) bits |= votes[base + j] << j;
+  return bits & member_mask;
+}
+
+/* The lanes of the caller's warp that exist (a partial last warp has fewer): __activemask() where
+   every lane takes the same path, which the translation requires of every warp primitive. */
+static inline uint gc2cl_activemask(void) {
+  const uint lid = (uint)mwGetThreadIndexWithinBlock();
+  const uint left = (uint)mwGetThreadsPerBlock() - (lid & ~31U);
+  return left >= 32U ? 0xFFFFFFFFU : ((1U << left) - 1U);
+}
+static inline int gc2cl_any(uint member_mask, int predicate, __local uint* votes) {
+  return gc2cl_ballot(member_mask, predicate, votes) != 0U;
+}
+static inline int gc2cl_all(uint member_mask, int predicate, __local uint* votes) {
+  return gc2cl_ballot(member_mask, predicate, votes) == (member_mask & gc2cl_activemask());
+}
+/* __shfl_sync / __shfl_up_sync / __shfl_down_sync / __shfl_xor_sync(mask, v, arg, width) through
+   __local lanes (gc2cl_lanes, declared by the kernel): the value of the source lane CUDA names,
+   within segments of `width` lanes; a source outside the caller's segment (or past the block)
+   gives the caller's own value, as CUDA's. Every work-item of the group must call them. */
+static inline uint gc2cl_shfl_source(uint mode, uint lane, uint arg, uint width) {
+  const uint w = width == 0U || width > 32U ? 32U : width;
+  const uint base = lane / w * w;
+  switch (mode) {
+    case 0U: return base + arg % w;                                  /* __shfl_sync */
+    case 1U: return lane - base >= arg ? lane - arg : lane;           /* __shfl_up_sync */
+    case 2U: return lane - base + arg < w ? lane + arg : lane;        /* __shfl_down_sync */
+    default: return (lane ^ arg) < base + w ? lane ^ arg : lane;      /* __shfl_xor_sync */
+  }
+}
+#define GC2CL_SHFL(T)                                                                             \
+  static inline __attribute__((overloadable)) T gc2cl_shfl_mode(uint mode, T v, uint arg,        \
+                                                                uint width, __local ulong* lanes) { \
+    __local T* values = (__local T*)lanes;                                                        \
+    const uint lid = (uint)mwGetThreadIndexWithinBlock();                                         \
+    const uint src = (lid & ~31U) + gc2cl_shfl_source(mode, lid & 31U, arg, width);               \
+    T r;                                                                                          \
+    barrier(CLK_LOCAL_MEM_FENCE); /* the previous exchange has been read */                      \
+    values[lid] = v;                                                                              \
+    barrier(CLK_LOCAL_MEM_FENCE);                                                                 \
+    r = src < (uint)mwGetThreadsPerBlock() ? values[src] : v;                                     \
+    return r;                                                                                     \
+  }
+GC2CL_SHFL(int)
+GC2CL_SHFL(uint)
+GC2CL_SHFL(float)
+GC2CL_SHFL(long)
+GC2CL_SHFL(ulong)
+#ifdef GC2CL_HAS_FP64
+GC2CL_SHFL(double)
+#endif
+#undef GC2CL_SHFL
+#define gc2cl_shfl(m, v, a, w, l) gc2cl_shfl_mode(0U, (v), (uint)(a), (uint)(w), (l))
+#define gc2cl_shfl_up(m, v, a, w, l) gc2cl_shfl_mode(1U, (v), (uint)(a), (uint)(w), (l))
+#define gc2cl_shfl_down(m, v, a, w, l) gc2cl_shfl_mode(2U, (v), (uint)(a), (uint)(w), (l))
+#define gc2cl_shfl_xor(m, v, a, w, l) gc2cl_shfl_mode(3U, (v), (uint)(a), (uint)(w), (l))
+
 /* ---- atomics OpenCL C 1.2 lacks ------------------------------------------------------------- */
 /* float atomic add as a compare-and-swap loop over the bit pattern; returns the old value */
 static inline float gc2cl_atomic_add_f32(volatile __global float* address, float value) {
@@ -292,15 +364,93 @@ static inline GC2CL_ATOMIC_OVL ulong gc2cl_atomicAdd(volatile __global ulong* p,
 static inline GC2CL_ATOMIC_OVL long gc2cl_atomicAdd(volatile __global long* p, long v) {
   return atom_add(p, v);
 }
+static inline GC2CL_ATOMIC_OVL ulong gc2cl_atomicAdd(volatile __local ulong* p, ulong v) {
+  return atom_add(p, v);
+}
+static inline GC2CL_ATOMIC_OVL long gc2cl_atomicAdd(volatile __local long* p, long v) {
+  return atom_add(p, v);
+}
 #ifdef GC2CL_HAS_FP64
 static inline GC2CL_ATOMIC_OVL double gc2cl_atomicAdd(volatile __global double* p, double v) {
   return gc2cl_atomic_add_f64(p, v);
 }
 #endif
 #endif
+
+/* atomicSub/Exch/Min/Max/And/Or/Xor/Inc/Dec under one name each, for every width and address space
+   the device has: 32-bit integers (and float atomicExch) in core OpenCL 1.2 on __global and
+   __local; 64-bit integers where the device has cl_khr_int64_base_atomics (sub, exch, inc, dec)
+   and cl_khr_int64_extended_atomics (min, max, and, or, xor). A width the device lacks has no
+   overload, so the kernel fails its OpenCL build and is reported. */
+#define GC2CL_ATOMIC_OP(NAME, T, SPACE, BUILTIN) \
+  static inline GC2CL_ATOMIC_OVL T NAME(volatile SPACE T* p, T v) { return BUILTIN(p, v); }
+#define GC2CL_ATOMIC_32(NAME, BUILTIN)                  \
+  GC2CL_ATOMIC_OP(NAME, int, __global, BUILTIN)         \
+  GC2CL_ATOMIC_OP(NAME, uint, __global, BUILTIN)        \
+  GC2CL_ATOMIC_OP(NAME, int, __local, BUILTIN)          \
+  GC2CL_ATOMIC_OP(NAME, uint, __local, BUILTIN)
+#define GC2CL_ATOMIC_64(NAME, BUILTIN)                  \
+  GC2CL_ATOMIC_OP(NAME, long, __global, BUILTIN)        \
+  GC2CL_ATOMIC_OP(NAME, ulong, __global, BUILTIN)       \
+  GC2CL_ATOMIC_OP(NAME, long, __local, BUILTIN)         \
+  GC2CL_ATOMIC_OP(NAME, ulong, __local, BUILTIN)
+GC2CL_ATOMIC_32(gc2cl_atomicSub, atomic_sub)
+GC2CL_ATOMIC_32(gc2cl_atomicExch, atomic_xchg)
+GC2CL_ATOMIC_OP(gc2cl_atomicExch, float, __global, atomic_xchg)
+GC2CL_ATOMIC_OP(gc2cl_atomicExch, float, __local, atomic_xchg)
+GC2CL_ATOMIC_32(gc2cl_atomicMin, atomic_min)
+GC2CL_ATOMIC_32(gc2cl_atomicMax, atomic_max)
+GC2CL_ATOMIC_32(gc2cl_atomicAnd, atomic_and)
+GC2CL_ATOMIC_32(gc2cl_atomicOr, atomic_or)
+GC2CL_ATOMIC_32(gc2cl_atomicXor, atomic_xor)
+#ifdef cl_khr_int64_base_atomics
+GC2CL_ATOMIC_64(gc2cl_atomicSub, atom_sub)
+GC2CL_ATOMIC_64(gc2cl_atomicExch, atom_xchg)
+#endif
+#ifdef cl_khr_int64_extended_atomics
+#pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
+GC2CL_ATOMIC_64(gc2cl_atomicMin, atom_min)
+GC2CL_ATOMIC_64(gc2cl_atomicMax, atom_max)
+GC2CL_ATOMIC_64(gc2cl_atomicAnd, atom_and)
+GC2CL_ATOMIC_64(gc2cl_atomicOr, atom_or)
+GC2CL_ATOMIC_64(gc2cl_atomicXor, atom_xor)
+#endif
+/* CUDA's atomicInc / atomicDec wrap at a limit (OpenCL's atomic_inc / atomic_dec do not):
+     inc: *p = (old >= limit) ? 0 : old + 1        dec: *p = (old == 0 || old > limit) ? limit : old - 1
+   as compare-and-swap loops; unsigned int only, as in CUDA. */
+#define GC2CL_ATOMIC_WRAP(SPACE)                                                              \
+  static inline GC2CL_ATOMIC_OVL uint gc2cl_atomicInc(volatile SPACE uint* p, uint limit) {   \
+    uint old = *p, assumed;                                                                   \
+    do {                                                                                      \
+      assumed = old;                                                                          \
+      old = atomic_cmpxchg(p, assumed, assumed >= limit ? 0U : assumed + 1U);                 \
+    } while (assumed != old);                                                                 \
+    return old;                                                                               \
+  }                                                                                           \
+  static inline GC2CL_ATOMIC_OVL uint gc2cl_atomicDec(volatile SPACE uint* p, uint limit) {   \
+    uint old = *p, assumed;                                                                   \
+    do {                                                                                      \
+      assumed = old;                                                                          \
+      old = atomic_cmpxchg(p, assumed, (assumed == 0U || assumed > limit) ? limit : assumed - 1U); \
+    } while (assumed != old);                                                                 \
+    return old;                                                                               \
+  }
+GC2CL_ATOMIC_WRAP(__global)
+GC2CL_ATOMIC_WRAP(__local)
+#undef GC2CL_ATOMIC_WRAP
+#undef GC2CL_ATOMIC_64
+#undef GC2CL_ATOMIC_32
+#undef GC2CL_ATOMIC_OP
 #undef GC2CL_ATOMIC_OVL
-#else
+#else /* without overloading: the 32-bit integer forms only */
 #define gc2cl_atomicAdd atomic_add
+#define gc2cl_atomicSub atomic_sub
+#define gc2cl_atomicExch atomic_xchg
+#define gc2cl_atomicMin atomic_min
+#define gc2cl_atomicMax atomic_max
+#define gc2cl_atomicAnd atomic_and
+#define gc2cl_atomicOr atomic_or
+#define gc2cl_atomicXor atomic_xor
 #endif
 
 /* ---- double atan2/sin/cos: fdlibm 5.3 algorithms (GC2CL_FDLIBM) -----------------------
@@ -551,5 +701,70 @@ GC2CL_SIGN(ulong)
 GC2CL_SIGN(double)
 #endif
 #undef GC2CL_SIGN
+
+/* ---- half precision as storage --------------------------------------------------------------
+   Without cl_khr_fp16 a kernel cannot hold half values, only half memory: the translation reads
+   half buffers with vload_half (exact, a float), computes in float, and rounds each stored or
+   assigned value once to half, to nearest even as CUDA's __float2half/__double2half do. */
+#define gc2cl_half half /* the element type of half buffers in translated signatures */
+#define GC2CL_HALF_OVL __attribute__((overloadable, always_inline))
+static inline GC2CL_HALF_OVL float gc2cl_to_half(float x) {
+  ushort bits;
+  vstore_half_rte(x, 0, (__private half*)&bits);
+  return vload_half(0, (__private half*)&bits);
+}
+#ifdef GC2CL_HAS_FP64
+static inline GC2CL_HALF_OVL float gc2cl_to_half(double x) {
+  ushort bits;
+  vstore_half_rte(x, 0, (__private half*)&bits); /* one rounding from double, as CUDA's */
+  return vload_half(0, (__private half*)&bits);
+}
+#endif
+/* integers: exact in float up to 2^24, and beyond 65504 the half is infinite either way */
+static inline GC2CL_HALF_OVL float gc2cl_to_half(int x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(uint x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(long x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(ulong x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(short x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(ushort x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(char x) { return gc2cl_to_half((float)x); }
+static inline GC2CL_HALF_OVL float gc2cl_to_half(uchar x) { return gc2cl_to_half((float)x); }
+#undef GC2CL_HALF_OVL
+/* x[i] = v for a __global/__local half buffer: v (float or double) rounded to nearest even */
+#define gc2cl_store_half(p, v) vstore_half_rte((v), 0, (p))
+/* cuda_fp16.h intrinsics on half values held as floats: one operation, rounded once */
+static inline float gc2cl_half_to_float(float h) { return h; }
+static inline float gc2cl_hadd(float a, float b) { return gc2cl_to_half(a + b); }
+static inline float gc2cl_hsub(float a, float b) { return gc2cl_to_half(a - b); }
+static inline float gc2cl_hmul(float a, float b) { return gc2cl_to_half(a * b); }
+#ifdef GC2CL_HAS_FP64
+/* OpenCL rounds double / and sqrt correctly (float ones may be 2.5 and 3 ulp off) */
+static inline float gc2cl_hdiv(float a, float b) { return gc2cl_to_half((double)a / (double)b); }
+#else
+static inline float gc2cl_hdiv(float a, float b) { return gc2cl_to_half(a / b); }
+#endif
+static inline float gc2cl_hneg(float a) { return -a; }
+static inline float gc2cl_habs(float a) { return fabs(a); }
+#ifdef GC2CL_HAS_FP64
+static inline float gc2cl_hsqrt(float a) { return gc2cl_to_half(sqrt((double)a)); }
+#else
+static inline float gc2cl_hsqrt(float a) { return gc2cl_to_half(sqrt(a)); }
+#endif
+static inline int gc2cl_heq(float a, float b) { return a == b; }
+static inline int gc2cl_hne(float a, float b) { return a != b; }
+static inline int gc2cl_hlt(float a, float b) { return a < b; }
+static inline int gc2cl_hle(float a, float b) { return a <= b; }
+static inline int gc2cl_hgt(float a, float b) { return a > b; }
+static inline int gc2cl_hge(float a, float b) { return a >= b; }
+static inline int gc2cl_hisnan(float a) { return isnan(a); }
+static inline int gc2cl_hisinf(float a) { return isinf(a); }
+#ifdef GC2CL_HAS_FP64
+/* a*b+c of halves is exact in double (22-bit product, exponents within 2^-24..2^16): one rounding */
+static inline float gc2cl_hfma(float a, float b, float c) {
+  return gc2cl_to_half((double)a * (double)b + (double)c);
+}
+#else
+static inline float gc2cl_hfma(float a, float b, float c) { return gc2cl_to_half(fma(a, b, c)); }
+#endif
 
 #endif /* GC2CL_DEVICE_H */

@@ -29,7 +29,11 @@ constructs:
   - id: generator/device-helpers
     area: device functions
     status: supported
-    description: 'static [__inline__] __device__ helpers: qualifiers removed, prototypes kept, pointer parameters __global; overloads kept with __attribute__((overloadable))'
+    description: 'static [__inline__] __device__ helpers: qualifiers removed, prototypes kept, pointer parameters __global; overloads kept with __attribute__((overloadable)); a helper called with pointers into __shared__ tiles, per-thread arrays, scalars or __constant__ tables gets one clone per combination of address spaces its calls use (H_as_lp ...), calls renamed, followed through helpers calling helpers (overloaded helpers are not cloned: such a call is reported)'
+  - id: generator/external-helpers
+    area: device functions
+    status: supported
+    description: "__device__ helpers another TU of the export defines (relocatable device code, e.g. GPU Coder's reduce_codegen.cu with coder::gpucoder::internal::minFunc_device): each .cl gets a copy of the ones its device code calls, and of those they call, prototypes first and definitions at the end"
   - id: generator/host-device-functions
     area: device functions
     status: supported
@@ -38,14 +42,22 @@ constructs:
     area: memory
     status: supported
     description: '__shared__ arrays declared in nested blocks hoisted to kernel scope (OpenCL requires __local at kernel scope); __shared__ inside helpers reported'
+  - id: generator/half-storage
+    area: device functions
+    status: supported
+    description: "half precision kernels (__half / real16_T buffers, emxArray___half by value, __half locals, static_cast<__half>) on every target as half storage with float arithmetic (OpenCL C 1.2 core vload_half / vstore_half_rte; no cl_khr_fp16 needed): reads exact, each store and each assignment to a half local rounded once to nearest even from its source type, as CUDA's conversions; one +, -, *, / gives CUDA's half result, longer expressions skip CUDA's rounding of the intermediates. Half scalar kernel arguments, half2 vectors and other uses of a half buffer are reported. Host code compiles against helper_runtime's cuda_fp16.h. Native half arithmetic on cl_khr_fp16 targets is not used"
+  - id: generator/warp-reduction
+    area: device functions
+    status: supported
+    description: "GPU Coder's warp reductions (shflDown1/shflDown2, threadGroupReduction, workGroupReduction; sum/min/max/any of any scalar up to 8 bytes) and, called directly by a kernel, __ballot_sync, __shfl_sync / __shfl_up_sync / __shfl_down_sync / __shfl_xor_sync (with width), __any_sync, __all_sync, __activemask and __syncwarp -> OpenCL C 1.2 on every target: CUDA's 32-lane warps over consecutive work-items, each shuffle tree as five uniform rounds over kernel-scope __local lanes, the per-warp partials hoisted from __shared__ to kernel scope, the second tree run by every warp (warp 0's kept), votes through __local memory (gc2cl_ballot); CUDA's combine order, partial warps and work-group sizes that are not multiples of 32 give CUDA's result. A call not every work-item reaches (under if, in loops whose head names more than its own variable and literals, after a return, as an operand of ?: && ||), primitives inside other helpers and templates that differ from GPU Coder's are reported. Sub-group built-ins (cl_khr_subgroups) are not used"
   - id: generator/constant-memory
     area: memory
     status: supported
-    description: '__constant__ tables with an initialiser -> program-scope __constant; tables filled by cudaMemcpyToSymbol -> extra __constant T * kernel argument bound to the named symbol buffer'
+    description: '__constant__ tables with an initialiser -> program-scope __constant; tables filled by cudaMemcpyToSymbol -> extra __constant T * kernel argument bound to the named symbol buffer; a __device__ helper reading such a table takes it as a `__constant T *NAME` parameter, as does every helper on a call path to it, each call passes it on, and a kernel calling them takes the table as an argument'
   - id: generator/device-globals
     area: memory
-    status: unsupported
-    description: 'file-scope __device__ variables (mutable program-scope globals) are reported with the kernels using them'
+    status: supported
+    description: 'file-scope __device__ variables without an initialiser -> named __global symbol buffers (zero-filled, cudaMemcpyToSymbol / cudaMemcpyFromSymbol by name), taken as a kernel argument and threaded through the helpers that use them; a non-array one is reached as (*NAME) / NAME->member. Reported: initialised __device__ variables, file-scope __shared__, and types whose layout gc2cl cannot reproduce (unknown member types, pointers, bool)'
   - id: generator/emx-flatten
     area: structs
     status: supported
