@@ -32,6 +32,8 @@ const TypeRow k_types[] = {
     {"boolean_T", ElemType::Bool, 1}, {"bool", ElemType::Bool, 1},
 };
 
+constexpr std::uint64_t k_open_extent = 4096;  // elements of a `T x[]` parameter
+
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -155,8 +157,14 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
                       "' (only structs of scalars are driven by verify)";
     } else if (p.is_reference || p.pointer_depth > 1 || (p.pointer_depth == 1 && p.is_array)) {
       e.unsupported = "parameter '" + p.name + "' is neither a value, an array nor a pointer to one value";
+    } else if (p.is_array && p.array_extent.empty() && !ends_with(p.name, "_data")) {
+      // `T x[]` sized by another parameter (`n`): k_open_extent elements, more than any count
+      // the generated integers (at most 100) can ask for.
+      q.role = p.is_const ? EntryParam::Role::ArrayIn : EntryParam::Role::InOut;
+      q.count = k_open_extent * static_cast<std::uint64_t>(lanes);
+      q.extent = std::to_string(k_open_extent);
     } else if (p.is_array && p.array_extent.empty()) {
-      if (p.is_const || !ends_with(p.name, "_data")) {
+      if (p.is_const) {
         e.unsupported = "parameter '" + p.name + "' is a variable-size input (not driven by verify yet)";
       }
       q.role = EntryParam::Role::DataOut;

@@ -28,8 +28,8 @@ bool elem_type_of(const std::string& c_type, ElemType* out, int* lanes);
 struct EntryParam {
   enum class Role {
     ScalarIn,     // T x
-    ArrayIn,      // const T x[N]
-    InOut,        // T x[N] or T *x: initialised with inputs, compared after the call
+    ArrayIn,      // const T x[N]; const T x[] (sized by another parameter): 4096 elements
+    InOut,        // T x[N], T x[] (4096) or T *x: initialised with inputs, compared after the call
     DataOut,      // T x_data[] with its T x_size[K]: compared up to prod(size)
     SizeOut,      // the x_size[K] of a DataOut
     Workspace,    // GPU Coder's `NAMEStackData *SD`: zeroed scratch memory, neither input nor output

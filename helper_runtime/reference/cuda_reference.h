@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 
 #include "reference_launch.h"
 
@@ -116,6 +117,30 @@ inline const char* cudaGetErrorString(cudaError_t e) { return cudaGetErrorName(e
 // Device memory starts as GC2CL_REF_POISON's byte (default 0): verify runs the reference with two
 // different bytes, so an output element that depends on memory the device never wrote is seen
 // as undefined instead of being compared.
+namespace gc2cl_ref {
+// Device allocations (start -> bytes), so copies are checked as CUDA checks them: a range outside
+// every allocation is cudaErrorInvalidValue and copies nothing (a negative size computed from an
+// input must not crash the reference where CUDA returns an error).
+inline std::map<std::uintptr_t, std::size_t>& allocations() {
+  static std::map<std::uintptr_t, std::size_t> table;
+  return table;
+}
+inline bool is_device(const void* p) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  auto it = allocations().upper_bound(a);
+  if (it == allocations().begin()) return false;
+  --it;
+  return a < it->first + it->second || (a == it->first);
+}
+inline bool device_range_ok(const void* p, std::size_t bytes) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  auto it = allocations().upper_bound(a);
+  if (it == allocations().begin()) return false;
+  --it;
+  return a >= it->first && bytes <= it->second && a - it->first <= it->second - bytes;
+}
+}  // namespace gc2cl_ref
+
 inline cudaError_t cudaMalloc(void** p, std::size_t bytes) {
   static const int poison = [] {
     const char* v = std::getenv("GC2CL_REF_POISON");
@@ -124,6 +149,7 @@ inline cudaError_t cudaMalloc(void** p, std::size_t bytes) {
   *p = std::malloc(bytes == 0 ? 1 : bytes);
   if (*p == nullptr) return gc2cl_ref::set_error(cudaErrorMemoryAllocation);
   std::memset(*p, poison, bytes);
+  gc2cl_ref::allocations()[reinterpret_cast<std::uintptr_t>(*p)] = bytes;
   return cudaSuccess;
 }
 template <class T>
@@ -142,10 +168,23 @@ template <class T>
 cudaError_t cudaHostAlloc(T** p, std::size_t bytes, unsigned) {
   return cudaMalloc(reinterpret_cast<void**>(p), bytes);
 }
-inline cudaError_t cudaFree(void* p) { std::free(p); return cudaSuccess; }
+inline cudaError_t cudaFree(void* p) {
+  gc2cl_ref::allocations().erase(reinterpret_cast<std::uintptr_t>(p));
+  std::free(p);
+  return cudaSuccess;
+}
 inline cudaError_t cudaFreeHost(void* p) { std::free(p); return cudaSuccess; }
-inline cudaError_t cudaMemcpy(void* dst, const void* src, std::size_t bytes, cudaMemcpyKind) {
-  if (bytes != 0) std::memmove(dst, src, bytes);
+inline cudaError_t cudaMemcpy(void* dst, const void* src, std::size_t bytes, cudaMemcpyKind kind) {
+  if (bytes == 0) return cudaSuccess;
+  const bool dst_device = kind == cudaMemcpyHostToDevice || kind == cudaMemcpyDeviceToDevice ||
+                          (kind == cudaMemcpyDefault && gc2cl_ref::is_device(dst));
+  const bool src_device = kind == cudaMemcpyDeviceToHost || kind == cudaMemcpyDeviceToDevice ||
+                          (kind == cudaMemcpyDefault && gc2cl_ref::is_device(src));
+  if ((dst_device && !gc2cl_ref::device_range_ok(dst, bytes)) ||
+      (src_device && !gc2cl_ref::device_range_ok(src, bytes))) {
+    return gc2cl_ref::set_error(cudaErrorInvalidValue);
+  }
+  std::memmove(dst, src, bytes);
   return cudaSuccess;
 }
 inline cudaError_t cudaMemcpyAsync(void* dst, const void* src, std::size_t bytes, cudaMemcpyKind k,
@@ -153,6 +192,8 @@ inline cudaError_t cudaMemcpyAsync(void* dst, const void* src, std::size_t bytes
   return cudaMemcpy(dst, src, bytes, k);
 }
 inline cudaError_t cudaMemset(void* p, int value, std::size_t bytes) {
+  if (bytes == 0) return cudaSuccess;
+  if (!gc2cl_ref::device_range_ok(p, bytes)) return gc2cl_ref::set_error(cudaErrorInvalidValue);
   std::memset(p, value, bytes);
   return cudaSuccess;
 }

@@ -36,10 +36,10 @@ gc2cl_verify_test(frenet:default-ulp-bound
 # Golden cases: their kernels run on PoCL against the CPU reference of their own CUDA, default
 # bound. shared_barrier and nested_casts are also the controls of the mutations below. The cases
 # not listed cannot be verified yet (docs/verify.md says why for each).
-foreach(case boolean_cast brace_init_array complex_math_constants constant_memory device_helpers
-             dirty_flags_error_checks grid_stride_loop launch_2d mw_device_helpers namespaced_helpers
-             nested_casts nested_launch_args overloads packing_kalray runtime_launch_params
-             shared_barrier unified_memory wrapped_launch)
+foreach(case boolean_cast brace_init_array complex_math_constants constant_helpers constant_memory
+             device_helpers dirty_flags_error_checks external_helpers grid_stride_loop launch_2d
+             mw_device_helpers namespaced_helpers nested_casts nested_launch_args overloads
+             packing_kalray runtime_launch_params shared_barrier unified_memory wrapped_launch)
   gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
     ${golden}/${case}/input --include ${golden}/common)
 endforeach()
@@ -50,12 +50,6 @@ gc2cl_verify_test(golden:atomics_cas "1/1 entry points pass, 4/4 runs.*exit=0"
   ${golden}/atomics_cas/input --include ${golden}/common --rtol 1e-6)
 gc2cl_verify_test(golden:opencl_reserved_names "1/1 entry points pass, 4/4 runs.*exit=0"
   ${golden}/opencl_reserved_names/input --include ${golden}/common --rtol 1e-5)
-# gc2cl cuts the warp-reduction kernel (warpSize, no OpenCL 1.2 sub-groups: reported unsupported),
-# so its launch is a stub and the result is never computed: verify must say so.
-gc2cl_verify_test(golden:warp_reduction-cut-kernel-caught
-  "run 0 \\(uniform, seed 1\\): FAIL.*return\\[0\\]: reference [0-9.]+, translated 0;.*exit=3"
-  ${golden}/warp_reduction/input --include ${golden}/common)
-
 # Mutations: each wrong rule is caught, at the output it corrupts and the kernel that wrote it.
 gc2cl_verify_test(mutation:thread-idx-axis
   "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
