@@ -116,16 +116,8 @@ bool ClDeviceCompiler::build(const std::string& text, const std::string& options
     return false;
   }
   // Some ICDs (PoCL) also print the compiler's summary ("3 warnings generated.") on stderr: the
-  // log below is what counts, so stderr is silenced for the build.
-  std::fflush(stderr);
-  const int saved = dup(STDERR_FILENO);
-  const int null_fd = open("/dev/null", O_WRONLY);
-  if (saved >= 0 && null_fd >= 0) dup2(null_fd, STDERR_FILENO);
+  // log below is what counts; `translate` filters those lines once per run (compiler_chatter.h).
   err = a.build_program(prog, 1, &a.device, options.c_str(), nullptr, nullptr);
-  std::fflush(stderr);
-  if (saved >= 0 && null_fd >= 0) dup2(saved, STDERR_FILENO);
-  if (null_fd >= 0) close(null_fd);
-  if (saved >= 0) close(saved);
   std::size_t size = 0;
   a.build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);
   std::string text_log(size, '\0');

@@ -22,7 +22,8 @@ class ClDeviceCompiler {
   bool available() const { return m_ready; }
   const std::string& unavailable_reason() const { return m_why; }
   const std::string& device_name() const { return m_device_name; }
-  // Builds `text` with `options`; false (with the build log) when the build fails.
+  // Builds `text` with `options`; false (with the build log) when the build fails. Safe to call
+  // from several threads at once (OpenCL's calls are thread-safe; each build is its own program).
   bool build(const std::string& text, const std::string& options, std::string* log) const;
 
  private:

@@ -17,18 +17,19 @@
 #include "file_bytes.h"
 #include "pipeline/build_check.h"
 #include "pipeline/mathworks_runtime.h"
-#include "pipeline/sdk_headers.h"
 #include "pipeline/inventory.h"
-#include "pipeline/json_writer.h"
 #include "pipeline/out_dir.h"
+#include "pipeline/compiler_chatter.h"
+#include "pipeline/host_pch.h"
+#include "pipeline/report_json.h"
 #include "pipeline/translate_unit.h"
 #include "pipeline/unified_diff.h"
+#include "pipeline/verify_outputs.h"
 #include "rules/apply.h"
 #include "rules/error_codes.h"
 #include "rules/examples.h"
 #include "structure.h"
 #include "target_profile.h"
-#include "translate/build_isolation.h"
 #include "translate/code_search.h"
 #include "translate/kernel_status.h"
 
@@ -59,44 +60,6 @@ std::string replace_suffix(const std::string& path, const std::string& from, con
   return path.substr(0, path.size() - from.size()) + to;
 }
 
-// Generated runs of one output document, for the report.
-struct ProvenanceRecord {
-  std::string rule;
-  bool has_source = false;
-  Span source;
-  int source_line = 0;
-  Span output;
-  int output_line = 0;
-};
-
-struct EmittedDocument {
-  std::string path;
-  std::string source_file;
-  std::vector<ProvenanceRecord> provenance;
-};
-
-std::vector<ProvenanceRecord> provenance_of(const Document& doc) {
-  std::vector<ProvenanceRecord> out;
-  const std::string& text = doc.text();
-  std::size_t scanned = 0;
-  int line = 1;
-  for (const Segment& s : doc.segments()) {
-    if (!s.generated) continue;
-    for (; scanned < s.out_begin && scanned < text.size(); ++scanned) {
-      if (text[scanned] == '\n') ++line;
-    }
-    ProvenanceRecord r;
-    r.rule = s.rule;
-    r.has_source = s.has_source;
-    r.source = s.source;
-    if (s.has_source) r.source_line = doc.original().line_col(std::min(s.source.begin, doc.original().size())).line;
-    r.output = Span{s.out_begin, s.out_end};
-    r.output_line = line;
-    out.push_back(std::move(r));
-  }
-  return out;
-}
-
 void sort_diagnostics(std::vector<Diagnostic>* diags) {
   std::stable_sort(diags->begin(), diags->end(), [](const Diagnostic& a, const Diagnostic& b) {
     if (a.file != b.file) return a.file < b.file;
@@ -113,116 +76,6 @@ bool counts_as_untranslated(const Diagnostic& d) {
   return means_untranslated(d) || d.code == codes::k_ptx_blob || is_build_failure(d);
 }
 
-std::string first_line_of(const std::string& text) {
-  const std::size_t nl = text.find('\n');
-  return nl == std::string::npos ? text : text.substr(0, nl);
-}
-
-bool is_error_message(const CompilerMessage& m) {
-  return m.severity == "error" || m.severity == "fatal error";
-}
-
-// A compiler message in an emitted file, charged to the original source line through `map`
-// (or left at the emitted file and line when that line is generated text).
-Diagnostic build_diag(const char* code, const CompilerMessage& m, const std::string& emitted,
-                      const LineMap& map, const std::string& what) {
-  Diagnostic d;
-  d.code = code;
-  d.severity = Severity::Error;
-  int line = 0, col = 0;
-  if (map.map(m.line, m.col, &line, &col)) {
-    d.file = map.source_path();
-    d.line = line;
-    d.col = col;
-    d.message = what + " " + emitted + ":" + std::to_string(m.line) + ": " + m.message;
-  } else {
-    d.file = emitted;
-    d.line = m.line;
-    d.col = m.col;
-    d.message = what + ": " + m.message;
-  }
-  return d;
-}
-
-// --check, device half: builds the .cl; when it fails, the build errors become diagnostics at the
-// .cu lines and the kernels that break the build are cut and reported unsupported.
-void check_device_build(const BuildCheck& check, const std::string& cl_rel, Document* doc,
-                        std::vector<KernelRecord>* kernels, std::vector<Diagnostic>* diags) {
-  bool first = true;
-  std::string first_log;
-  ClBuilder build = [&](const std::string& text, std::string* log) {
-    const bool ok = check.build_cl(text, cl_rel, log);
-    if (first && !ok) first_log = log->empty() ? "the OpenCL build fails" : *log;
-    first = false;
-    return ok;
-  };
-  IsolationResult iso = isolate_unbuildable_kernels(doc->text(), build, kernels);
-  if (first_log.empty()) return;
-  const LineMap map(*doc);
-  bool any = false;
-  for (const CompilerMessage& m : parse_compiler_messages(first_log)) {
-    if (!is_error_message(m)) continue;
-    if (m.file != fs::path(cl_rel).filename().string()) {  // in an included header
-      diags->push_back(Diagnostic{codes::k_cl_build_failed, Severity::Error, m.file, m.line, m.col,
-                                  "", "OpenCL build of " + cl_rel + " fails: " + m.message, ""});
-      any = true;
-      continue;
-    }
-    diags->push_back(build_diag(codes::k_cl_build_failed, m, cl_rel, map, "OpenCL build fails at"));
-    any = true;
-  }
-  if (!any) {
-    diags->push_back(Diagnostic{codes::k_cl_build_failed, Severity::Error, cl_rel, 0, 0, "",
-                                "OpenCL build fails: " + first_line_of(first_log), ""});
-  }
-  if (!iso.failing.empty()) {
-    std::string names;
-    for (const std::string& k : iso.failing) names += (names.empty() ? "" : ", ") + k;
-    diags->back().hint = "reported unsupported (the build fails with them): " + names;
-  }
-  if (iso.cl_text != doc->text()) {
-    *doc = with_final_text(*doc, iso.cl_text, "check/build-isolation");
-  }
-}
-
-// --check, host half: compiles one emitted .cpp and charges its errors to the .cu lines.
-// A TU stopped by a missing MATLAB/SDK header is recorded in `sdk_needed` (SDK -> header) instead.
-void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, const LineMap& map,
-                        std::vector<Diagnostic>* diags,
-                        std::map<std::string, std::string>* sdk_needed) {
-  std::string output;
-  if (check.compile_cpp(cpp_rel, &output)) return;
-  const std::string prefix = check.out_prefix.empty() ? "" : check.out_prefix + "/";
-  const std::vector<CompilerMessage> messages = parse_compiler_messages(output);
-  for (const CompilerMessage& m : messages) {
-    if (m.severity != "fatal error") continue;
-    const std::string header = missing_header(m.message);
-    const std::string sdk = header.empty() ? "" : sdk_of_header(header);
-    if (sdk.empty()) continue;
-    sdk_needed->emplace(sdk, header);
-    return;
-  }
-  bool any = false;
-  for (CompilerMessage m : messages) {
-    if (!is_error_message(m)) continue;
-    if (!prefix.empty() && m.file.compare(0, prefix.size(), prefix) == 0) {
-      m.file = m.file.substr(prefix.size());
-    }
-    if (m.file == cpp_rel) {
-      diags->push_back(build_diag(codes::k_cpp_compile_failed, m, cpp_rel, map,
-                                  "C++ compile fails at"));
-    } else {
-      diags->push_back(Diagnostic{codes::k_cpp_compile_failed, Severity::Error, m.file, m.line,
-                                  m.col, "", "C++ compile of " + cpp_rel + " fails: " + m.message,
-                                  ""});
-    }
-    any = true;
-  }
-  if (!any) {
-    diags->push_back(Diagnostic{codes::k_cpp_compile_failed, Severity::Error, cpp_rel, 0, 0, "",
-                                "C++ compile fails: " + first_line_of(output), ""});
-  }
-}
 
 // `int main(` in code (not in a comment or string).
 bool defines_main(const SourceText& src) {
@@ -247,155 +100,6 @@ std::string join_names(const std::vector<std::string>& names) {
   return out;
 }
 
-// Appends a decimal number without a temporary string: six per provenance record, and a large
-// export has hundreds of thousands of records.
-void append_number(std::string* out, std::size_t n) {
-  char buf[24];
-  char* p = buf + sizeof buf;
-  do {
-    *--p = static_cast<char>('0' + n % 10);
-    n /= 10;
-  } while (n != 0);
-  out->append(p, static_cast<std::size_t>(buf + sizeof buf - p));
-}
-
-struct FileRecord {
-  std::string source;
-  FileKind kind;
-  std::vector<std::string> outputs;
-};
-
-std::string build_report(const std::string& export_name, const Ruleset& ruleset,
-                         const TargetProfile& target, const std::vector<FileRecord>& files,
-                         const std::vector<KernelRecord>& kernels,
-                         const std::vector<Diagnostic>& diagnostics, const RuleHits& hits,
-                         const std::vector<EmittedDocument>& docs, int translation_units) {
-  JsonWriter w;
-  std::size_t records = 0;
-  for (const EmittedDocument& d : docs) records += d.provenance.size();
-  w.reserve(4096 + 400 * kernels.size() + 300 * diagnostics.size() + 200 * records);
-  w.begin_object();
-  w.key("diagnostics");
-  w.begin_array();
-  int errors = 0, warnings = 0, notes = 0;
-  for (const Diagnostic& d : diagnostics) {
-    (d.severity == Severity::Error ? errors : d.severity == Severity::Warning ? warnings : notes)++;
-    w.begin_object();
-    w.field("code", d.code);
-    w.field("col", d.col);
-    w.field("file", d.file);
-    w.field("hint", d.hint);
-    w.field("line", d.line);
-    w.field("message", d.message);
-    w.field("rule", d.rule);
-    w.field("severity", severity_name(d.severity));
-    w.end_object();
-  }
-  w.end_array();
-  w.field("export_name", export_name);
-  w.key("files");
-  w.begin_array();
-  for (const FileRecord& f : files) {
-    w.begin_object();
-    w.field("kind", file_kind_name(f.kind));
-    w.key("outputs");
-    w.begin_array();
-    for (const std::string& o : f.outputs) w.value(o);
-    w.end_array();
-    w.field("source", f.source);
-    w.end_object();
-  }
-  w.end_array();
-  w.field("gc2cl_version", gc2cl_version());
-  w.key("kernels");
-  w.begin_array();
-  int unsupported = 0, unverified = 0;
-  for (const KernelRecord& k : kernels) {
-    if (k.status == "unverified") ++unverified;
-    else if (k.status != "translated") ++unsupported;
-    w.begin_object();
-    w.field("cl_file", k.cl_file);
-    w.field("cuda_name", k.cuda_name);
-    w.field("exceeds_target_limits", k.exceeds_target_limits);
-    w.field("file", k.file);
-    w.field("line", k.line);
-    w.field("name", k.name);
-    w.field("original_param_count", k.original_param_count);
-    w.field("packed", k.packed);
-    w.field("param_bytes", k.param_bytes);
-    w.field("param_count", k.param_count);
-    w.field("reason", k.reason);
-    w.field("status", k.status);
-    w.end_object();
-  }
-  w.end_array();
-  w.key("provenance");
-  w.begin_object();
-  std::vector<const EmittedDocument*> sorted;
-  for (const EmittedDocument& d : docs) sorted.push_back(&d);
-  std::sort(sorted.begin(), sorted.end(),
-            [](const EmittedDocument* a, const EmittedDocument* b) { return a->path < b->path; });
-  std::string record;
-  for (const EmittedDocument* d : sorted) {
-    w.key(d->path);
-    w.begin_array();
-    std::string source_file;
-    JsonWriter::append_string(&source_file, d->source_file);
-    for (const ProvenanceRecord& r : d->provenance) {
-      // Compact, one record per line: a large export has hundreds of thousands of them.
-      record.clear();
-      record += "{\"output\": {\"begin\": ";
-      append_number(&record, r.output.begin);
-      record += ", \"end\": ";
-      append_number(&record, r.output.end);
-      record += ", \"line\": ";
-      append_number(&record, static_cast<std::size_t>(r.output_line));
-      record += "}, \"rule\": ";
-      JsonWriter::append_string(&record, r.rule);
-      if (r.has_source) {
-        record += ", \"source\": {\"begin\": ";
-        append_number(&record, r.source.begin);
-        record += ", \"end\": ";
-        append_number(&record, r.source.end);
-        record += ", \"line\": ";
-        append_number(&record, static_cast<std::size_t>(r.source_line));
-        record += "}";
-      }
-      record += ", \"source_file\": ";
-      record += source_file;
-      record += "}";
-      w.raw(record);
-    }
-    w.end_array();
-  }
-  w.end_object();
-  w.field("report_version", 1);
-  w.key("rules");
-  w.begin_object();
-  for (const auto& [id, n] : hits) w.field(id, n);
-  w.end_object();
-  w.key("rules_never_fired");
-  w.begin_array();
-  for (const auto& [id, n] : hits) {
-    if (n == 0) w.value(id);
-  }
-  w.end_array();
-  w.field("ruleset", ruleset.name);
-  w.key("summary");
-  w.begin_object();
-  w.field("errors", errors);
-  w.field("files", files.size());
-  w.field("kernels", kernels.size());
-  w.field("kernels_unsupported", unsupported);
-  w.field("kernels_unverified", unverified);
-  w.field("notes", notes);
-  w.field("translation_units", translation_units);
-  w.field("warnings", warnings);
-  w.end_object();
-  w.field("target", target.name);
-  w.end_object();
-  return w.take();
-}
 
 struct Loaded {
   std::unique_ptr<Ruleset> ruleset;
@@ -612,7 +316,10 @@ void translate_tu(const fs::path& root, const RuleEngine& engine, const TargetPr
 Translation translate_export(const std::string& export_dir, const Ruleset& ruleset,
                              const TargetProfile& target, bool with_diff, const OutputSink& sink,
                              const RunControl& control) {
-  const BuildCheck* check = control.check;
+  VerificationClock clock;
+  const BuildCheck timed_check =
+      control.check != nullptr ? clock.timed(*control.check) : BuildCheck{};
+  const BuildCheck* check = control.check != nullptr ? &timed_check : nullptr;
   Translation t;
   Inventory inv = take_inventory(export_dir);
   t.diagnostics = inv.diagnostics;
@@ -841,8 +548,11 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
                                     return format_diagnostic(a) == format_diagnostic(b);
                                   }),
                       t.diagnostics.end());
+  t.verification = clock.total();
+  const bool verified = t.verification.cl_builds > 0 || t.verification.cpp_compiles > 0;
   t.report_json = build_report(export_name_of(export_dir), ruleset, target, records, t.kernels,
-                               t.diagnostics, hits, docs, t.translation_units);
+                               t.diagnostics, hits, docs, t.translation_units,
+                               verified ? &t.verification : nullptr);
   put(OutputFile{"gc2cl-report.json", t.report_json});
   t.rule_hits = hits;
   for (const FileRecord& r : records) t.file_outputs.emplace_back(r.source, r.outputs);
@@ -944,16 +654,20 @@ CommandResult run_translate(const TranslateOptions& options) {
     const std::string cxx = env_cxx != nullptr && *env_cxx != '\0' ? env_cxx : "c++";
     if (options.dry_run) {
       if (required) skipped("--check with --dry-run: the .cpp files are not written, their compile was skipped");
-    } else if (!run_process({cxx, "--version"}).ran) {
+    } else if (const ProcessResult version = run_process({cxx, "--version"}); !version.ran) {
       skipped(flag + "no C++ compiler '" + cxx + "' (set CXX): the compile of the .cpp files was skipped");
     } else {
       check.out_prefix = writer.tmp_dir();
       const std::string include = helper_runtime_dir("include");
       const std::vector<std::string> header_dirs = export_header_dirs(options.export_dir);
-      check.compile_cpp = [&writer, cxx, include, header_dirs](const std::string& cpp_rel,
-                                                               std::string* output) {
+      auto pch = std::make_shared<HelperPch>(cxx, version.output, include,
+                                             std::vector<std::string>{"-std=c++17"});
+      check.compile_cpp = [&writer, cxx, include, header_dirs, pch](const std::string& cpp_rel,
+                                                                    std::string* output) {
         const std::string tmp = writer.tmp_dir();
-        std::vector<std::string> argv = {cxx, "-std=c++17", "-fsyntax-only", "-I", tmp};
+        std::vector<std::string> argv = {cxx, "-std=c++17", "-fsyntax-only"};
+        if (!pch->dir().empty()) argv.insert(argv.end(), {"-I", pch->dir()});
+        argv.insert(argv.end(), {"-I", tmp});
         for (const std::string& d : header_dirs) {
           argv.push_back("-I");
           argv.push_back(d == "." ? tmp : tmp + "/" + d);
@@ -970,15 +684,6 @@ CommandResult run_translate(const TranslateOptions& options) {
   RunControl control;
   control.check = &check;
   control.jobs = options.jobs;
-  std::mutex device_mutex;  // one OpenCL build at a time (the stderr silencing is process-wide)
-  if (check.build_cl) {
-    check.build_cl = [inner = check.build_cl, &device_mutex](const std::string& text,
-                                                           const std::string& cl_rel,
-                                                           std::string* log) {
-      std::lock_guard<std::mutex> lock(device_mutex);
-      return inner(text, cl_rel, log);
-    };
-  }
   int last_shown = -1;
   if (options.progress && options.noise != TranslateOptions::Noise::Quiet) {
     control.progress = [&last_shown](std::size_t done, std::size_t total) {
@@ -991,10 +696,14 @@ CommandResult run_translate(const TranslateOptions& options) {
       std::fflush(stderr);
     };
   }
-  Translation t = write_error.empty()
-                      ? translate_export(options.export_dir, *loaded.ruleset, loaded.target,
-                                         !options.diff_path.empty(), sink, control)
-                      : Translation{};
+  Translation t;
+  if (write_error.empty()) {
+    std::unique_ptr<CompilerChatterFilter> chatter;  // PoCL's "N warnings generated." lines
+    if (check.build_cl) chatter = std::make_unique<CompilerChatterFilter>();
+    t = translate_export(options.export_dir, *loaded.ruleset, loaded.target,
+                         !options.diff_path.empty(), sink, control);
+  }
+  const std::string verify_time = verification_line(t.verification, options.jobs);
   if (t.failed) {  // nothing was emitted, so nothing went unverified
     t.diagnostics.erase(std::remove_if(t.diagnostics.begin(), t.diagnostics.end(),
                                        [](const Diagnostic& d) {
@@ -1013,6 +722,7 @@ CommandResult run_translate(const TranslateOptions& options) {
   if (options.dry_run) {
     result.out = summary_line(t, "would translate") + "\ngc2cl: --dry-run: nothing written (" +
                  std::to_string(t.file_count) + " files)\n";
+    if (!verify_time.empty()) result.out += verify_time + "\n";
     if (options.noise == TranslateOptions::Noise::Verbose) result.out = verbose_lines(t) + result.out;
   } else {
     if (write_error.empty()) write_error = writer.commit();
@@ -1030,6 +740,7 @@ CommandResult run_translate(const TranslateOptions& options) {
     }
     result.out = summary_line(t, "translated") + "\ngc2cl: wrote " + std::to_string(t.file_count) +
                  " files to " + options.out_dir + " (report: gc2cl-report.json)\n";
+    if (!verify_time.empty()) result.out += verify_time + "\n";
     if (options.noise == TranslateOptions::Noise::Verbose) result.out = verbose_lines(t) + result.out;
   }
   const auto build_failures =

@@ -51,6 +51,14 @@ struct CommandResult {
   std::vector<Diagnostic> diagnostics;   // for stderr, in order
 };
 
+// Time spent verifying, summed over the builds (over the threads with --jobs N).
+struct VerificationTime {
+  int cl_builds = 0;        // OpenCL builds, isolation rounds included
+  double cl_seconds = 0;
+  int cpp_compiles = 0;
+  double cpp_seconds = 0;
+};
+
 // One translated export, in memory (what `translate` writes and `scan` prints).
 struct Translation {
   bool failed = false;                   // a rule application or input error: nothing may be written
@@ -62,6 +70,7 @@ struct Translation {
   std::vector<Diagnostic> diagnostics;   // sorted by file, line, col
   std::vector<KernelRecord> kernels;
   std::string unverified_reason;         // why kernels are "unverified" ("" when they were built)
+  VerificationTime verification;         // with a BuildCheck
   int translation_units = 0;
   std::map<std::string, int> rule_hits;  // every rule id, 0 when it never fired
   std::vector<std::pair<std::string, std::vector<std::string>>> file_outputs;  // source -> outputs

@@ -74,6 +74,10 @@ gc2cl: translated 1 translation unit, 2 kernels (1 translated, 1 unsupported); 2
 gc2cl: wrote 5 files to out2 (report: gc2cl-report.json)
 gc2cl: --check: 2 build errors in the emitted code
 X
+# How long verifying took: one line (1 whole-file build, 1 after the cut), then the same stdout.
+grep -q '^gc2cl: verification took: 2 OpenCL builds [0-9.]* s, 1 C++ compile [0-9.]* s$' got2.out \
+  && pass "--check: stdout says how long verifying took" || { fail "--check: verification time"; cat got2.out; }
+sed -i '/^gc2cl: verification took: /d' got2.out
 same "--check: stdout" want2.out got2.out
 python3 - out2/gc2cl-report.json <<'PY' && pass "report: kernel2 unsupported with the build error" || fail "report"
 import json, sys
@@ -85,6 +89,8 @@ assert k["scale_kernel2"]["reason"] == ("the OpenCL build fails: scale.cl:21:12:
                                         "undeclared identifier 'not_an_opencl_function'"), k
 assert k["scale_kernel2"]["cl_file"] == ""
 assert r["summary"]["kernels_unsupported"] == 1
+v = r["verification"]
+assert (v["cl_builds"], v["cpp_compiles"]) == (2, 1), v
 codes = [(d["code"], d["file"], d["line"]) for d in r["diagnostics"]]
 assert codes == [("GC2CL-E060", "scale.cu", 34), ("GC2CL-W208", "scale.cu", 46),
                  ("GC2CL-E061", "scale.cu", 48)], codes
@@ -102,6 +108,7 @@ diff -r out2 out3 >/dev/null && pass "--check output is deterministic" || fail "
 rc=$?
 [ $rc -eq 0 ] && pass "default with build errors: exit 0" || fail "default: exit $rc"
 same "default: stderr as with --check" want2.err got5.err
+sed -i '/^gc2cl: verification took: /d' got5.out
 sed -e 's/out2/out5/' -e 's/--check: 2 build errors/verification: 2 build errors/' want2.out >want5.out
 same "default: stdout" want5.out got5.out
 diff -r -x gc2cl-report.json out2 out5 >/dev/null && pass "default: same files as --check" || fail "default: files differ from --check"

@@ -29,6 +29,8 @@ for exp in "${exports[@]}"; do
     "$gc2cl" translate "$exp" -o "$work/out" --target "$target" --jobs $j --diff "$work/d$j.diff" \
       --sarif "$work/s$j.sarif" >"$work/o$j.txt" 2>"$work/e$j.txt"
     echo "rc=$?" >>"$work/o$j.txt"
+    # The time spent verifying differs from run to run: the only part that may.
+    sed -i '/^gc2cl: verification took: /d' "$work/o$j.txt"
     rm -rf "$work/out$j" && mv "$work/out" "$work/out$j"
   done
   ok=1
@@ -68,7 +70,8 @@ rm -rf "$work/v"
 grep -qx 'gc2cl: frenet_planner.cu -> frenet_planner.cpp frenet_planner.cl' "$work/v.out" &&
   pass "--verbose: per-file line" || fail "--verbose: no per-file line"
 grep -q '^gc2cl: rules: [0-9]* of [0-9]* fired$' "$work/v.out" && pass "--verbose: rule summary" || fail "--verbose: no rule summary"
-tail -2 "$work/v.out" | head -1 | grep -q '^gc2cl: translated ' && pass "--verbose: summary last" || fail "--verbose: summary"
+grep -v '^gc2cl: verification took: ' "$work/v.out" | tail -2 | head -1 | grep -q '^gc2cl: translated ' &&
+  pass "--verbose: summary last" || fail "--verbose: summary"
 # Not a terminal: no progress line (no carriage return anywhere).
 grep -q $'\r' "$work/e1.txt" "$work/v.err" && fail "progress line written to a non-terminal" || pass "no progress line off a terminal"
 if command -v script >/dev/null; then

@@ -1,0 +1,94 @@
+#include "pipeline/host_pch.h"
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "file_bytes.h"
+#include "pipeline/build_check.h"
+
+namespace gc2cl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h ^ 0xff;  // a separator, so that ("ab", "c") and ("a", "bc") differ
+}
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? v : "";
+}
+
+}  // namespace
+
+std::string gc2cl_cache_dir() {
+  if (!env("GC2CL_CACHE_DIR").empty()) return env("GC2CL_CACHE_DIR");
+  if (!env("XDG_CACHE_HOME").empty()) return env("XDG_CACHE_HOME") + "/gc2cl";
+  if (!env("HOME").empty()) return env("HOME") + "/.cache/gc2cl";
+  return "";
+}
+
+HelperPch::HelperPch(std::string cxx, std::string cxx_version, std::string helper_include,
+                     std::vector<std::string> flags)
+    : m_cxx(std::move(cxx)),
+      m_version(std::move(cxx_version)),
+      m_include(std::move(helper_include)),
+      m_flags(std::move(flags)) {}
+
+const std::string& HelperPch::dir() {
+  std::call_once(m_once, [this] { m_dir = make(); });
+  return m_dir;
+}
+
+std::string HelperPch::make() const {
+  // clang looks for a PCH only with -include-pch; its --version says so.
+  if (m_version.find("Free Software Foundation") == std::string::npos ||
+      m_version.find("clang") != std::string::npos) {
+    return "";
+  }
+  const std::string cache = gc2cl_cache_dir();
+  const std::string header = m_include + "/opencl_helper.h";
+  std::string bytes;
+  if (cache.empty() || !read_file(header, &bytes)) return "";
+  std::uint64_t key = 14695981039346656037ull;
+  key = fnv1a(key, m_cxx);
+  key = fnv1a(key, m_version);
+  for (const std::string& f : m_flags) key = fnv1a(key, f);
+  key = fnv1a(key, bytes);
+  char name[40];
+  std::snprintf(name, sizeof name, "pch-%016llx", static_cast<unsigned long long>(key));
+  const fs::path dir = fs::path(cache) / name;
+  std::error_code ec;
+  if (fs::is_regular_file(dir / "opencl_helper.h.gch", ec)) return dir.string();
+  // Made in a folder of this process's own, then renamed into place: a run beside this one
+  // never sees half a file.
+  const fs::path tmp = fs::path(cache) / (std::string(name) + ".tmp-" + std::to_string(getpid()));
+  fs::create_directories(tmp, ec);
+  if (ec) return "";
+  std::vector<std::string> argv = {m_cxx};
+  argv.insert(argv.end(), m_flags.begin(), m_flags.end());
+  argv.insert(argv.end(), {"-x", "c++-header", header, "-o", (tmp / "opencl_helper.h.gch").string()});
+  const ProcessResult p = run_process(argv);
+  if (!p.ran || p.status != 0) {
+    fs::remove_all(tmp, ec);
+    return "";
+  }
+  fs::rename(tmp, dir, ec);
+  if (ec) {  // another run put it there first
+    fs::remove_all(tmp, ec);
+    if (!fs::is_regular_file(dir / "opencl_helper.h.gch", ec)) return "";
+  }
+  return dir.string();
+}
+
+}  // namespace gc2cl
