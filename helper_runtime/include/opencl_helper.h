@@ -211,6 +211,9 @@ struct RuntimeInfo {
   unsigned clusters = 1;  // sub-devices a launch is spread over (GC2CL_CLUSTERS)
   WaitStrategy wait = WaitStrategy::block;
   bool profiling = false;
+  // The device's memory is the host's (CL_DEVICE_HOST_UNIFIED_MEMORY, GC2CL_HOST_MAPPED not 0): a
+  // copy while nothing is queued is a memcpy through a mapping of the buffer, not a command.
+  bool host_mapped = false;
   std::string build_options;
 };
 cudaError_t runtime_info(RuntimeInfo* info);

@@ -114,6 +114,9 @@ cudaError_t create_cl_setup(const RuntimeConfig& config, ClSetup* out) {
   cl_uint address_bits = 64;
   clGetDeviceInfo(s.root_device, CL_DEVICE_ADDRESS_BITS, sizeof address_bits, &address_bits, nullptr);
   s.address_bits = address_bits == 32 ? 32U : 64U;
+  cl_bool unified = CL_FALSE;
+  clGetDeviceInfo(s.root_device, CL_DEVICE_HOST_UNIFIED_MEMORY, sizeof unified, &unified, nullptr);
+  s.host_unified_memory = unified == CL_TRUE;
   cl_int err = CL_SUCCESS;
 
   if (config.clusters > 1) {

@@ -26,6 +26,7 @@ struct ClSetup {
   std::string platform_version;
   size_t base_address_align = 128;  // bytes; sub-buffer offsets must be multiples of it
   unsigned address_bits = 64;       // CL_DEVICE_ADDRESS_BITS: the device's size_t
+  bool host_unified_memory = false; // CL_DEVICE_HOST_UNIFIED_MEMORY (PoCL's CPU device)
   bool profiling = false;
 };
 

@@ -1,6 +1,7 @@
 #include "cl_memory.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <string>
 
@@ -16,7 +17,8 @@ constexpr size_t k_staging_cap = 64 * 1024 * 1024;  // synchronise rather than s
 }  // namespace
 
 ClStream::ClStream(cl_context context, std::vector<cl_command_queue> queues, WaitStrategy wait,
-                   bool profiling, size_t base_address_align, bool flush_launches, unsigned address_bits)
+                   bool profiling, size_t base_address_align, bool flush_launches, unsigned address_bits,
+                   bool host_mapped)
     : m_context(context),
       m_queues(std::move(queues)),
       m_q0(m_queues.front()),
@@ -26,10 +28,14 @@ ClStream::ClStream(cl_context context, std::vector<cl_command_queue> queues, Wai
       m_align(base_address_align ? base_address_align : 1),
       m_flush_launches(flush_launches),
       m_chunks(m_queues.size()),
-      m_address_bits(address_bits) {}
+      m_address_bits(address_bits),
+      m_host_mapped(host_mapped) {}
 
 ClStream::~ClStream() {
   synchronize();
+  for (auto& [buffer, host] : m_mapped) clEnqueueUnmapMemObject(m_q0, buffer, host, 0, nullptr, nullptr);
+  if (!m_mapped.empty()) clFinish(m_q0);
+  m_mapped.clear();
   for (auto& entry : m_sub_buffers)
     for (auto& sub : entry.second) clReleaseMemObject(sub.second);
   m_sub_buffers.clear();
@@ -65,6 +71,7 @@ void ClStream::collect_profile() {
 }
 
 void ClStream::queue_drained() {
+  m_done = m_seq;
   for (StagingBlock& b : m_staging) b.used = 0;
   m_staged_bytes = 0;
   if (m_multi) {
@@ -74,12 +81,42 @@ void ClStream::queue_drained() {
   if (m_profiling) collect_profile();
 }
 
-cudaError_t ClStream::synchronize() {
+unsigned char* ClStream::idle_mapping(cl_mem buffer) {
+  if (!m_host_mapped || m_external > m_done) return nullptr;
+  const auto use = m_last_use.find(buffer);
+  if (use != m_last_use.end() && use->second > m_done) return nullptr;
+  auto it = m_mapped.find(buffer);
+  if (it != m_mapped.end()) return it->second;
+  if (!queue_idle()) return nullptr;  // a blocking map would wait for the queue's commands
+  size_t size = 0;
+  if (clGetMemObjectInfo(buffer, CL_MEM_SIZE, sizeof size, &size, nullptr) != CL_SUCCESS || size == 0) return nullptr;
+  // Mapped for good: on host-unified memory the mapping is the buffer's own storage, which the
+  // device's kernels use in place. The queue is idle, so the blocking map waits for nothing.
+  cl_int err = CL_SUCCESS;
+  void* host = clEnqueueMapBuffer(m_q0, buffer, CL_TRUE, CL_MAP_READ | CL_MAP_WRITE, 0, size, 0, nullptr, nullptr,
+                                  &err);
+  if (err != CL_SUCCESS || host == nullptr) return nullptr;
+  return m_mapped.emplace(buffer, static_cast<unsigned char*>(host)).first->second;
+}
+
+void ClStream::host_copy_done(const char* name, uint64_t bytes, double ms) {
+  if (m_profiling) m_profile.add(ProfileKind::transfer, name, ms, bytes);
+}
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+cudaError_t ClStream::synchronize() { return drain("cudaDeviceSynchronize"); }
+
+cudaError_t ClStream::drain(const char* what) {
   cudaError_t e = cudaSuccess;
   if (m_multi) {
-    e = wait_for_events(m_wait, wait_count(), wait_list(), "cudaDeviceSynchronize");
+    e = wait_for_events(m_wait, wait_count(), wait_list(), what);
   } else {
-    e = finish_queue(m_wait, m_q0, "cudaDeviceSynchronize");
+    e = finish_queue(m_wait, m_q0, what);
   }
   queue_drained();
   return e;
@@ -105,7 +142,19 @@ unsigned char* ClStream::stage(const void* src, size_t bytes) {
   return p;
 }
 
-cudaError_t ClStream::enqueue_write(cl_mem dst, size_t offset, const void* src, size_t bytes, const char* name) {
+cudaError_t ClStream::enqueue_write(cl_mem dst, size_t offset, const void* src, size_t bytes, const char* name,
+                                    bool may_map) {
+  // Only while the queue is busy: on an idle queue the write goes as a command, which wakes the
+  // implementation's worker threads ahead of the launch that usually follows (measured: a memcpy
+  // there made the overhead bench's write-launch-read cycle ~20% slower, the launch then waking
+  // them); while the queue is busy they are awake anyway.
+  if (unsigned char* host = may_map && !queue_idle() ? idle_mapping(dst) : nullptr) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::memcpy(host + offset, src, bytes);
+    host_copy_done(name, bytes, ms_since(t0));
+    return cudaSuccess;
+  }
+  if (m_host_mapped) command({dst});
   const bool staged = bytes <= k_stage_limit;
   if (staged && m_staged_bytes + bytes > k_staging_cap) {
     const cudaError_t e = synchronize();
@@ -139,9 +188,14 @@ cudaError_t ClStream::enqueue_write(cl_mem dst, size_t offset, const void* src, 
 
 cudaError_t ClStream::create_buffer(size_t bytes, BufferHandle* out) {
   cl_int err = CL_SUCCESS;
-  cl_mem m = clCreateBuffer(m_context, CL_MEM_READ_WRITE, bytes, nullptr, &err);
+  // Host-visible storage where the host may map it (idle_mapping): the same memory on such a device.
+  const cl_mem_flags flags = CL_MEM_READ_WRITE | (m_host_mapped ? CL_MEM_ALLOC_HOST_PTR : 0);
+  cl_mem m = clCreateBuffer(m_context, flags, bytes, nullptr, &err);
   if (!m) return cl_fail("cudaMalloc(" + std::to_string(bytes) + "): clCreateBuffer", err);
   *out = m;
+  // Mapped now while the queue is idle (cudaMalloc usually comes before the work): later, a
+  // first map would have to wait for a moment when it is.
+  if (m_host_mapped && queue_idle()) idle_mapping(m);
   return cudaSuccess;
 }
 
@@ -152,24 +206,39 @@ void ClStream::release_buffer(BufferHandle buffer) {
     for (auto& sub : it->second) clReleaseMemObject(sub.second);
     m_sub_buffers.erase(it);
   }
+  auto mapped = m_mapped.find(m);
+  if (mapped != m_mapped.end()) {
+    clEnqueueUnmapMemObject(m_q0, m, mapped->second, 0, nullptr, nullptr);
+    m_mapped.erase(mapped);
+    command({});
+  }
+  m_last_use.erase(m);  // the handle may come back for another buffer
   // OpenCL keeps the storage alive until the commands already queued on it complete.
   clReleaseMemObject(m);
 }
 
 cudaError_t ClStream::write(BufferHandle dst, size_t offset, const void* src, size_t bytes) {
-  return enqueue_write(static_cast<cl_mem>(dst), offset, src, bytes, "HtoD");
+  return enqueue_write(static_cast<cl_mem>(dst), offset, src, bytes, "HtoD", true);
 }
 
 cudaError_t ClStream::write_args(cl_mem dst, const void* src, size_t bytes) {
-  return enqueue_write(dst, 0, src, bytes, "HtoD(args)");
+  // Argument buffers belong to kernels, which release them without the stream: never mapped.
+  return enqueue_write(dst, 0, src, bytes, "HtoD(args)", false);
 }
 
 cudaError_t ClStream::read(BufferHandle src, size_t offset, void* dst, size_t bytes) {
+  if (unsigned char* host = idle_mapping(static_cast<cl_mem>(src))) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::memcpy(dst, host + offset, bytes);
+    host_copy_done("DtoH", bytes, ms_since(t0));
+    return cudaSuccess;
+  }
   cl_event ev = nullptr;
   // `block` lets the implementation wait inside a blocking read (its cheapest path); `poll`
   // enqueues without blocking and spins on the event.
   const bool blocking = m_wait == WaitStrategy::block;
   const bool want_event = !blocking || m_profiling;
+  if (m_host_mapped) command({static_cast<cl_mem>(src)});
   cl_int err = clEnqueueReadBuffer(m_q0, static_cast<cl_mem>(src), blocking ? CL_TRUE : CL_FALSE, offset, bytes, dst,
                                    wait_count(), wait_list(), want_event ? &ev : nullptr);
   if (err != CL_SUCCESS) {
@@ -198,6 +267,7 @@ cudaError_t ClStream::read(BufferHandle src, size_t offset, void* dst, size_t by
 }
 
 cudaError_t ClStream::copy(BufferHandle src, size_t src_offset, BufferHandle dst, size_t dst_offset, size_t bytes) {
+  if (m_host_mapped) command({static_cast<cl_mem>(src), static_cast<cl_mem>(dst)});
   cl_event ev = nullptr;
   const cl_int err = clEnqueueCopyBuffer(m_q0, static_cast<cl_mem>(src), static_cast<cl_mem>(dst), src_offset,
                                          dst_offset, bytes, wait_count(), wait_list(), needs_event() ? &ev : nullptr);
@@ -208,6 +278,13 @@ cudaError_t ClStream::copy(BufferHandle src, size_t src_offset, BufferHandle dst
 }
 
 cudaError_t ClStream::fill(BufferHandle dst, size_t offset, unsigned char value, size_t bytes) {
+  if (unsigned char* host = !queue_idle() ? idle_mapping(static_cast<cl_mem>(dst)) : nullptr) {  // as a write
+    const auto t0 = std::chrono::steady_clock::now();
+    std::memset(host + offset, value, bytes);
+    host_copy_done("memset", bytes, ms_since(t0));
+    return cudaSuccess;
+  }
+  if (m_host_mapped) command({static_cast<cl_mem>(dst)});
   cl_event ev = nullptr;
   const cl_int err = clEnqueueFillBuffer(m_q0, static_cast<cl_mem>(dst), &value, 1, offset, bytes, wait_count(),
                                          wait_list(), needs_event() ? &ev : nullptr);
@@ -217,7 +294,12 @@ cudaError_t ClStream::fill(BufferHandle dst, size_t offset, unsigned char value,
   return cudaSuccess;
 }
 
-cudaError_t ClStream::enqueue_kernel(cl_kernel kernel, const NdRange& range, const char* name) {
+cudaError_t ClStream::enqueue_kernel(cl_kernel kernel, const NdRange& range, const char* name,
+                                     const std::vector<cl_mem>& uses) {
+  if (m_host_mapped) {
+    command({});
+    for (cl_mem m : uses) m_last_use[m] = m_seq;
+  }
   if (!m_multi) {
     cl_event ev = nullptr;
     const cl_int err = clEnqueueNDRangeKernel(m_q0, kernel, range.work_dim, nullptr, range.global, range.local, 0,

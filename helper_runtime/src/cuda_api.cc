@@ -162,6 +162,7 @@ cudaError_t runtime_info(RuntimeInfo* info) {
   info->clusters = static_cast<unsigned>(rt.setup().devices.size());
   info->wait = rt.config().wait;
   info->profiling = rt.setup().profiling;
+  info->host_mapped = rt.config().host_mapped && rt.setup().host_unified_memory;
   info->build_options = rt.programs().base_options();
   if (!rt.config().extra_build_options.empty()) info->build_options += " " + rt.config().extra_build_options;
   return cudaSuccess;

@@ -63,7 +63,7 @@ int other_arg_in(Runtime& rt, std::initializer_list<KernelArg> args, unsigned in
 }
 
 cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelArg> args,
-                     std::vector<StagedArg>* staged) {
+                     std::vector<StagedArg>* staged, std::vector<cl_mem>* uses) {
   unsigned index = 0;
   for (const KernelArg& a : args) {
     cl_int err = CL_SUCCESS;
@@ -88,6 +88,7 @@ cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelAr
           }
           const size_t offset = address - alloc->base;
           m = static_cast<cl_mem>(alloc->buffer);
+          uses->push_back(m);
           if (offset != 0 && offset % rt.stream().base_address_align() != 0) {
             // A staged copy is only equivalent to the original when no other argument reaches the
             // same allocation (the kernel would see two diverging copies of it).
@@ -159,8 +160,10 @@ void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block
     return;
   }
   std::vector<StagedArg> staged;
-  if (set_args(rt, *k, args, &staged) != cudaSuccess) return;
-  if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str()) != cudaSuccess) return;
+  std::vector<cl_mem> uses;  // the allocations the kernel reaches: not idle until it completes
+  uses.reserve(args.size());
+  if (set_args(rt, *k, args, &staged, &uses) != cudaSuccess) return;
+  if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str(), uses) != cudaSuccess) return;
   for (const StagedArg& st : staged) {
     if (rt.stream().copy(st.copy, 0, st.parent, st.offset, st.bytes) != cudaSuccess) return;
   }

@@ -44,7 +44,8 @@ cudaError_t Runtime::initialize() {
   // other implementations may hold commands until a flush.
   const bool pocl = m_setup.platform_name.find("Portable Computing Language") != std::string::npos;
   m_stream = std::make_unique<ClStream>(m_setup.context, m_setup.queues, config.wait, m_setup.profiling,
-                                        m_setup.base_address_align, !pocl, m_setup.address_bits);
+                                        m_setup.base_address_align, !pocl, m_setup.address_bits,
+                                        config.host_mapped && m_setup.host_unified_memory);
   m_memory = std::make_unique<DeviceMemory>(*m_stream, m_space, config.buffer_pool_mb << 20);
   m_programs = std::make_unique<ProgramCache>(m_setup.context, m_setup.devices, config, m_setup.platform_name);
   m_ready = true;

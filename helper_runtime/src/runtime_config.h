@@ -20,6 +20,9 @@ struct RuntimeConfig {
   bool program_binary = false;  // GC2CL_PROGRAM_BINARY=1
   bool save_binary = false;     // GC2CL_SAVE_BINARY=1
   std::string extra_build_options;  // GC2CL_BUILD_OPTIONS, appended after the defaults
+  // GC2CL_HOST_MAPPED=0 keeps every copy on the queue even where the device's memory is the
+  // host's (CL_DEVICE_HOST_UNIFIED_MEMORY), where idle-queue copies are otherwise a memcpy.
+  bool host_mapped = true;
   size_t buffer_pool_mb = 256;  // GC2CL_BUFFER_POOL_MB: freed device memory kept for reuse (0 = none)
 };
 

@@ -173,6 +173,77 @@ TEST_CASE("GC2CL_CLUSTERS larger than the compute units is a clear error", "[cl]
   cudaGetLastError();
 }
 
+TEST_CASE("copies through the host mapping give what copies on the queue give", "[cl][mapped]") {
+  std::vector<double> queued, mapped, mapped_two;
+  {
+    ScopedEnv env({{"GC2CL_HOST_MAPPED", "0"}});
+    gc2cl::RuntimeInfo info;
+    REQUIRE(gc2cl::runtime_info(&info) == cudaSuccess);
+    CHECK_FALSE(info.host_mapped);
+    queued = workload();
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+  }
+  {
+    ScopedEnv env({{"GC2CL_HOST_MAPPED", "1"}});
+    gc2cl::RuntimeInfo info;
+    REQUIRE(gc2cl::runtime_info(&info) == cudaSuccess);
+    // PoCL's CPU device reports CL_DEVICE_HOST_UNIFIED_MEMORY; other devices keep the queue.
+    if (info.platform_name.find("Portable Computing Language") != std::string::npos &&
+        info.device_name.find("pthread") != std::string::npos) {
+      CHECK(info.host_mapped);
+    }
+    if (!info.host_mapped) WARN("the device's memory is not the host's: both runs take the queue");
+    mapped = workload();
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+    // Idle-queue copies in every order: write, memset, launch, read twice, write over, read.
+    const int n = 1000;
+    std::vector<double> a(n, 2.0), back(n, 0.0), again(n, 0.0);
+    double* g = nullptr;
+    REQUIRE(cudaMalloc(&g, n * sizeof(double)) == cudaSuccess);
+    REQUIRE(cudaDeviceSynchronize() == cudaSuccess);
+    REQUIRE(cudaMemset(g, 0, n * sizeof(double)) == cudaSuccess);
+    REQUIRE(cudaMemcpy(g + 10, a.data(), 100 * sizeof(double), cudaMemcpyHostToDevice) == cudaSuccess);
+    gc2cl::launch(k_test_program, "scale", dim3(16U), dim3(64U),
+                  {gc2cl::global_arg(g), gc2cl::scalar_arg<double>(1.5), gc2cl::scalar_arg<int>(n)});
+    REQUIRE(cudaMemcpy(back.data(), g, n * sizeof(double), cudaMemcpyDeviceToHost) == cudaSuccess);
+    REQUIRE(cudaMemcpy(again.data(), g, n * sizeof(double), cudaMemcpyDeviceToHost) == cudaSuccess);
+    CHECK(back == again);
+    CHECK(back[9] == 0.0);
+    CHECK(back[10] == 3.0);
+    CHECK(back[109] == 3.0);
+    CHECK(back[110] == 0.0);
+    REQUIRE(cudaMemcpy(g, a.data(), n * sizeof(double), cudaMemcpyHostToDevice) == cudaSuccess);
+    gc2cl::launch(k_test_program, "scale", dim3(16U), dim3(64U),
+                  {gc2cl::global_arg(g), gc2cl::scalar_arg<double>(0.5), gc2cl::scalar_arg<int>(n)});
+    REQUIRE(cudaMemcpy(back.data(), g, n * sizeof(double), cudaMemcpyDeviceToHost) == cudaSuccess);
+    CHECK(back == std::vector<double>(n, 1.0));
+    // While a kernel runs on x: a copy to y (which nothing queued uses) may bypass the queue, one
+    // to x must come after the kernel (its result is overwritten, not mixed in).
+    double *x = nullptr, *y = nullptr;
+    REQUIRE(cudaMalloc(&x, 256 * sizeof(double)) == cudaSuccess);
+    REQUIRE(cudaMalloc(&y, n * sizeof(double)) == cudaSuccess);
+    REQUIRE(cudaMemset(x, 0, 256 * sizeof(double)) == cudaSuccess);
+    gc2cl::launch(k_test_program, "busy", 4U, 64U, {gc2cl::global_arg(x), gc2cl::scalar_arg<int>(200000)});
+    REQUIRE(cudaMemcpy(y, a.data(), n * sizeof(double), cudaMemcpyHostToDevice) == cudaSuccess);
+    const std::vector<double> sevens(256, 7.0);
+    REQUIRE(cudaMemcpy(x, sevens.data(), 256 * sizeof(double), cudaMemcpyHostToDevice) == cudaSuccess);
+    gc2cl::launch(k_test_program, "scale", dim3(16U), dim3(64U),
+                  {gc2cl::global_arg(y), gc2cl::scalar_arg<double>(4.0), gc2cl::scalar_arg<int>(n)});
+    std::vector<double> xs(256, 0.0);
+    REQUIRE(cudaMemcpy(xs.data(), x, 256 * sizeof(double), cudaMemcpyDeviceToHost) == cudaSuccess);
+    REQUIRE(cudaMemcpy(back.data(), y, n * sizeof(double), cudaMemcpyDeviceToHost) == cudaSuccess);
+    CHECK(xs == sevens);
+    CHECK(back == std::vector<double>(n, 8.0));
+    REQUIRE(cudaFree(x) == cudaSuccess);
+    REQUIRE(cudaFree(y) == cudaSuccess);
+    REQUIRE(cudaFree(g) == cudaSuccess);
+    mapped_two = workload();  // buffers reused from the pool, already mapped
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+  }
+  CHECK(queued == mapped);
+  CHECK(queued == mapped_two);
+}
+
 TEST_CASE("both wait strategies give the same results", "[cl][wait]") {
   std::vector<double> block_result, poll_result;
   {

@@ -53,6 +53,7 @@ cl_command_queue* LibraryCall::queue() {
     // A single in-order queue already orders the library's commands after the stream's; with one
     // queue per sub-device the stream's last command may sit on another queue.
     if (rt.setup().queues.size() > 1) rt.stream().synchronize();
+    rt.stream().external_commands();  // the stream's queue is no longer idle
     m_queue = rt.setup().queues.front();
     m_enqueued = true;
   }
