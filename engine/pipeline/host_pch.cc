@@ -4,39 +4,15 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 
 #include "file_bytes.h"
 #include "pipeline/build_check.h"
+#include "pipeline/cache_dir.h"
 
 namespace gc2cl {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes) {
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h ^ 0xff;  // a separator, so that ("ab", "c") and ("a", "bc") differ
-}
-
-std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  return v != nullptr ? v : "";
-}
-
-}  // namespace
-
-std::string gc2cl_cache_dir() {
-  if (!env("GC2CL_CACHE_DIR").empty()) return env("GC2CL_CACHE_DIR");
-  if (!env("XDG_CACHE_HOME").empty()) return env("XDG_CACHE_HOME") + "/gc2cl";
-  if (!env("HOME").empty()) return env("HOME") + "/.cache/gc2cl";
-  return "";
-}
 
 HelperPch::HelperPch(std::string cxx, std::string cxx_version, std::string helper_include,
                      std::vector<std::string> flags)
@@ -60,7 +36,7 @@ std::string HelperPch::make() const {
   const std::string header = m_include + "/opencl_helper.h";
   std::string bytes;
   if (cache.empty() || !read_file(header, &bytes)) return "";
-  std::uint64_t key = 14695981039346656037ull;
+  std::uint64_t key = k_fnv_offset;
   key = fnv1a(key, m_cxx);
   key = fnv1a(key, m_version);
   for (const std::string& f : m_flags) key = fnv1a(key, f);

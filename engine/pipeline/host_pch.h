@@ -12,10 +12,6 @@
 
 namespace gc2cl {
 
-// The cache folder: $GC2CL_CACHE_DIR, else $XDG_CACHE_HOME/gc2cl, else $HOME/.cache/gc2cl ("" when
-// none of them is set).
-std::string gc2cl_cache_dir();
-
 class HelperPch {
  public:
   // `cxx_version`: the compiler's `--version` output; `flags`: the language flags of the check.

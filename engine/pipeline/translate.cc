@@ -22,6 +22,7 @@
 #include "pipeline/compiler_chatter.h"
 #include "pipeline/host_pch.h"
 #include "pipeline/report_json.h"
+#include "pipeline/ruleset_cache.h"
 #include "pipeline/translate_unit.h"
 #include "pipeline/unified_diff.h"
 #include "pipeline/verify_outputs.h"
@@ -110,7 +111,7 @@ struct Loaded {
 Loaded load_rules(const RulesetChoice& choice) {
   Loaded loaded;
   const std::string dir = choice.ruleset_dir.empty() ? builtin_ruleset_dir() : choice.ruleset_dir;
-  RulesetLoadResult r = load_ruleset(dir, choice.extra_rules);
+  RulesetLoadResult r = load_ruleset_cached(dir, choice.extra_rules, choice.ruleset_dir.empty());
   loaded.errors = std::move(r.errors);
   if (loaded.errors.empty()) loaded.ruleset = std::move(r.ruleset);
   return loaded;
