@@ -3,13 +3,16 @@
 
 For every export folder under DIR, runs `gc2cl translate EXPORT -o OUT` with verification off
 (--no-check) and on (the default: every .cl built on the OpenCL device, every .cpp compiled),
-interleaved, --runs times each, one process per run. The verified run is measured twice: with a
-cold PoCL program cache (a fresh POCL_CACHE_DIR per run) and a warm one (a cache the run before
-filled). Prints per export and in total the medians and the ratios default/--no-check, and writes
-the figures as JSON with --json. Optionally times hipify-perl -quiet-warnings on the same .cu files.
+interleaved, --runs times each, one process per run. The verified run is measured twice: "cold",
+with nothing cached (a fresh POCL_CACHE_DIR and GC2CL_CACHE_DIR per run: PoCL's program cache and
+gc2cl's precompiled helper header), and "warm", with caches the run before filled. With
+--compare OLD_GC2CL the same three runs of another gc2cl binary are interleaved with them (before
+and after a change, side by side). Prints per export and in total the medians and the ratios
+default/--no-check, and writes the figures as JSON with --json. Optionally times hipify-perl
+-quiet-warnings on the same .cu files. Extra gc2cl options (e.g. --jobs 2) go after --.
 
   bench/export_latency.py --gc2cl build/release/engine/gc2cl DIR [--runs 5] [--json F]
-                          [--hipify PATH]
+                          [--compare OLD_GC2CL] [--hipify PATH] [--only NN,NN] [-- OPTIONS]
 """
 import argparse
 import json
@@ -42,55 +45,77 @@ def timed(cmd, env=None):
     return time.perf_counter() - t0
 
 
+def measure(t, key, binary, export, out, extra, env):
+    shutil.rmtree(out, ignore_errors=True)
+    t.setdefault(key, []).append(timed([binary, "translate", export, "-o", out, "--quiet"] + extra, env))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("dir")
     ap.add_argument("--gc2cl", required=True)
+    ap.add_argument("--compare", default="")
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--json")
     ap.add_argument("--hipify", default="")
+    ap.add_argument("--only", default="", help="comma-separated export name prefixes")
+    ap.add_argument("extra", nargs="*")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="gc2cl-latency-")
-    warm_cache = os.path.join(work, "warm-cache")
+    binaries = [("", a.gc2cl)] + ([("old_", a.compare)] if a.compare else [])
+    warm = {p: {"POCL_CACHE_DIR": os.path.join(work, p + "warm-pocl"),
+                "GC2CL_CACHE_DIR": os.path.join(work, p + "warm-gc2cl")} for p, _ in binaries}
+    only = [x for x in a.only.split(",") if x]
     rows = []
     for export in exports_under(a.dir):
         name = os.path.basename(export)
+        if only and not any(name.startswith(o) for o in only):
+            continue
         cus = cu_files(export)
-        t = {"no_check": [], "cold": [], "warm": [], "hipify": []}
+        t = {}
         out = os.path.join(work, "out")
         for run in range(a.runs):
-            shutil.rmtree(out, ignore_errors=True)
-            t["no_check"].append(timed([a.gc2cl, "translate", export, "-o", out, "--no-check", "--quiet"]))
-            shutil.rmtree(out, ignore_errors=True)
-            cold = os.path.join(work, "cold-%d" % run)
-            t["cold"].append(timed([a.gc2cl, "translate", export, "-o", out, "--quiet"],
-                                   dict(os.environ, POCL_CACHE_DIR=cold)))
-            shutil.rmtree(cold, ignore_errors=True)
-            shutil.rmtree(out, ignore_errors=True)
-            env = dict(os.environ, POCL_CACHE_DIR=warm_cache)
-            if run == 0:  # fill the cache once before the first warm measurement
-                timed([a.gc2cl, "translate", export, "-o", out, "--quiet"], env)
-                shutil.rmtree(out, ignore_errors=True)
-            t["warm"].append(timed([a.gc2cl, "translate", export, "-o", out, "--quiet"], env))
+            for p, binary in binaries:
+                measure(t, p + "no_check", binary, export, out, a.extra + ["--no-check"], None)
+                cold = {"POCL_CACHE_DIR": os.path.join(work, "cold-pocl"),
+                        "GC2CL_CACHE_DIR": os.path.join(work, "cold-gc2cl")}
+                for d in cold.values():
+                    shutil.rmtree(d, ignore_errors=True)
+                measure(t, p + "cold", binary, export, out, a.extra, dict(os.environ, **cold))
+                env = dict(os.environ, **warm[p])
+                if run == 0:  # fill the caches once before the first warm measurement
+                    measure({}, "fill", binary, export, out, a.extra, env)
+                measure(t, p + "warm", binary, export, out, a.extra, env)
             if a.hipify:
-                t["hipify"].append(sum(timed([a.hipify, "-quiet-warnings", f]) for f in cus))
+                t.setdefault("hipify", []).append(sum(timed([a.hipify, "-quiet-warnings", f]) for f in cus))
         med = {k: statistics.median(v) for k, v in t.items() if v}
         row = {"export": name, "cu_lines": lines_of(cus), **{k + "_s": round(v, 4) for k, v in med.items()}}
-        row["cold_over_no_check"] = round(med["cold"] / med["no_check"], 2)
-        row["warm_over_no_check"] = round(med["warm"] / med["no_check"], 2)
+        for p, _ in binaries:
+            row[p + "cold_over_no_check"] = round(med[p + "cold"] / med[p + "no_check"], 2)
+            row[p + "warm_over_no_check"] = round(med[p + "warm"] / med[p + "no_check"], 2)
         rows.append(row)
-        print("%-60s %6d lines  --no-check %.3f s  cold %.3f s (%.1fx)  warm %.3f s (%.1fx)%s" % (
-            name[:60], row["cu_lines"], med["no_check"], med["cold"], row["cold_over_no_check"],
-            med["warm"], row["warm_over_no_check"],
-            "  hipify %.3f s" % med["hipify"] if "hipify" in med else ""), flush=True)
-    tot = {k: sum(r[k + "_s"] for r in rows) for k in ("no_check", "cold", "warm")}
+        text = "%-40s %6d lines" % (name[:40], row["cu_lines"])
+        for p, _ in binaries:
+            text += "  %s--no-check %.3f cold %.3f (%.1fx) warm %.3f (%.1fx)" % (
+                p, med[p + "no_check"], med[p + "cold"], row[p + "cold_over_no_check"], med[p + "warm"],
+                row[p + "warm_over_no_check"])
+        if "hipify" in med:
+            text += "  hipify %.3f s" % med["hipify"]
+        print(text, flush=True)
+    keys = [p + k for p, _ in binaries for k in ("no_check", "cold", "warm")] + (["hipify"] if a.hipify else [])
+    tot = {k: round(sum(r[k + "_s"] for r in rows), 4) for k in keys}
     lines = sum(r["cu_lines"] for r in rows)
-    print("total: %d lines; --no-check %.2f s (%.0f lines/s), cold %.2f s (%.1fx), warm %.2f s (%.1fx)" % (
-        lines, tot["no_check"], lines / tot["no_check"], tot["cold"], tot["cold"] / tot["no_check"],
-        tot["warm"], tot["warm"] / tot["no_check"]))
+    for p, _ in binaries:
+        print("total %s: %d lines; --no-check %.2f s (%.0f lines/s), cold %.2f s (%.1fx), warm %.2f s (%.1fx)" % (
+            p or "new", lines, tot[p + "no_check"], lines / tot[p + "no_check"], tot[p + "cold"],
+            tot[p + "cold"] / tot[p + "no_check"], tot[p + "warm"], tot[p + "warm"] / tot[p + "no_check"]))
+    if a.hipify:
+        print("hipify-perl: %.2f s (%.0f lines/s)" % (tot["hipify"], lines / tot["hipify"]))
+    load = open("/proc/loadavg").read().split()[:3]
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"runs": a.runs, "exports": rows, "total": tot, "cu_lines": lines}, f, indent=1)
+            json.dump({"runs": a.runs, "options": a.extra, "load_at_end": load, "exports": rows,
+                       "total": tot, "cu_lines": lines}, f, indent=1)
     shutil.rmtree(work, ignore_errors=True)
 
 
