@@ -199,6 +199,12 @@ cudaError_t ClStream::create_buffer(size_t bytes, BufferHandle* out) {
   return cudaSuccess;
 }
 
+cudaError_t ClStream::create_kernel_buffer(size_t bytes, cl_mem* out) {
+  cl_int err = CL_SUCCESS;
+  *out = clCreateBuffer(m_context, CL_MEM_READ_WRITE, bytes, nullptr, &err);
+  return *out ? cudaSuccess : cl_fail("kernel argument buffer(" + std::to_string(bytes) + "): clCreateBuffer", err);
+}
+
 void ClStream::release_buffer(BufferHandle buffer) {
   cl_mem m = static_cast<cl_mem>(buffer);
   auto it = m_sub_buffers.find(m);

@@ -49,6 +49,9 @@ class ClStream : public MemoryBackend {
                    size_t bytes) override;
   cudaError_t fill(BufferHandle dst, size_t offset, unsigned char value, size_t bytes) override;
 
+  // A buffer a kernel owns (packed arguments, staged sub-arrays): never host-mapped, since its
+  // owner releases it with clReleaseMemObject, without the stream.
+  cudaError_t create_kernel_buffer(size_t bytes, cl_mem* out);
   // The packed-argument upload: a staged write recorded as transfer "HtoD(args)".
   cudaError_t write_args(cl_mem dst, const void* src, size_t bytes);
   // Enqueues `kernel` (arguments already set) over `range`, split over all queues when there are

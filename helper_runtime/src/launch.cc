@@ -28,10 +28,10 @@ cudaError_t owned_buffer(Runtime& rt, KernelEntry& k, unsigned index, size_t byt
     if (k.packed[index]) clReleaseMemObject(k.packed[index]);
     k.packed[index] = nullptr;
     k.packed_size[index] = 0;
-    BufferHandle b = nullptr;
-    const cudaError_t e = rt.stream().create_buffer(bytes, &b);
+    cl_mem b = nullptr;
+    const cudaError_t e = rt.stream().create_kernel_buffer(bytes, &b);
     if (e != cudaSuccess) return e;
-    k.packed[index] = static_cast<cl_mem>(b);
+    k.packed[index] = b;
     k.packed_size[index] = bytes;
   }
   *out = k.packed[index];
