@@ -21,6 +21,15 @@ HelperPch::HelperPch(std::string cxx, std::string cxx_version, std::string helpe
       m_include(std::move(helper_include)),
       m_flags(std::move(flags)) {}
 
+HelperPch::~HelperPch() {
+  if (m_preparer.joinable()) m_preparer.join();
+}
+
+void HelperPch::prepare_async(bool make) {
+  m_make = make;
+  m_preparer = std::thread([this] { dir(); });
+}
+
 const std::string& HelperPch::dir() {
   std::call_once(m_once, [this] { m_dir = make(); });
   return m_dir;
@@ -46,6 +55,7 @@ std::string HelperPch::make() const {
   const fs::path dir = fs::path(cache) / name;
   std::error_code ec;
   if (fs::is_regular_file(dir / "opencl_helper.h.gch", ec)) return dir.string();
+  if (!m_make) return "";
   // Made in a folder of this process's own, then renamed into place: a run beside this one
   // never sees half a file.
   const fs::path tmp = fs::path(cache) / (std::string(name) + ".tmp-" + std::to_string(getpid()));

@@ -8,6 +8,7 @@
 #pragma once
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace gc2cl {
@@ -17,6 +18,13 @@ class HelperPch {
   // `cxx_version`: the compiler's `--version` output; `flags`: the language flags of the check.
   HelperPch(std::string cxx, std::string cxx_version, std::string helper_include,
             std::vector<std::string> flags);
+  ~HelperPch();
+  HelperPch(const HelperPch&) = delete;
+  HelperPch& operator=(const HelperPch&) = delete;
+  // Finds or makes the PCH on a thread of its own, so that a first run overlaps it with the
+  // device builds (dir() then waits for it). `make`: false uses a cached PCH only (an export
+  // with one TU to check gains nothing from precompiling).
+  void prepare_async(bool make);
   // The folder holding opencl_helper.h.gch, to go first among the -I folders; "" when there is
   // none (not GCC, no cache folder, the precompile failed). Made on the first call, from any thread.
   const std::string& dir();
@@ -25,8 +33,10 @@ class HelperPch {
   std::string make() const;
   std::string m_cxx, m_version, m_include;
   std::vector<std::string> m_flags;
+  bool m_make = true;
   std::once_flag m_once;
   std::string m_dir;
+  std::thread m_preparer;
 };
 
 }  // namespace gc2cl

@@ -663,6 +663,10 @@ CommandResult run_translate(const TranslateOptions& options) {
       const std::vector<std::string> header_dirs = export_header_dirs(options.export_dir);
       auto pch = std::make_shared<HelperPch>(cxx, version.output, include,
                                              std::vector<std::string>{"-std=c++17"});
+      const auto tus = std::count_if(inv.files.begin(), inv.files.end(), [](const InventoryEntry& e) {
+        return e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain;
+      });
+      pch->prepare_async(tus >= 2);
       check.compile_cpp = [&writer, cxx, include, header_dirs, pch](const std::string& cpp_rel,
                                                                     std::string* output) {
         const std::string tmp = writer.tmp_dir();
