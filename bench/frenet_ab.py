@@ -75,10 +75,15 @@ def main():
                  if line["host_overhead_ms"] is not None else "")
               + "".join("  %s %.2f" % (k, line[k]) for k in
                         ("speedup_vs_baseline", "host_over_handwritten", "speedup_vs_1_cluster") if k in line))
-    if a.json:
+    if a.json:  # one summary line or run per line
+        meta = {"rounds": a.rounds, "options": a.extra, "sides": a.side, "load_start": load_start,
+                "load_end": load_end}
         with open(a.json, "w") as f:
-            json.dump({"rounds": a.rounds, "options": a.extra, "sides": a.side, "load_start": load_start,
-                       "load_end": load_end, "summary": summary, "runs": rows}, f, indent=1)
+            f.write('{"meta": %s,\n "summary": [\n' % json.dumps(meta))
+            f.write(",\n".join("  " + json.dumps(x) for x in summary))
+            f.write('\n ],\n "runs": [\n')
+            f.write(",\n".join("  " + json.dumps(x) for x in rows))
+            f.write("\n ]}\n")
 
 
 if __name__ == "__main__":

@@ -160,8 +160,10 @@ void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block
     return;
   }
   std::vector<StagedArg> staged;
-  std::vector<cl_mem> uses;  // the allocations the kernel reaches: not idle until it completes
-  uses.reserve(args.size());
+  // The allocations the kernel reaches (not idle until it completes); reused from launch to launch
+  // under the runtime's lock, so that a launch allocates nothing.
+  static std::vector<cl_mem> uses;
+  uses.clear();
   if (set_args(rt, *k, args, &staged, &uses) != cudaSuccess) return;
   if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str(), uses) != cudaSuccess) return;
   for (const StagedArg& st : staged) {
