@@ -28,10 +28,10 @@ cudaError_t owned_buffer(Runtime& rt, KernelEntry& k, unsigned index, size_t byt
     if (k.packed[index]) clReleaseMemObject(k.packed[index]);
     k.packed[index] = nullptr;
     k.packed_size[index] = 0;
-    BufferHandle b = nullptr;
-    const cudaError_t e = rt.stream().create_buffer(bytes, &b);
+    cl_mem b = nullptr;
+    const cudaError_t e = rt.stream().create_kernel_buffer(bytes, &b);
     if (e != cudaSuccess) return e;
-    k.packed[index] = static_cast<cl_mem>(b);
+    k.packed[index] = b;
     k.packed_size[index] = bytes;
   }
   *out = k.packed[index];
@@ -63,7 +63,7 @@ int other_arg_in(Runtime& rt, std::initializer_list<KernelArg> args, unsigned in
 }
 
 cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelArg> args,
-                     std::vector<StagedArg>* staged) {
+                     std::vector<StagedArg>* staged, std::vector<cl_mem>* uses) {
   unsigned index = 0;
   for (const KernelArg& a : args) {
     cl_int err = CL_SUCCESS;
@@ -88,6 +88,7 @@ cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelAr
           }
           const size_t offset = address - alloc->base;
           m = static_cast<cl_mem>(alloc->buffer);
+          uses->push_back(m);
           if (offset != 0 && offset % rt.stream().base_address_align() != 0) {
             // A staged copy is only equivalent to the original when no other argument reaches the
             // same allocation (the kernel would see two diverging copies of it).
@@ -159,8 +160,12 @@ void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block
     return;
   }
   std::vector<StagedArg> staged;
-  if (set_args(rt, *k, args, &staged) != cudaSuccess) return;
-  if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str()) != cudaSuccess) return;
+  // The allocations the kernel reaches (not idle until it completes); reused from launch to launch
+  // under the runtime's lock, so that a launch allocates nothing.
+  static std::vector<cl_mem> uses;
+  uses.clear();
+  if (set_args(rt, *k, args, &staged, &uses) != cudaSuccess) return;
+  if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str(), uses) != cudaSuccess) return;
   for (const StagedArg& st : staged) {
     if (rt.stream().copy(st.copy, 0, st.parent, st.offset, st.bytes) != cudaSuccess) return;
   }
