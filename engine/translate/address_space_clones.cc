@@ -137,7 +137,10 @@ void AddressSpaceClones::walk(const Context& context, std::vector<CallRename>* r
       on_call(hit, args);
     }
   };
-  for (const auto& [name, target] : m_by_name) {
+  for (const auto& entry : m_by_name) {
+    // Named copies: lambdas cannot capture structured bindings before C++20.
+    const std::string& name = entry.first;
+    const int target = entry.second;
     const Function& t = m_st.functions[static_cast<std::size_t>(target)];
     calls(name, [&](std::size_t hit, const std::vector<std::string>& args) {
       if (args.size() != t.params.size()) return;
