@@ -19,7 +19,8 @@ std::string device_helper_signature(const Function& f, const std::string& bytes,
     if (p.pointer_depth == 1 || p.is_array) {
       // Device helpers get global pointers: GPU Coder passes them kernel buffers. A clone takes
       // the address spaces its calls pass (address_space_clones.h).
-      s += (spaces ? (*spaces)[i] : std::string("__global")) + " " +
+      const bool given = spaces != nullptr && i < spaces->size() && !(*spaces)[i].empty();
+      s += (given ? (*spaces)[i] : std::string("__global")) + " " +
            std::string(p.is_const ? "const " : "") + p.type + " *" + p.name;
     } else {
       s += normalise_space(bytes.substr(p.span.begin, p.span.size()));

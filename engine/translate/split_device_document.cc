@@ -172,7 +172,10 @@ void Splitter::emit_device() {
     if (!f.is_definition) {
       std::string prototypes = emitted_signature(f) + ";";
       for (const HelperClone& c : m_clones->clones())
-        if (m_st.functions[static_cast<std::size_t>(c.function)].name == f.name)
+        // A prototype that does not match the definition's parameters gets none (nvcc would
+        // reject the pair anyway).
+        if (m_st.functions[static_cast<std::size_t>(c.function)].name == f.name &&
+            c.spaces.size() == f.params.size())
           prototypes += "\n" + emitted_signature(f, &c) + ";";
       items.push_back(Item{f.decl.begin,
                            {sep(f.decl.begin),
