@@ -360,8 +360,11 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
   ExternalHelpers external;
   {
     std::vector<std::pair<std::string, std::shared_ptr<const SourceText>>> cuda_tus;
+    const auto tu_count = std::count_if(inv.files.begin(), inv.files.end(), [](const InventoryEntry& e) {
+      return e.kind == FileKind::CudaTu;
+    });
     for (const InventoryEntry& e : inv.files) {
-      if (e.kind != FileKind::CudaTu) continue;
+      if (e.kind != FileKind::CudaTu || tu_count < 2) continue;
       std::vector<Diagnostic> ignored;  // reported when the TU itself is translated
       std::shared_ptr<const SourceText> src;
       if (load_source(root, e, &ignored, &src)) cuda_tus.emplace_back(e.relative_path, std::move(src));

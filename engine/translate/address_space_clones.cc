@@ -18,15 +18,6 @@ char letter(const std::string& space) {
   return 'g';
 }
 
-std::size_t closing_paren(const std::string& code, std::size_t open, std::size_t end) {
-  int depth = 0;
-  for (std::size_t i = open; i < end; ++i) {
-    if (code[i] == '(') ++depth;
-    if (code[i] == ')' && --depth == 0) return i;
-  }
-  return std::string::npos;
-}
-
 // The variable an argument points into: `&tile[k]`, `(real_T *)&s`, `x + 3`, `*p` -> tile, s, x, p.
 std::string base_identifier(std::string text) {
   static const RE2 cast(R"(^\(\s*(?:const\s+)?[A-Za-z_][\w ]*\*+\s*\))");
@@ -129,7 +120,7 @@ void AddressSpaceClones::walk(const Context& context, std::vector<CallRename>* r
     for (std::size_t hit : find_identifier(m_code, f.body, name)) {
       const std::size_t open = skip_space(m_code, hit + name.size());
       if (open >= f.body.end || m_code[open] != '(') continue;
-      const std::size_t close = closing_paren(m_code, open, f.body.end);
+      const std::size_t close = matching_bracket(m_code, open, f.body.end);
       if (close == std::string::npos) continue;
       std::vector<std::string> args;
       for (const Span& s : split_top_level(m_code, Span{open + 1, close}))

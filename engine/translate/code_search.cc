@@ -38,20 +38,24 @@ bool calls_function(const std::string& code, Span within, const std::string& wor
   return false;
 }
 
+std::size_t matching_bracket(const std::string& code, std::size_t open, std::size_t end,
+                             char open_ch, char close_ch) {
+  int depth = 0;
+  for (std::size_t i = open; i < end && i < code.size(); ++i) {
+    if (code[i] == open_ch) ++depth;
+    if (code[i] == close_ch && --depth == 0) return i;
+  }
+  return std::string::npos;
+}
+
 std::vector<std::size_t> call_closing_parens(const std::string& code, Span within,
                                              const std::string& word) {
   std::vector<std::size_t> closes;
   for (std::size_t hit : find_identifier(code, within, word)) {
     const std::size_t open = skip_space(code, hit + word.size());
     if (open >= within.end || code[open] != '(') continue;
-    int depth = 0;
-    for (std::size_t i = open; i < within.end; ++i) {
-      if (code[i] == '(') ++depth;
-      if (code[i] == ')' && --depth == 0) {
-        closes.push_back(i);
-        break;
-      }
-    }
+    const std::size_t close = matching_bracket(code, open, within.end);
+    if (close != std::string::npos) closes.push_back(close);
   }
   return closes;
 }

@@ -17,6 +17,11 @@ std::vector<std::size_t> find_identifier(const std::string& code, Span within,
 // True when `word` followed by optional whitespace and '(' occurs inside `within`.
 bool calls_function(const std::string& code, Span within, const std::string& word);
 
+// Offset of the bracket closing the one at `open` (`open_ch` .. `close_ch`, nested ones counted),
+// searching before `end`; npos when it does not close there.
+std::size_t matching_bracket(const std::string& code, std::size_t open, std::size_t end,
+                             char open_ch = '(', char close_ch = ')');
+
 // For each call `word(...)` inside `within`: the offset of its closing ')'.
 std::vector<std::size_t> call_closing_parens(const std::string& code, Span within,
                                              const std::string& word);

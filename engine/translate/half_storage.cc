@@ -5,15 +5,6 @@
 namespace gc2cl {
 namespace {
 
-std::size_t matching(const std::string& code, std::size_t open, std::size_t end, char o, char c) {
-  int depth = 0;
-  for (std::size_t i = open; i < end; ++i) {
-    if (code[i] == o) ++depth;
-    if (code[i] == c && --depth == 0) return i;
-  }
-  return std::string::npos;
-}
-
 // The ';' ending the expression statement that holds `pos`, outside brackets.
 std::size_t statement_end(const std::string& code, std::size_t pos, std::size_t end) {
   int depth = 0;
@@ -81,7 +72,7 @@ HalfRewrite rewrite_half_storage(const std::string& code, Span body,
         fail("half precision buffer '" + name + "' is used other than by subscript");
         continue;
       }
-      const std::size_t close = matching(code, p, body.end, '[', ']');
+      const std::size_t close = matching_bracket(code, p, body.end, '[', ']');
       if (close == std::string::npos) {
         fail("unbalanced subscript of half precision buffer '" + name + "'");
         continue;

@@ -112,15 +112,6 @@ std::string work_group_body(const std::string& type, const std::string& tree) {
          "}";
 }
 
-std::size_t matching_paren(const std::string& code, std::size_t open, std::size_t end) {
-  int depth = 0;
-  for (std::size_t i = open; i < end; ++i) {
-    if (code[i] == '(') ++depth;
-    if (code[i] == ')' && --depth == 0) return i;
-  }
-  return std::string::npos;
-}
-
 // A `for` head every work-item runs alike: it names only its loop variable, type names and
 // literals (for (int32_T o = 16; o > 0; o >>= 1)).
 bool uniform_for(const std::string& head) {
@@ -300,7 +291,7 @@ WarpKernelRewrite WarpReductions::rewrite_kernel(const Function& kernel) const {
                    const std::string& rename, const std::string& args) {
     const std::size_t open = skip_space(m_code, name_pos + name_len);
     if (open >= kernel.body.end || m_code[open] != '(') return false;
-    const std::size_t close = matching_paren(m_code, open, kernel.body.end);
+    const std::size_t close = matching_bracket(m_code, open, kernel.body.end);
     if (close == std::string::npos) return false;
     const std::string why = not_uniform(m_code, kernel, name_pos);
     if (!why.empty() && out.unsupported.empty())
@@ -342,7 +333,7 @@ WarpKernelRewrite WarpReductions::rewrite_kernel(const Function& kernel) const {
     for (std::size_t hit : find_identifier(m_code, kernel.body, cuda)) {
       const std::size_t open = skip_space(m_code, hit + cuda.size());
       if (open >= kernel.body.end || m_code[open] != '(') continue;
-      const std::size_t close = matching_paren(m_code, open, kernel.body.end);
+      const std::size_t close = matching_bracket(m_code, open, kernel.body.end);
       if (close == std::string::npos) continue;
       const std::size_t count = split_top_level(m_code, Span{open + 1, close}).size();
       std::string args;
@@ -362,7 +353,7 @@ WarpKernelRewrite WarpReductions::rewrite_kernel(const Function& kernel) const {
   for (std::size_t hit : find_identifier(m_code, kernel.body, "__syncwarp")) {
     const std::size_t open = skip_space(m_code, hit + 10);
     if (open >= kernel.body.end || m_code[open] != '(') continue;
-    const std::size_t close = matching_paren(m_code, open, kernel.body.end);
+    const std::size_t close = matching_bracket(m_code, open, kernel.body.end);
     if (close == std::string::npos) continue;
     const std::string why = not_uniform(m_code, kernel, hit);
     if (!why.empty() && out.unsupported.empty())
