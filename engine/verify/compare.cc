@@ -71,6 +71,52 @@ void compare_floats(const std::string& ref, const std::string& got, std::uint64_
   }
 }
 
+// The value of IEEE binary16 bits (exact in float).
+float half_value(std::uint16_t h) {
+  const int exponent = (h >> 10) & 0x1f, mantissa = h & 0x3ff;
+  float v;
+  if (exponent == 0) v = std::ldexp(static_cast<float>(mantissa), -24);
+  else if (exponent == 31) v = mantissa != 0 ? NAN : INFINITY;
+  else v = std::ldexp(static_cast<float>(mantissa | 0x400), exponent - 25);
+  return (h & 0x8000U) ? -v : v;
+}
+
+// Half precision (real16_T, __half) as numbers: NaN equals NaN whatever its payload, and ULPs are
+// half's, counted on the ordered bit patterns.
+void compare_halves(const std::string& ref, const std::string& got, std::uint64_t n,
+                    const Tolerance& tol, const std::string* alt, OutputComparison* c) {
+  for (std::uint64_t i = 0; i < n; ++i) {
+    if (!defined(alt, ref, i, 2)) {
+      ++c->undefined;
+      continue;
+    }
+    const std::uint16_t x = load<std::uint16_t>(ref, i), y = load<std::uint16_t>(got, i);
+    const float a = half_value(x), b = half_value(y);
+    bool equal;
+    if (std::isnan(a) || std::isnan(b)) {
+      equal = std::isnan(a) && std::isnan(b);
+    } else {
+      const std::int64_t ox = (x & 0x8000U) ? -static_cast<std::int64_t>(x & 0x7fffU) : x;
+      const std::int64_t oy = (y & 0x8000U) ? -static_cast<std::int64_t>(y & 0x7fffU) : y;
+      const std::uint64_t ulps = static_cast<std::uint64_t>(ox > oy ? ox - oy : oy - ox);
+      const double abs = std::isinf(a) || std::isinf(b) ? (a == b ? 0.0 : INFINITY)
+                                                        : std::fabs(static_cast<double>(a) - b);
+      if (ulps > c->max_ulp_error) c->max_ulp_error = ulps;
+      if (abs > c->max_abs_error) c->max_abs_error = abs;
+      equal = tol.rtol > 0.0 ? (a == b || abs <= tol.rtol * std::fmax(1.0, std::fmax(std::fabs(a), std::fabs(b))))
+                             : ulps <= tol.ulp;
+    }
+    if (!equal) {
+      ++c->mismatches;
+      if (c->first_index < 0) {
+        c->first_index = static_cast<std::int64_t>(i);
+        c->reference_value = show(a);
+        c->translated_value = show(b);
+      }
+    }
+  }
+}
+
 template <class I>
 void compare_ints(const std::string& ref, const std::string& got, std::uint64_t n,
                   const std::string* alt, OutputComparison* c) {
@@ -136,6 +182,7 @@ OutputComparison compare_output(const std::string& name, ElemType elem, std::uin
   switch (elem) {
     case ElemType::F64: compare_floats<double>(ref, got, n, tolerance, alt, &c); break;
     case ElemType::F32: compare_floats<float>(ref, got, n, tolerance, alt, &c); break;
+    case ElemType::F16: compare_halves(ref, got, n, tolerance, alt, &c); break;
     case ElemType::I8: compare_ints<std::int8_t>(ref, got, n, alt, &c); break;
     case ElemType::U8: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;
     case ElemType::Bool: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;

@@ -29,7 +29,12 @@ const TypeRow k_types[] = {
     {"uint8_T", ElemType::U8, 1},     {"int16_T", ElemType::I16, 1},    {"uint16_T", ElemType::U16, 1},
     {"int32_T", ElemType::I32, 1},    {"int", ElemType::I32, 1},        {"uint32_T", ElemType::U32, 1},
     {"unsigned int", ElemType::U32, 1}, {"int64_T", ElemType::I64, 1},  {"uint64_T", ElemType::U64, 1},
-    {"boolean_T", ElemType::Bool, 1}, {"bool", ElemType::Bool, 1},
+    {"boolean_T", ElemType::Bool, 1}, {"bool", ElemType::Bool, 1},    {"real16_T", ElemType::F16, 1},
+    {"__half", ElemType::F16, 1},     {"unsigned long long int", ElemType::U64, 1},
+    {"unsigned long long", ElemType::U64, 1}, {"long long int", ElemType::I64, 1},
+    {"long long", ElemType::I64, 1},  {"unsigned char", ElemType::U8, 1}, {"signed char", ElemType::I8, 1},
+    {"short", ElemType::I16, 1},      {"unsigned short", ElemType::U16, 1}, {"uint64_t", ElemType::U64, 1},
+    {"int64_t", ElemType::I64, 1},    {"uint32_t", ElemType::U32, 1},   {"int32_t", ElemType::I32, 1},
 };
 
 constexpr std::uint64_t k_open_extent = 4096;  // elements of a `T x[]` parameter
@@ -38,21 +43,72 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// Largest N in `name[N]` anywhere in the export's sources (example main, kernel parameters).
-std::uint64_t declared_capacity(const std::string& export_dir, const std::string& name) {
+std::string file_text(const fs::path& path) {
+  std::string text;
+  return read_file(path.string(), &text) ? text : std::string();
+}
+
+// Largest N in `name[N]` anywhere in the export's sources (example main, kernel parameters); else
+// the elements of its device buffer, `cudaMalloc(&gpu_name, BYTES)` or GPU Coder's
+// `mwCudaMalloc(&gpu_name, static_cast<uint64_T>(N * sizeof(T)))`; else 0.
+std::uint64_t declared_capacity(const std::string& export_dir, const std::string& name,
+                                std::size_t elem_bytes) {
   const RE2 decl("\\b" + name + "\\s*\\[\\s*(\\d+)\\s*\\]");
-  std::uint64_t best = 0;
+  const RE2 alloc("(?:mw)?cudaMalloc\\(\\s*&gpu_" + name +
+                  "\\s*,\\s*(?:static_cast<\\w+>\\(\\s*)?(\\d+)U?L*(\\s*\\*\\s*sizeof)?");
+  std::uint64_t best = 0, allocated = 0;
   std::error_code ec;
   for (fs::recursive_directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string ext = it->path().extension().string();
     if (!it->is_regular_file(ec) || (ext != ".cu" && ext != ".cpp" && ext != ".c")) continue;
-    std::string text;
-    if (!read_file(it->path().string(), &text)) continue;
+    const std::string text = file_text(it->path());
     re2::StringPiece in(text);
     std::uint64_t n = 0;
     while (RE2::FindAndConsume(&in, decl, &n)) best = std::max(best, n);
+    in = text;
+    std::string times;
+    while (RE2::FindAndConsume(&in, alloc, &n, &times)) {
+      allocated = std::max(allocated, times.empty() ? n / std::max<std::size_t>(elem_bytes, 1) : n);
+    }
   }
-  return best;
+  return best != 0 ? best : allocated;
+}
+
+// Which dimensions of a parameter's size the entry point's source reads (`x->size[k]` for an
+// emxArray, `x_size[k]` for a *_data input), and the largest k + 1.
+std::vector<bool> dims_read(const std::string& source, const std::string& size_expr, int* rank) {
+  const RE2 use("\\b" + size_expr + "\\s*\\[\\s*(\\d)\\s*\\]");
+  std::vector<bool> read(10, false);
+  re2::StringPiece in(source);
+  int k = 0;
+  *rank = 0;
+  while (RE2::FindAndConsume(&in, use, &k)) {
+    read[static_cast<std::size_t>(k)] = true;
+    *rank = std::max(*rank, k + 1);
+  }
+  return read;
+}
+
+// The element type of `struct emxArray_T { T *data; int32_T *size; int32_T allocatedSize;
+// int32_T numDimensions; ... }` in the export's headers; "" when the struct is not of that shape.
+std::string emx_element(const std::string& export_dir, const std::string& type) {
+  const RE2 body("struct\\s+" + type + "\\s*\\{([^}]*)\\}");
+  const RE2 data("(\\w+)\\s*\\*\\s*data\\s*;");
+  std::error_code ec;
+  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_regular_file(ec) || it->path().extension() != ".h") continue;
+    const std::string text = file_text(it->path());
+    std::string fields, elem;
+    if (!RE2::PartialMatch(text, body, &fields)) continue;
+    if (!RE2::PartialMatch(fields, data, &elem) ||
+        !RE2::PartialMatch(fields, "int32_T\\s*\\*\\s*size\\s*;") ||
+        !RE2::PartialMatch(fields, "\\ballocatedSize\\s*;") ||
+        !RE2::PartialMatch(fields, "\\bnumDimensions\\s*;")) {
+      return "";
+    }
+    return elem;
+  }
+  return "";
 }
 
 // The fields of `typedef struct { T a; U b; } NAME;` in the export's headers, when every field is
@@ -122,6 +178,27 @@ bool is_helper_header(const std::string& stem) {
          stem.rfind("MW", 0) == 0 || stem == "main";
 }
 
+// The dimensions of a *_data input: those the code reads (`x_size[k]`) take the run's length;
+// one it does not read takes the constant it is multiplied by where the element count is formed
+// (`x_size[0] * 4` copies an N-by-4 input), the others 1.
+std::vector<int> var_dims(const std::string& source, const std::string& base, int rank) {
+  int used = 0;
+  const std::vector<bool> read = dims_read(source, base + "_size", &used);
+  std::vector<int> dims;
+  int unread = 0;
+  for (int d = 0; d < rank; ++d) {
+    dims.push_back(used == 0 || read[static_cast<std::size_t>(d)] ? -1 : 1);
+    unread += dims.back() == 1 ? 1 : 0;
+  }
+  int factor = 0;
+  if (unread == 1 &&
+      RE2::PartialMatch(source, "\\b" + base + "_size\\s*\\[\\s*\\d\\s*\\]\\s*\\*\\s*(\\d+)\\b", &factor) &&
+      factor > 1) {
+    for (int& d : dims) d = d == 1 ? factor : d;
+  }
+  return dims;
+}
+
 EntryPoint classify(const Function& f, const std::string& header, const SourceText& text,
                     const std::string& export_dir) {
   EntryPoint e;
@@ -135,18 +212,45 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
   if (e.return_type != "void" && !elem_type_of(e.return_type, &e.return_elem, &lanes)) {
     e.unsupported = "returns '" + e.return_type + "', which verify cannot compare";
   }
+  // The entry point's own TU, where the sizes of its parameters are read.
+  const std::string source =
+      file_text(fs::path(export_dir) / (fs::path(header).stem().string() + ".cu"));
   std::map<std::string, int> by_name;
   for (const Param& p : f.params) {
     EntryParam q;
+    lanes = 1;
     q.name = p.name;
     q.c_type = p.type;
     q.extent = p.array_extent;
     q.pointer_depth = p.pointer_depth;
     by_name[p.name] = static_cast<int>(e.params.size());
-    if (p.type == "emlrtStack" || p.type == "emlrtCTX") {
-      e.unsupported = "a MEX entry point (parameter '" + p.name + "' is an " + p.type + ")";
+    if ((p.type == "emlrtStack" && p.pointer_depth == 1 && !p.is_array) ||
+        (p.type == "emlrtCTX" && p.pointer_depth == 0 && !p.is_array)) {
+      // A MEX entry point's `const emlrtStack *sp` (or context): the stand-in emlrt.h's zeroed
+      // record, as MATLAB's runtime would hand it in.
+      q.role = EntryParam::Role::Workspace;
+      q.count = 0;
+    } else if (p.type == "emlrtStack" || p.type == "emlrtCTX") {
+      e.unsupported = "parameter '" + p.name + "' is an " + p.type + " passed in an unexpected form";
     } else if (p.type.rfind("emxArray_", 0) == 0) {
-      e.unsupported = "parameter '" + p.name + "' is an emxArray (not driven by verify yet)";
+      q.data_type = emx_element(export_dir, p.type);
+      if (p.pointer_depth != 1 || p.is_array || q.data_type.empty() ||
+          !elem_type_of(q.data_type, &q.elem, &lanes)) {
+        e.unsupported = "parameter '" + p.name + "' is an emxArray of '" +
+                        (q.data_type.empty() ? p.type : q.data_type) +
+                        "' (only emxArrays of numbers, logicals and complex numbers are driven)";
+      } else {
+        int rank = 0;
+        const std::vector<bool> read = dims_read(source, p.name + "\\s*->\\s*size", &rank);
+        const bool any = rank > 0;
+        for (int d = 0; d < std::max(rank, 2); ++d) q.dims.push_back(!any || read[d] ? -1 : 1);
+        const bool sized_by_code =
+            RE2::PartialMatch(source, "\\bemxEnsureCapacity\\w*\\(\\s*" + p.name + "\\s*,");
+        q.role = p.is_const       ? EntryParam::Role::EmxIn
+                 : sized_by_code ? EntryParam::Role::EmxOut
+                                 : EntryParam::Role::EmxInOut;
+        q.count = static_cast<std::uint64_t>(lanes);
+      }
     } else if (p.pointer_depth == 1 && !p.is_const && !p.is_array &&
                p.type.find("Stack") != std::string::npos) {
       q.role = EntryParam::Role::Workspace;  // GPU Coder's large-stack struct, passed as SD
@@ -164,12 +268,9 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
       q.count = k_open_extent * static_cast<std::uint64_t>(lanes);
       q.extent = std::to_string(k_open_extent);
     } else if (p.is_array && p.array_extent.empty()) {
-      if (p.is_const) {
-        e.unsupported = "parameter '" + p.name + "' is a variable-size input (not driven by verify yet)";
-      }
-      q.role = EntryParam::Role::DataOut;
-      q.count = declared_capacity(export_dir, p.name);
-      if (q.count == 0) q.count = std::uint64_t{1} << 20;
+      q.role = p.is_const ? EntryParam::Role::VarIn : EntryParam::Role::DataOut;
+      q.count = declared_capacity(export_dir, p.name, elem_info(q.elem).bytes * lanes);
+      if (q.count == 0) q.count = p.is_const ? k_open_extent : std::uint64_t{1} << 20;
       q.count *= static_cast<std::uint64_t>(lanes);
     } else if (p.is_array) {
       bool ok = false;
@@ -187,19 +288,35 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
     e.params.push_back(q);
     if (!e.unsupported.empty()) return e;
   }
-  // Pair each *_data output with its *_size, which then becomes an output too.
+  // Pair each *_data parameter with its *_size: an output's becomes an output too, an input's is
+  // read from the input file with it.
   for (std::size_t i = 0; i < e.params.size(); ++i) {
     EntryParam& d = e.params[i];
-    if (d.role != EntryParam::Role::DataOut) continue;
+    if (d.role != EntryParam::Role::DataOut && d.role != EntryParam::Role::VarIn) continue;
+    const bool input = d.role == EntryParam::Role::VarIn;
     const std::string base = d.name.substr(0, d.name.size() - 5);
     const auto s = by_name.find(base + "_size");
+    if (input && s == by_name.end()) {  // no sizes beside it: sized by another parameter, like `T x[]`
+      d.role = EntryParam::Role::ArrayIn;
+      d.extent = std::to_string(d.count / static_cast<std::uint64_t>(d.c_type.rfind("creal", 0) == 0 ? 2 : 1));
+      continue;
+    }
     if (s == by_name.end() || e.params[s->second].elem != ElemType::I32 ||
-        e.params[s->second].extent.empty()) {
-      e.unsupported = "output '" + d.name + "' has no int32_T " + base + "_size[K] beside it";
+        e.params[s->second].extent.empty() ||
+        e.params[s->second].role != (input ? EntryParam::Role::ArrayIn : EntryParam::Role::InOut) ||
+        (e.params[s->second].c_type != "int32_T" && e.params[s->second].c_type != "int")) {
+      e.unsupported = (input ? "input '" : "output '") + d.name + "' has no " +
+                      (input ? "const int32_T " : "int32_T ") + base + "_size[K] beside it";
       return e;
     }
+    EntryParam& z = e.params[s->second];
     d.size_param = s->second;
-    e.params[s->second].role = EntryParam::Role::SizeOut;
+    if (input) {
+      z.role = EntryParam::Role::SizeIn;
+      d.dims = var_dims(source, base, static_cast<int>(z.count));
+    } else {
+      z.role = EntryParam::Role::SizeOut;
+    }
   }
   return e;
 }
@@ -219,13 +336,14 @@ ElemInfo elem_info(ElemType t) {
     case ElemType::I64: return {t, 8, false, true};
     case ElemType::U64: return {t, 8, false, false};
     case ElemType::Bool: return {t, 1, false, false};
+    case ElemType::F16: return {t, 2, true, true};
   }
   return {t, 8, true, true};
 }
 
 const char* elem_name(ElemType t) {
   static const char* names[] = {"double", "single", "int8", "uint8", "int16", "uint16",
-                                "int32", "uint32", "int64", "uint64", "logical"};
+                                "int32", "uint32", "int64", "uint64", "logical", "half"};
   return names[static_cast<int>(t)];
 }
 
@@ -288,6 +406,17 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
       }
     }
   }
+  // GPU Coder's project is named after its (first) entry point: PROJECT_initialize.h.
+  std::string project;
+  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string stem = it->path().stem().string();
+    if (it->path().extension() == ".h" && ends_with(stem, "_initialize")) {
+      project = stem.substr(0, stem.size() - 11);
+    }
+  }
+  const bool has_project = std::any_of(found.begin(), found.end(),
+                                       [&](const EntryPoint& e) { return e.name == project; });
+  for (EntryPoint& e : found) e.internal = has_project && e.name != project;
   if (found.empty() && diagnostics != nullptr) {
     diagnostics->push_back({codes::k_verify_no_entry, Severity::Error, export_dir, 0, 0, "verify",
                             "no entry point found: no header NAME.h declaring a function NAME, nor a NAME.cu defining one", ""});

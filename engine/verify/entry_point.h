@@ -1,8 +1,9 @@
 // Entry points of an export as `gc2cl verify` drives them: the prototype read from the export's
 // header (the function named like its header, GPU Coder's convention), each parameter classified
 // by what the harness must do with it (scalars, fixed-size arrays, *_data + *_size pairs,
-// pointers to scalar outputs). Parameters verify cannot drive (emxArrays, structs, MEX stacks)
-// leave the entry point `unsupported`, with the reason, rather than being guessed at.
+// pointers to scalar outputs, emxArrays, MEX stacks). Parameters verify cannot drive (structs with
+// array fields, cell arrays) leave the entry point `unsupported`, with the reason, rather than
+// being guessed at.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -12,7 +13,7 @@
 
 namespace gc2cl {
 
-enum class ElemType { F64, F32, I8, U8, I16, U16, I32, U32, I64, U64, Bool };
+enum class ElemType { F64, F32, I8, U8, I16, U16, I32, U32, I64, U64, Bool, F16 };  // F16: IEEE half bits
 
 struct ElemInfo {
   ElemType type;
@@ -32,7 +33,12 @@ struct EntryParam {
     InOut,        // T x[N], T x[] (4096) or T *x: initialised with inputs, compared after the call
     DataOut,      // T x_data[] with its T x_size[K]: compared up to prod(size)
     SizeOut,      // the x_size[K] of a DataOut
-    Workspace,    // GPU Coder's `NAMEStackData *SD`: zeroed scratch memory, neither input nor output
+    Workspace,    // GPU Coder's `NAMEStackData *SD`, a MEX `const emlrtStack *sp`: zeroed, not compared
+    VarIn,        // const T x_data[] with its const int32_T x_size[K]: sizes then prod(sizes) elements
+    SizeIn,       // the x_size[K] of a VarIn (read from the file with it, takes no bytes of its own)
+    EmxIn,        // const emxArray_T *x: numDimensions sizes then the elements, built by the harness
+    EmxOut,       // emxArray_T *x the code sizes (emxEnsureCapacity): handed in empty, compared after
+    EmxInOut,     // emxArray_T *x the code does not size: read like EmxIn, compared like EmxOut
   };
   std::string name;
   std::string c_type;    // the spelling of the prototype ("real_T")
@@ -44,6 +50,10 @@ struct EntryParam {
   int size_param = -1;           // DataOut: index of its SizeOut
   // A struct of scalars (GPU Coder's structN_T): one record per element, compared field by field.
   std::vector<std::pair<std::string, ElemType>> fields;
+  // VarIn, EmxIn, EmxOut: per dimension the fixed extent the code implies, or -1 where the code
+  // reads the size (those take the run's length); EmxIn/EmxOut: the element's C spelling.
+  std::vector<int> dims;
+  std::string data_type;
 };
 
 struct EntryPoint {
@@ -55,12 +65,17 @@ struct EntryPoint {
   ElemType return_elem = ElemType::F64;
   std::vector<EntryParam> params;
   std::string unsupported;  // why verify cannot drive it ("" = it can)
+  // A function with a header of its own name that is not the project's entry point (GPU Coder
+  // gives internal functions headers too): verified only when `--entry` names it.
+  bool internal = false;
 };
 
 // Every entry point of the export (sorted by name), with `unsupported` set where needed. An
 // export without entry headers (a hand-made case) falls back to each top-level NAME.cu's
-// non-static host function NAME. The capacity of a *_data output is the largest `NAME[N]` the
-// export declares for it (its example main, its kernels), else 1 Mi elements.
+// non-static host function NAME. An export with a PROJECT_initialize.h has one entry point,
+// PROJECT; the other functions are marked `internal`. The capacity of a *_data parameter is the
+// largest `NAME[N]` the export declares for it (its example main, its kernels), else the size of
+// its `gpu_NAME` allocation, else 1 Mi elements.
 std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
                                           std::vector<Diagnostic>* diagnostics);
 

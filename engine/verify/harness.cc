@@ -7,7 +7,24 @@ using Role = EntryParam::Role;
 
 std::string var(std::size_t i) { return "p" + std::to_string(i); }
 
-int lanes(const EntryParam& p) { return p.c_type.rfind("creal", 0) == 0 ? 2 : 1; }
+int lanes(const EntryParam& p) {
+  const std::string& t = p.data_type.empty() ? p.c_type : p.data_type;
+  return t.rfind("creal", 0) == 0 ? 2 : 1;
+}
+
+bool is_emx(const EntryParam& p) {
+  return p.role == Role::EmxIn || p.role == Role::EmxOut || p.role == Role::EmxInOut;
+}
+
+// prod(sizes) of `count` int32 sizes at `sizes`, negative extents counting as 0.
+std::string elements(const std::string& sizes, std::size_t count) {
+  std::string n = "1LL";
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::string v = sizes + "[" + std::to_string(k) + "]";
+    n += " * (" + v + " < 0 ? 0LL : static_cast<long long>(" + v + "))";
+  }
+  return "(" + n + ")";
+}
 
 // The parameter's storage as a flat array of its records.
 std::string record(const EntryParam& p, std::size_t i) {
@@ -33,6 +50,11 @@ std::vector<HarnessOutput> harness_outputs(const EntryPoint& entry) {
   if (entry.return_type != "void") out.push_back({"return", entry.return_elem, -1});
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
+    if (p.role == Role::EmxOut || p.role == Role::EmxInOut) {
+      out.push_back({p.name + ".size", ElemType::I32, static_cast<int>(i)});
+      out.push_back({p.name, p.elem, static_cast<int>(i)});
+      continue;
+    }
     if (p.role != Role::InOut && p.role != Role::DataOut && p.role != Role::SizeOut) continue;
     if (p.fields.empty()) out.push_back({p.name, p.elem, static_cast<int>(i)});
     for (const auto& f : p.fields) out.push_back({p.name + "." + f.first, f.second, static_cast<int>(i)});
@@ -65,7 +87,10 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   // Parameters live in static storage: data buffers may be large.
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
-    if (p.role == Role::DataOut) {
+    if (is_emx(p)) {
+      s += "static " + p.c_type + " " + var(i) + ";\nstatic int32_T " + var(i) + "_size[" +
+           std::to_string(p.dims.size()) + "];\n";
+    } else if (p.role == Role::DataOut || p.role == Role::VarIn) {
       s += "static " + p.c_type + " " + var(i) + "[" + std::to_string(p.count / lanes(p)) + "];\n";
     } else if (!p.extent.empty()) {
       s += "static " + p.c_type + " " + var(i) + "[" + p.extent + "];\n";
@@ -80,7 +105,40 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
        "  if (!in_file || !out_file) return 66;\n";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
-    if (p.role == Role::DataOut || p.role == Role::SizeOut || p.role == Role::Workspace) continue;
+    if (p.role == Role::DataOut || p.role == Role::SizeOut || p.role == Role::Workspace ||
+        p.role == Role::SizeIn) {
+      continue;
+    }
+    const std::string dims = std::to_string(p.dims.size());
+    if (p.role == Role::VarIn) {
+      // Its sizes, then as many elements as they give (at most the capacity).
+      const std::string size = var(static_cast<std::size_t>(p.size_param));
+      s += "  {\n    take(" + size + ", sizeof " + size + ");\n";
+      s += "    const long long n = " + elements(size, p.dims.size()) + ";\n";
+      s += "    if (n > " + std::to_string(p.count / lanes(p)) +
+           "LL) { std::fprintf(stderr, \"verify harness: " + p.name + " larger than its capacity\\n\"); return 65; }\n";
+      s += "    take(" + var(i) + ", static_cast<std::size_t>(n) * sizeof " + var(i) + "[0]);\n  }\n";
+      continue;
+    }
+    if (is_emx(p)) {
+      // An emxArray the harness owns: an input with its sizes and elements from the file, an
+      // output empty, for the entry point to size (emxEnsureCapacity) and fill.
+      const std::string v = var(i);
+      s += "  {\n    " + v + ".size = " + v + "_size;\n    " + v + ".numDimensions = " + dims + ";\n";
+      if (p.role != Role::EmxOut) {
+        s += "    take(" + v + "_size, sizeof " + v + "_size);\n";
+        s += "    const long long n = " + elements(v + "_size", p.dims.size()) + ";\n";
+        s += "    " + v + ".data = static_cast<" + p.data_type + "*>(std::calloc(n > 0 ? n : 1, sizeof(" +
+             p.data_type + ")));\n";
+        s += "    if (" + v + ".data == nullptr) return 71;\n";
+        s += "    take(" + v + ".data, static_cast<std::size_t>(n) * sizeof(" + p.data_type + "));\n";
+        s += "    " + v + ".allocatedSize = static_cast<int32_T>(n);\n";
+      } else {
+        s += "    " + v + ".data = nullptr;\n    " + v + ".allocatedSize = 0;\n";
+      }
+      s += "    " + v + ".canFreeData = " + (p.role == Role::EmxOut ? "true" : "false") + ";\n  }\n";
+      continue;
+    }
     if (p.fields.empty()) {
       s += "  take(&" + var(i) + ", sizeof " + var(i) + ");\n";
       continue;
@@ -110,7 +168,12 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
     const std::string elem = std::to_string(elem_info(p.elem).bytes);
-    if (!p.fields.empty() && (p.role == Role::InOut || p.role == Role::DataOut)) {
+    if (p.role == Role::EmxOut || p.role == Role::EmxInOut) {
+      const std::string v = var(i);
+      s += "  give(" + v + "_size, " + std::to_string(p.dims.size()) + ", 4);\n";
+      s += "  give(" + v + ".data, static_cast<std::uint64_t>(" + elements(v + "_size", p.dims.size()) +
+           ") * " + std::to_string(lanes(p)) + ", " + elem + ");\n";
+    } else if (!p.fields.empty() && (p.role == Role::InOut || p.role == Role::DataOut)) {
       std::string n = std::to_string(p.count);
       if (p.role == Role::DataOut) n = clamped_count(entry, p);
       for (const auto& f : p.fields) {

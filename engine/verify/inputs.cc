@@ -1,8 +1,10 @@
 #include "verify/inputs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 namespace gc2cl {
 
@@ -50,8 +52,28 @@ std::int64_t int_value(Rng& r, int kind, bool is_signed) {
   return static_cast<std::int64_t>(r.next() % 201U) - 100;
 }
 
+// IEEE binary16 bits of a float, rounded to nearest even (NaN stays NaN, overflow is Inf).
+std::uint16_t half_bits(float f) {
+  std::uint32_t x;
+  std::memcpy(&x, &f, sizeof x);
+  const std::uint16_t sign = static_cast<std::uint16_t>((x >> 16) & 0x8000U);
+  const std::uint32_t abs = x & 0x7fffffffU;
+  if (abs > 0x7f800000U) return static_cast<std::uint16_t>(sign | 0x7e00U);
+  if (abs >= 0x477ff000U) return static_cast<std::uint16_t>(sign | 0x7c00U);  // rounds past 65504
+  if (abs < 0x38800000U) {  // subnormal half (or zero): scale to units of 2^-24
+    const float scaled = std::fabs(f) * 0x1.0p24f;
+    return static_cast<std::uint16_t>(sign | static_cast<std::uint16_t>(std::nearbyint(scaled)));
+  }
+  const std::uint32_t mantissa = abs & 0x7fffffU;
+  std::uint32_t h = ((abs >> 23) - 112U) << 10 | (mantissa >> 13);
+  const std::uint32_t rest = mantissa & 0x1fffU;
+  if (rest > 0x1000U || (rest == 0x1000U && (h & 1U))) ++h;
+  return static_cast<std::uint16_t>(sign | h);
+}
+
 void append_value(std::string* out, ElemType t, Rng& r, int kind) {
   switch (t) {
+    case ElemType::F16: append(out, half_bits(static_cast<float>(float_value(r, kind)))); break;
     case ElemType::F64: append(out, float_value(r, kind)); break;
     case ElemType::F32: append(out, static_cast<float>(float_value(r, kind))); break;
     case ElemType::Bool: append(out, static_cast<std::uint8_t>(kind == 1 ? 0 : r.next() & 1U)); break;
@@ -66,6 +88,56 @@ void append_value(std::string* out, ElemType t, Rng& r, int kind) {
   }
 }
 
+using Role = EntryParam::Role;
+
+bool takes_no_bytes(Role role) {
+  return role == Role::DataOut || role == Role::SizeOut || role == Role::Workspace ||
+         role == Role::SizeIn || role == Role::EmxOut;
+}
+
+bool sized(Role role) { return role == Role::VarIn || role == Role::EmxIn || role == Role::EmxInOut; }
+
+int value_lanes(const EntryParam& p) {
+  const std::string& t = p.data_type.empty() ? p.c_type : p.data_type;
+  return t.rfind("creal", 0) == 0 ? 2 : 1;
+}
+
+// The run's length of every variable dimension: 0 in the zeros run, 1 in the edge run, odd in the
+// signed run, 2..40 in the uniform run. One length for all inputs of a run, so inputs an
+// entry point combines element-wise (or as square matrices) agree in size.
+std::int32_t run_length(Rng& r, int kind) {
+  if (kind == 1) return 0;
+  if (kind == 2) return 1;
+  if (kind == 3) return static_cast<std::int32_t>(1 + 2 * (r.next() % 20U));
+  return static_cast<std::int32_t>(2 + r.next() % 39U);
+}
+
+// The sizes of a sized input in this run; a *_data input's fit its capacity.
+std::vector<std::int32_t> sizes_of(const EntryParam& p, std::int32_t length) {
+  const std::uint64_t capacity = p.role == Role::VarIn ? p.count / static_cast<std::uint64_t>(value_lanes(p)) : ~0ULL;
+  for (std::int32_t n = length;; --n) {
+    std::vector<std::int32_t> sizes;
+    std::uint64_t elements = 1;
+    for (int d : p.dims) {
+      sizes.push_back(d < 0 ? n : d);
+      elements *= static_cast<std::uint64_t>(sizes.back());
+    }
+    if (elements <= capacity || n <= 0) return sizes;
+  }
+}
+
+std::uint64_t elements_of(const std::vector<std::int32_t>& sizes) {
+  std::uint64_t n = 1;
+  for (std::int32_t s : sizes) n *= s < 0 ? 0 : static_cast<std::uint64_t>(s);
+  return n;
+}
+
+std::uint64_t record_bytes(const EntryParam& p) {
+  std::uint64_t record = p.fields.empty() ? elem_info(p.elem).bytes : 0;
+  for (const auto& f : p.fields) record += elem_info(f.second).bytes;
+  return record;
+}
+
 }  // namespace
 
 const char* run_kind(int run) {
@@ -75,30 +147,41 @@ const char* run_kind(int run) {
 
 std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run) {
   Rng r{seed * 1000003ULL + static_cast<std::uint64_t>(run)};
+  const int kind = run % 4;
+  const bool any_sized = std::any_of(entry.params.begin(), entry.params.end(),
+                                     [](const EntryParam& p) { return sized(p.role); });
+  // Drawn only where used, so the inputs of fixed-size entry points stay what they were.
+  const std::int32_t length = any_sized ? run_length(r, kind) : 0;
   std::string out;
   for (const EntryParam& p : entry.params) {
-    if (p.role == EntryParam::Role::DataOut || p.role == EntryParam::Role::SizeOut ||
-        p.role == EntryParam::Role::Workspace) {
-      continue;
+    if (takes_no_bytes(p.role)) continue;
+    std::uint64_t count = p.count;
+    if (sized(p.role)) {
+      const std::vector<std::int32_t> sizes = sizes_of(p, length);
+      for (std::int32_t s : sizes) append(&out, s);
+      count = elements_of(sizes) * static_cast<std::uint64_t>(value_lanes(p));
     }
-    for (std::uint64_t i = 0; i < p.count; ++i) {
-      if (p.fields.empty()) append_value(&out, p.elem, r, run % 4);
-      for (const auto& f : p.fields) append_value(&out, f.second, r, run % 4);
+    for (std::uint64_t i = 0; i < count; ++i) {
+      if (p.fields.empty()) append_value(&out, p.elem, r, kind);
+      for (const auto& f : p.fields) append_value(&out, f.second, r, kind);
     }
   }
   return out;
 }
 
-std::uint64_t input_bytes(const EntryPoint& entry) {
+std::uint64_t input_bytes(const EntryPoint& entry, const std::string& file) {
   std::uint64_t bytes = 0;
   for (const EntryParam& p : entry.params) {
-    if (p.role == EntryParam::Role::DataOut || p.role == EntryParam::Role::SizeOut ||
-        p.role == EntryParam::Role::Workspace) {
+    if (takes_no_bytes(p.role)) continue;
+    if (!sized(p.role)) {
+      bytes += p.count * record_bytes(p);
       continue;
     }
-    std::uint64_t record = p.fields.empty() ? elem_info(p.elem).bytes : 0;
-    for (const auto& f : p.fields) record += elem_info(f.second).bytes;
-    bytes += p.count * record;
+    std::vector<std::int32_t> sizes(p.dims.size());
+    const std::uint64_t header = sizes.size() * sizeof(std::int32_t);
+    if (file.size() < bytes + header) return bytes + header;  // too short to hold the sizes
+    std::memcpy(sizes.data(), file.data() + bytes, header);
+    bytes += header + elements_of(sizes) * static_cast<std::uint64_t>(value_lanes(p)) * record_bytes(p);
   }
   return bytes;
 }

@@ -3,7 +3,9 @@
 // "uniform" draws from [0, 10) (counts, sizes and lengths are non-negative in most entry points,
 // so the kernels have work), "zeros", "edge" (signed zeros, +-1, tiny and huge magnitudes, NaN and
 // +-Inf for floating point; 0, +-1, +-2 and small counts for integers) and "signed" from
-// [-10, 10). The same seed and run give the same bytes everywhere.
+// [-10, 10). Variable-size inputs (*_data + *_size, emxArrays) take one length per run for the
+// dimensions their code reads: 0 (zeros), 1 (edge), odd (signed), 2..40 (uniform). The same seed
+// and run give the same bytes everywhere.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -14,9 +16,10 @@ namespace gc2cl {
 
 const char* run_kind(int run);  // "uniform", "zeros", "edge", "signed"
 std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run);
-// The size of an input file for `entry` (what make_inputs writes and `--inputs FILE` must hold):
-// every input and in/out parameter's elements in prototype order, little-endian, structs field
-// by field.
-std::uint64_t input_bytes(const EntryPoint& entry);
+// The size an input file for `entry` must have (what make_inputs writes and `--inputs FILE` must
+// hold): every input and in/out parameter's elements in prototype order, little-endian, structs
+// field by field; a *_data or emxArray input as its int32 sizes, then prod(sizes) elements. The
+// sizes are read from `file`, so a file too short to hold them gives a size it does not have.
+std::uint64_t input_bytes(const EntryPoint& entry, const std::string& file);
 
 }  // namespace gc2cl

@@ -64,6 +64,8 @@ std::vector<KernelRef> writers_of(const std::map<std::string, std::vector<Kernel
     it = writers.find(output.substr(0, output.size() - 5));
     if (it != writers.end()) return it->second;
   }
+  it = writers.find(output + "_data");  // an emxArray output's elements: gpu_NAME_data
+  if (it != writers.end()) return it->second;
   return {};
 }
 

@@ -17,7 +17,8 @@ struct KernelRef {
 // output name -> kernels (sorted, unique by name), for every non-const kernel argument of the export.
 std::map<std::string, std::vector<KernelRef>> output_writers(const std::string& export_dir);
 
-// The kernels for one output: by its name, then without a "_data" suffix.
+// The kernels for one output: by its name, then without a "_data" suffix, then with one (the
+// elements of an emxArray output live in gpu_NAME_data).
 std::vector<KernelRef> writers_of(const std::map<std::string, std::vector<KernelRef>>& writers,
                                   const std::string& output);
 

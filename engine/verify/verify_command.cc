@@ -1,5 +1,7 @@
 #include "verify/verify_command.h"
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <cstdlib>
@@ -172,6 +174,7 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
   for (const HarnessOutput& h : outs) types.push_back(h.elem);
   const std::vector<std::string> cl_env = {"GC2CL_KERNEL_DIR=" + (fs::path(work) / "translated").string()};
   bool all = true;
+  int compared = 0;
   const int runs = o.inputs_file.empty() ? o.runs : 1;
   for (int run = 0; run < runs; ++run) {
     RunRecord rr;
@@ -193,7 +196,10 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
     std::string alt_bytes;
     const bool have_alt = a2.exit_code == 0 && read_file(base + ".reference-poisoned.out", &alt_bytes) &&
                           read_outputs(alt_bytes, types, &alt_out);
-    if (a.exit_code != 0) {
+    if (a.exit_code == 76) {
+      rr.not_comparable = true;
+      rr.error = a.log;
+    } else if (a.exit_code != 0) {
       rr.error = "the reference exited with " + std::to_string(a.exit_code) +
                  (a.exit_code == 124 ? " (timed out)" : "") + (a.log.empty() ? "" : ": " + a.log);
     } else if (c.exit_code != 0) {
@@ -221,10 +227,11 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
         rr.outputs.push_back(std::move(r));
       }
     }
-    all = all && rr.pass;
+    all = all && (rr.pass || rr.not_comparable);
+    compared += rr.not_comparable ? 0 : 1;
     rec->runs.push_back(std::move(rr));
   }
-  rec->status = all ? "pass" : "fail";
+  rec->status = all && compared > 0 ? "pass" : "fail";
 }
 
 }  // namespace
@@ -254,6 +261,9 @@ CommandResult run_verify(const VerifyOptions& o) {
                                          "no entry point '" + o.entry + "' in the export"));
     }
     entries = std::move(chosen);
+  } else {
+    entries.erase(std::remove_if(entries.begin(), entries.end(), [](const EntryPoint& e) { return e.internal; }),
+                  entries.end());
   }
   if (entries.empty()) {
     result.exit_code = k_exit_invalid;
@@ -261,14 +271,16 @@ CommandResult run_verify(const VerifyOptions& o) {
   }
   if (!o.inputs_file.empty()) {
     // A user's input file: for one entry point, of exactly the size its parameters take.
-    std::uintmax_t size = fs::file_size(o.inputs_file, ec);
+    std::string file;
+    const bool readable = read_file(o.inputs_file, &file);
+    const std::uint64_t size = file.size();
     std::string why;
-    if (ec) why = "cannot be read";
+    if (!readable) why = "cannot be read";
     else if (entries.size() != 1) why = "needs --entry NAME (the export has several entry points)";
     else if (!entries[0].unsupported.empty()) why = "is for an entry point verify cannot drive: " + entries[0].unsupported;
-    else if (size != input_bytes(entries[0])) {
+    else if (size != input_bytes(entries[0], file)) {
       why = "has " + std::to_string(size) + " bytes; '" + entries[0].name + "' takes " +
-            std::to_string(input_bytes(entries[0])) +
+            std::to_string(input_bytes(entries[0], file)) +
             " (every input and in/out parameter in prototype order, little-endian)";
     }
     if (!why.empty()) {

@@ -61,17 +61,20 @@ std::string kernels_text(const OutputResult& o) {
 
 std::string verify_report_json(const VerifyRecord& r) {
   nlohmann::json entries = nlohmann::json::array();
-  int passed = 0, failed = 0, unsupported = 0, errors = 0, runs_passed = 0, runs_failed = 0;
+  int passed = 0, failed = 0, unsupported = 0, errors = 0, runs_passed = 0, runs_failed = 0,
+      runs_not_comparable = 0;
   for (const EntryRecord& e : r.entries) {
     nlohmann::json runs = nlohmann::json::array();
     for (const RunRecord& run : e.runs) {
       nlohmann::json outputs = nlohmann::json::array();
       for (const OutputResult& o : run.outputs) outputs.push_back(output_json(o));
-      nlohmann::json j = {{"run", run.run}, {"kind", run.kind}, {"status", run.pass ? "pass" : "fail"},
+      nlohmann::json j = {{"run", run.run}, {"kind", run.kind},
+                          {"status", run.pass ? "pass" : run.not_comparable ? "not_comparable" : "fail"},
                           {"outputs", outputs}};
       if (!run.error.empty()) j["error"] = run.error;
       runs.push_back(j);
-      (run.pass ? runs_passed : runs_failed)++;
+      if (run.not_comparable) ++runs_not_comparable;
+      else (run.pass ? runs_passed : runs_failed)++;
     }
     nlohmann::json j = {{"name", e.name}, {"header", e.header}, {"line", e.line},
                         {"status", e.status}, {"runs", runs}};
@@ -93,7 +96,8 @@ std::string verify_report_json(const VerifyRecord& r) {
       {"entry_points", entries},
       {"summary", {{"entry_points", r.entries.size()}, {"passed", passed}, {"failed", failed},
                    {"unsupported", unsupported}, {"errors", errors}, {"runs_passed", runs_passed},
-                   {"runs_failed", runs_failed}, {"all_pass", r.all_pass()}}}};
+                   {"runs_failed", runs_failed}, {"runs_not_comparable", runs_not_comparable},
+                   {"all_pass", r.all_pass()}}}};
   return doc.dump(2) + "\n";
 }
 
@@ -110,7 +114,7 @@ std::string verify_summary(const VerifyRecord& r, const std::string& report_path
       if (run.pass) ++runs_ok;
       s << "verify " << e.name << " run " << run.run << " (" << run.kind;
       if (run.kind != "user") s << ", seed " << r.seed;
-      s << "): " << (run.pass ? "pass" : "FAIL");
+      s << "): " << (run.pass ? "pass" : run.not_comparable ? "not compared" : "FAIL");
       if (!run.error.empty()) s << ": " << run.error;
       if (run.pass) {
         std::uint64_t values = 0, undefined = 0;

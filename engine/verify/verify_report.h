@@ -22,6 +22,9 @@ struct RunRecord {
   std::string kind;           // uniform | zeros | edge
   bool pass = false;
   std::string error;          // an executable failed ("" = both ran)
+  // The reference met undefined behaviour (an integer division by zero traps on the CPU, not on
+  // a GPU): no defined answer, so the run is neither a pass nor a failure.
+  bool not_comparable = false;
   std::vector<OutputResult> outputs;
 };
 
@@ -29,7 +32,8 @@ struct EntryRecord {
   std::string name;
   std::string header;
   int line = 0;
-  std::string status;         // pass | fail | unsupported | error
+  std::string status;         // pass | fail | unsupported | error (pass: every run that could be
+                              // compared passed, and at least one could)
   std::string reason;         // unsupported / error: why
   std::vector<RunRecord> runs;
 };

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "verify/compare.h"
@@ -136,4 +138,102 @@ TEST_CASE("verify: elements the two poisoned reference runs disagree on are not 
   CHECK(c.pass);
   CHECK(c.undefined == 1);
   CHECK_FALSE(compare_output("b", ElemType::I32, 3, ref, 3, bytes_of<int32_t>({2, 77, 3}), t, &alt).pass);
+}
+
+TEST_CASE("verify: half precision compares as numbers, NaN payloads alike", "[verify]") {
+  const Tolerance ulp4;
+  // 0x3c00 = 1.0; 0x3c04 is 4 half ulps above; 0x3c05 five.
+  CHECK(compare_output("h", ElemType::F16, 1, bytes_of<uint16_t>({0x3c00}), 1, bytes_of<uint16_t>({0x3c04}), ulp4).pass);
+  const OutputComparison five =
+      compare_output("h", ElemType::F16, 1, bytes_of<uint16_t>({0x3c00}), 1, bytes_of<uint16_t>({0x3c05}), ulp4);
+  CHECK_FALSE(five.pass);
+  CHECK(five.max_ulp_error == 5);
+  CHECK(five.reference_value == "1");
+  // Two NaNs with other payloads (0xfe00, 0xffff) are equal; NaN against Inf is not.
+  CHECK(compare_output("h", ElemType::F16, 1, bytes_of<uint16_t>({0xfe00}), 1, bytes_of<uint16_t>({0xffff}), ulp4).pass);
+  CHECK_FALSE(compare_output("h", ElemType::F16, 1, bytes_of<uint16_t>({0x7e00}), 1, bytes_of<uint16_t>({0x7c00}), ulp4).pass);
+  // +0 and -0 are equal.
+  CHECK(compare_output("h", ElemType::F16, 1, bytes_of<uint16_t>({0x0000}), 1, bytes_of<uint16_t>({0x8000}), ulp4).pass);
+}
+
+namespace {
+// weigh(const real_T w_data[], const int32_T w_size[2], const emxArray_real_T *x, emxArray_real_T *y)
+EntryPoint variable_size_entry() {
+  std::vector<Diagnostic> d;
+  const std::vector<EntryPoint> e = find_entry_points(GC2CL_SOURCE_ROOT "/tests/golden/variable_size_io/input", &d);
+  REQUIRE(e.size() == 2);  // clamp01 (internal: its own header, not the project's) and weigh
+  CHECK(e[0].name == "clamp01");
+  CHECK(e[0].internal);
+  CHECK_FALSE(e[1].internal);
+  return e[1];
+}
+}  // namespace
+
+TEST_CASE("verify: variable-size and emxArray parameters are read from the prototype", "[verify]") {
+  const EntryPoint w = variable_size_entry();
+  CHECK(w.name == "weigh");
+  REQUIRE(w.unsupported.empty());
+  using Role = EntryParam::Role;
+  REQUIRE(w.params.size() == 4);
+  CHECK(w.params[0].role == Role::VarIn);
+  CHECK(w.params[0].count == 64);  // cudaMalloc(&gpu_w_data, 512ULL): 64 doubles
+  CHECK(w.params[0].size_param == 1);
+  CHECK(w.params[0].dims == std::vector<int>{1, -1});  // the code reads w_size[1] only
+  CHECK(w.params[1].role == Role::SizeIn);
+  CHECK(w.params[2].role == Role::EmxIn);
+  CHECK(w.params[2].data_type == "real_T");
+  CHECK(w.params[2].dims == std::vector<int>{-1, -1});
+  CHECK(w.params[3].role == Role::EmxOut);  // emxEnsureCapacity_real_T(y, ...) sizes it
+  const std::vector<HarnessOutput> outs = harness_outputs(w);
+  REQUIRE(outs.size() == 2);
+  CHECK(outs[0].name == "y.size");
+  CHECK(outs[1].name == "y");
+}
+
+TEST_CASE("verify: variable-size inputs take one length per run kind", "[verify]") {
+  const EntryPoint w = variable_size_entry();
+  auto sizes_at = [](const std::string& in, std::size_t offset) {
+    int32_t s[2];
+    std::memcpy(s, in.data() + offset, sizeof s);
+    return std::vector<int32_t>{s[0], s[1]};
+  };
+  for (int run = 0; run < 4; ++run) {
+    const std::string in = make_inputs(w, 1, run);
+    CHECK(in.size() == input_bytes(w, in));
+    const std::vector<int32_t> ws = sizes_at(in, 0);
+    CHECK(ws[0] == 1);
+    const std::size_t x_at = 8 + static_cast<std::size_t>(ws[1]) * 8;
+    const std::vector<int32_t> xs = sizes_at(in, x_at);
+    CHECK(xs[0] == ws[1]);  // one length for every variable dimension of the run
+    CHECK(xs[1] == ws[1]);
+    CHECK(in.size() == x_at + 8 + static_cast<std::size_t>(xs[0]) * xs[1] * 8);
+    if (run == 1) CHECK(ws[1] == 0);         // zeros: empty
+    if (run == 2) CHECK(ws[1] == 1);         // edge: one element
+    if (run == 3) CHECK(ws[1] % 2 == 1);     // signed: odd
+    if (run == 0) CHECK(ws[1] >= 2);
+  }
+  // A file whose sizes ask for more than it holds is detected.
+  std::string in = make_inputs(w, 1, 0);
+  CHECK(input_bytes(w, in.substr(0, in.size() - 8)) != in.size() - 8);
+}
+
+TEST_CASE("verify: a MEX entry point's emlrtStack is handed in, not read", "[verify]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "gc2cl_verify_mex_entry";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream h(dir / "mexy.h");
+    h << "#include \"emlrt.h\"\n#include \"rtwtypes.h\"\n"
+         "void mexy(const emlrtStack *sp, const real_T x[4], real_T y[4]);\n";
+  }
+  std::vector<Diagnostic> d;
+  const std::vector<EntryPoint> e = find_entry_points(dir.string(), &d);
+  fs::remove_all(dir);
+  REQUIRE(e.size() == 1);
+  CHECK(e[0].unsupported.empty());
+  REQUIRE(e[0].params.size() == 3);
+  CHECK(e[0].params[0].role == EntryParam::Role::Workspace);
+  CHECK(input_bytes(e[0], "") == 8 * 8);  // x and y (in/out, so initialised too); sp takes none
+  CHECK(make_harness(e[0], "", false).find("mexy(&p0, p1, p2)") != std::string::npos);
 }

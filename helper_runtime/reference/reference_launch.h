@@ -8,6 +8,10 @@
 
 #include <sys/mman.h>
 #include <ucontext.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
 
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +39,28 @@ namespace gc2cl_ref {
   std::fprintf(stderr, "gc2cl reference: %s\n", what);
   std::exit(70);
 }
+
+// The kernel running now (nullptr: host code), for the message below.
+inline const char* g_kernel = nullptr;
+
+// A CPU traps on an integer division by zero (or INT_MIN / -1); a GPU does not, CUDA leaves the
+// result undefined. Such an input has no defined answer to compare against: exit 76 with the
+// kernel's name, which verify reports as "not comparable", never as a pass or a translation bug.
+// In host code it is undefined behaviour in C++ as well: the same "not comparable".
+inline void on_sigfpe(int) {
+  const char head[] = "gc2cl reference: integer division by zero in ";
+  const char* what = g_kernel != nullptr ? g_kernel : "the export's host code";
+  const char* tail = g_kernel != nullptr ? " (undefined in CUDA, where a GPU does not trap)\n"
+                                         : " (undefined behaviour in C++)\n";
+  if (write(2, head, sizeof head - 1) >= 0 && write(2, what, std::strlen(what)) >= 0) {
+    (void)!write(2, tail, std::strlen(tail));
+  }
+  _exit(76);
+}
+struct SigfpeReport {
+  SigfpeReport() { std::signal(SIGFPE, on_sigfpe); }
+};
+inline SigfpeReport g_sigfpe_report;
 
 // The builtins of the thread running now (threadIdx & co. are macros over these).
 struct Builtins {
@@ -215,6 +241,8 @@ struct KernelCall {
     auto thread_body = [&] { std::apply(call, values); };
     const bool cooperative = cooperative_kernels().count(name) != 0;
     const Builtins saved = g_now;
+    const char* const outer = g_kernel;
+    g_kernel = name;
     g_now.grid = grid;
     g_now.block = block;
     for (unsigned z = 0; z < grid.z; ++z)
@@ -225,6 +253,7 @@ struct KernelCall {
           else run_block_loop(thread_body);
         }
     g_now = saved;
+    g_kernel = outer;
   }
 };
 

@@ -36,10 +36,11 @@ gc2cl_verify_test(frenet:default-ulp-bound
 # Golden cases: their kernels run on PoCL against the CPU reference of their own CUDA, default
 # bound. shared_barrier and nested_casts are also the controls of the mutations below. The cases
 # not listed cannot be verified yet (docs/verify.md says why for each).
-foreach(case boolean_cast brace_init_array complex_math_constants constant_helpers constant_memory
-             device_helpers dirty_flags_error_checks external_helpers grid_stride_loop launch_2d
-             mw_device_helpers namespaced_helpers nested_casts nested_launch_args overloads
-             packing_kalray runtime_launch_params shared_barrier unified_memory wrapped_launch)
+foreach(case atomics_widths boolean_cast brace_init_array complex_math_constants constant_helpers
+             constant_memory device_helpers dirty_flags_error_checks external_helpers
+             grid_stride_loop half_storage launch_2d mw_device_helpers namespaced_helpers
+             nested_casts nested_launch_args overloads packing_kalray runtime_launch_params
+             shared_barrier unified_memory wrapped_launch)
   gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
     ${golden}/${case}/input --include ${golden}/common)
 endforeach()
@@ -50,6 +51,25 @@ gc2cl_verify_test(golden:atomics_cas "1/1 entry points pass, 4/4 runs.*exit=0"
   ${golden}/atomics_cas/input --include ${golden}/common --rtol 1e-6)
 gc2cl_verify_test(golden:opencl_reserved_names "1/1 entry points pass, 4/4 runs.*exit=0"
   ${golden}/opencl_reserved_names/input --include ${golden}/common --rtol 1e-5)
+# emxArray inputs and outputs, a *_data + *_size input, an internal function (its own header, not
+# the project's: not an entry point). y = x * w + i cancels in the signed run, where OpenCL
+# contracts it into an FMA (as nvcc does; the reference does not): up to 488 ulp, absolute 1.4e-14.
+gc2cl_verify_test(golden:variable_size_io
+  "weigh run 0 \\(uniform, seed 1\\): pass \\(2 outputs, [0-9][0-9]+ values\\).*weigh run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/variable_size_io/input --include ${golden}/common --rtol 1e-12)
+gc2cl_verify_test(golden:resident_emx "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/resident_emx/input --include ${golden}/common --rtol 1e-12)
+# The zeros run divides by an input of 0 in the host code: undefined, so that run is "not
+# compared" (never a pass) and the other three must pass.
+foreach(case warp_primitives warp_reduction)
+  gc2cl_verify_test(golden:${case}
+    "run 1 \\(zeros, seed 1\\): not compared: gc2cl reference: integer division by zero in the export's host code.*run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 3/4 runs.*exit=0"
+    ${golden}/${case}/input --include ${golden}/common)
+endforeach()
+# With n < 0 (the signed run) the host allocates nothing and launches (2^32 + n + 63) / 64 blocks
+# on those pointers: undefined on CUDA, and hours of fibers in the reference. The first three runs.
+gc2cl_verify_test(golden:helper_address_spaces "1/1 entry points pass, 3/3 runs.*exit=0"
+  ${golden}/helper_address_spaces/input --include ${golden}/common --runs 3)
 # Mutations: each wrong rule is caught, at the output it corrupts and the kernel that wrote it.
 gc2cl_verify_test(mutation:thread-idx-axis
   "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"

@@ -85,12 +85,26 @@ GC2CL_VERIFY_NOOP(emlrtMEXProfilingFunctionEntry)
 GC2CL_VERIFY_NOOP(emlrtMEXProfilingFunctionExit)
 GC2CL_VERIFY_NOOP(emlrtMEXProfilingStatement)
 GC2CL_VERIFY_NOOP(mwGpuCoderRuntimeLog)
+GC2CL_VERIFY_NOOP(emlrtRemoveHeapReference)
 #undef GC2CL_VERIFY_NOOP
 inline void emlrtDestroyRootTLS(emlrtCTX* tls) { *tls = nullptr; }
 
 inline void* emlrtMallocMex(std::size_t bytes) { return std::malloc(bytes ? bytes : 1); }
 inline void* emlrtCallocMex(std::size_t n, std::size_t size) { return std::calloc(n ? n : 1, size ? size : 1); }
 inline void emlrtFreeMex(void* p) { std::free(p); }
+
+// emxArray headers (emxInit_*/emxFree_*) and emxEnsureCapacity's size check.
+inline void* emlrtMallocEmxArray(std::size_t bytes) { return std::calloc(1, bytes ? bytes : 1); }
+inline void emlrtFreeEmxArray(void* p) { std::free(p); }
+template <class... A>
+inline std::size_t emlrtSizeMulR2012b(std::size_t a, std::size_t b, A&&...) {
+  if (b != 0 && a > static_cast<std::size_t>(-1) / b) gc2cl_verify::mex_error("size overflow");
+  return a * b;
+}
+template <class... A>
+[[noreturn]] void emlrtHeapAllocationErrorR2012b(A&&...) { gc2cl_verify::mex_error("out of memory"); }
+template <class... A>
+[[noreturn]] void emlrtDivisionByZeroErrorR2012b(A&&...) { gc2cl_verify::mex_error("division by zero"); }
 
 // GPU Coder calls it after a failed CUDA call with the error's name and text.
 [[noreturn]] inline void emlrtThinCUDAError(unsigned int code, const char* name, const char* text,

@@ -1,0 +1,13 @@
+//
+// File: weigh_terminate.cu
+//
+// GPU Coder version                    : 2.3
+//
+
+// Include Files
+#include "weigh_terminate.h"
+
+// Function Definitions
+void weigh_terminate()
+{
+}
