@@ -89,6 +89,19 @@ std::vector<bool> dims_read(const std::string& source, const std::string& size_e
   return read;
 }
 
+// The emxArray type of a cell array's element, `struct cell_wrap_N { emxArray_T *f1; }` (GPU Coder's
+// wrapper of one cell); "" when `type` is not such a struct.
+std::string cell_element(const std::string& export_dir, const std::string& type) {
+  const RE2 body("struct\\s+" + type + "\\s*\\{\\s*(emxArray_\\w+)\\s*\\*\\s*f1\\s*;\\s*\\}");
+  std::error_code ec;
+  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_regular_file(ec) || it->path().extension() != ".h") continue;
+    std::string inner;
+    if (RE2::PartialMatch(file_text(it->path()), body, &inner)) return inner;
+  }
+  return "";
+}
+
 // The element type of `struct emxArray_T { T *data; int32_T *size; int32_T allocatedSize;
 // int32_T numDimensions; ... }` in the export's headers; "" when the struct is not of that shape.
 std::string emx_element(const std::string& export_dir, const std::string& type) {
@@ -234,18 +247,26 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
       e.unsupported = "parameter '" + p.name + "' is an " + p.type + " passed in an unexpected form";
     } else if (p.type.rfind("emxArray_", 0) == 0) {
       q.data_type = emx_element(export_dir, p.type);
-      if (p.pointer_depth != 1 || p.is_array || q.data_type.empty() ||
+      // A cell array of arrays (emxArray of cell_wrap_N): its elements' own emxArray type.
+      const std::string cell = q.data_type.empty() ? "" : cell_element(export_dir, q.data_type);
+      if (!cell.empty()) {
+        q.cell_type = q.data_type;
+        q.data_type = emx_element(export_dir, cell);
+      }
+      const bool sized_by_code =
+          RE2::PartialMatch(source, "\\bemxEnsureCapacity\\w*\\(\\s*" + p.name + "\\s*,");
+      if (!q.cell_type.empty() && (p.is_const || !sized_by_code)) {
+        e.unsupported = "parameter '" + p.name + "' is a cell array input (only cell array outputs are driven)";
+      } else if (p.pointer_depth != 1 || p.is_array || q.data_type.empty() ||
           !elem_type_of(q.data_type, &q.elem, &lanes)) {
         e.unsupported = "parameter '" + p.name + "' is an emxArray of '" +
                         (q.data_type.empty() ? p.type : q.data_type) +
-                        "' (only emxArrays of numbers, logicals and complex numbers are driven)";
+                        "' (only emxArrays, and cell arrays of them, of numbers, logicals and complex numbers are driven)";
       } else {
         int rank = 0;
         const std::vector<bool> read = dims_read(source, p.name + "\\s*->\\s*size", &rank);
         const bool any = rank > 0;
         for (int d = 0; d < std::max(rank, 2); ++d) q.dims.push_back(!any || read[d] ? -1 : 1);
-        const bool sized_by_code =
-            RE2::PartialMatch(source, "\\bemxEnsureCapacity\\w*\\(\\s*" + p.name + "\\s*,");
         q.role = p.is_const       ? EntryParam::Role::EmxIn
                  : sized_by_code ? EntryParam::Role::EmxOut
                                  : EntryParam::Role::EmxInOut;

@@ -54,6 +54,9 @@ struct EntryParam {
   // reads the size (those take the run's length); EmxIn/EmxOut: the element's C spelling.
   std::vector<int> dims;
   std::string data_type;
+  // An EmxOut that is a cell array of arrays (emxArray of `cell_wrap_N { emxArray_T *f1; }`):
+  // the cell type; data_type is then the element type of every cell's array.
+  std::string cell_type;
 };
 
 struct EntryPoint {

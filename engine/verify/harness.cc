@@ -50,6 +50,12 @@ std::vector<HarnessOutput> harness_outputs(const EntryPoint& entry) {
   if (entry.return_type != "void") out.push_back({"return", entry.return_elem, -1});
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
+    if (!p.cell_type.empty()) {  // a cell array: its size, every cell's sizes, every cell's elements
+      out.push_back({p.name + ".size", ElemType::I32, static_cast<int>(i)});
+      out.push_back({p.name + "{}.size", ElemType::I32, static_cast<int>(i)});
+      out.push_back({p.name + "{}", p.elem, static_cast<int>(i)});
+      continue;
+    }
     if (p.role == Role::EmxOut || p.role == Role::EmxInOut) {
       out.push_back({p.name + ".size", ElemType::I32, static_cast<int>(i)});
       out.push_back({p.name, p.elem, static_cast<int>(i)});
@@ -83,7 +89,11 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
        "    std::exit(65);\n  }\n}\n"
        "static void give(const void* p, std::uint64_t count, std::size_t elem) {\n"
        "  std::fwrite(&count, sizeof count, 1, out_file);\n"
-       "  if (count != 0) std::fwrite(p, elem, count, out_file);\n}\n\n";
+       "  if (count != 0) std::fwrite(p, elem, count, out_file);\n}\n"
+       "static std::uint64_t cell_elements(const int32_T* size, int32_T dims) {\n"
+       "  std::uint64_t n = 1;\n"
+       "  for (int32_T k = 0; k < dims; ++k) n *= size[k] < 0 ? 0 : static_cast<std::uint64_t>(size[k]);\n"
+       "  return n;\n}\n\n";
   // Parameters live in static storage: data buffers may be large.
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
@@ -168,7 +178,25 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
     const std::string elem = std::to_string(elem_info(p.elem).bytes);
-    if (p.role == Role::EmxOut || p.role == Role::EmxInOut) {
+    if (!p.cell_type.empty()) {
+      // Cells in order; a cell the code left without an array counts as empty.
+      const std::string v = var(i);
+      const std::string cells = "static_cast<std::uint64_t>(" + elements(v + "_size", p.dims.size()) + ")";
+      s += "  give(" + v + "_size, " + std::to_string(p.dims.size()) + ", 4);\n  {\n";
+      s += "    std::uint64_t n = 0;\n";
+      s += "    for (std::uint64_t k = 0; k < " + cells + "; ++k) n += " + v + ".data[k].f1 ? " + v +
+           ".data[k].f1->numDimensions : 0;\n";
+      s += "    std::fwrite(&n, sizeof n, 1, out_file);\n";
+      s += "    for (std::uint64_t k = 0; k < " + cells + "; ++k) if (" + v + ".data[k].f1) std::fwrite(" + v +
+           ".data[k].f1->size, 4, " + v + ".data[k].f1->numDimensions, out_file);\n";
+      s += "    n = 0;\n";
+      s += "    for (std::uint64_t k = 0; k < " + cells + "; ++k) if (" + v + ".data[k].f1) n += cell_elements(" + v +
+           ".data[k].f1->size, " + v + ".data[k].f1->numDimensions);\n";
+      s += "    n *= " + std::to_string(lanes(p)) + ";\n    std::fwrite(&n, sizeof n, 1, out_file);\n";
+      s += "    for (std::uint64_t k = 0; k < " + cells + "; ++k) if (" + v + ".data[k].f1) std::fwrite(" + v +
+           ".data[k].f1->data, " + elem + ", cell_elements(" + v + ".data[k].f1->size, " + v +
+           ".data[k].f1->numDimensions) * " + std::to_string(lanes(p)) + ", out_file);\n  }\n";
+    } else if (p.role == Role::EmxOut || p.role == Role::EmxInOut) {
       const std::string v = var(i);
       s += "  give(" + v + "_size, " + std::to_string(p.dims.size()) + ", 4);\n";
       s += "  give(" + v + ".data, static_cast<std::uint64_t>(" + elements(v + "_size", p.dims.size()) +

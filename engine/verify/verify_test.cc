@@ -237,3 +237,45 @@ TEST_CASE("verify: a MEX entry point's emlrtStack is handed in, not read", "[ver
   CHECK(input_bytes(e[0], "") == 8 * 8);  // x and y (in/out, so initialised too); sp takes none
   CHECK(make_harness(e[0], "", false).find("mexy(&p0, p1, p2)") != std::string::npos);
 }
+
+TEST_CASE("verify: a cell array output is driven, a cell array input is not", "[verify]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "gc2cl_verify_cell_entry";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream t(dir / "cells_types.h");
+    t << "#include \"rtwtypes.h\"\n"
+         "struct emxArray_real32_T { real32_T *data; int32_T *size; int32_T allocatedSize;\n"
+         "  int32_T numDimensions; boolean_T canFreeData; };\n"
+         "struct cell_wrap_0 { emxArray_real32_T *f1; };\n"
+         "struct emxArray_cell_wrap_0 { cell_wrap_0 *data; int32_T *size; int32_T allocatedSize;\n"
+         "  int32_T numDimensions; boolean_T canFreeData; };\n";
+    std::ofstream h(dir / "cells.h");
+    h << "#include \"cells_types.h\"\nvoid cells(real_T n, emxArray_cell_wrap_0 *y);\n";
+    std::ofstream c(dir / "cells.cu");
+    c << "void cells(real_T n, emxArray_cell_wrap_0 *y) {\n  y->size[1] = 3;\n"
+         "  emxEnsureCapacity_cell_wrap_0(y, 0);\n}\n";
+    std::ofstream h2(dir / "split.h");
+    h2 << "#include \"cells_types.h\"\nvoid split(const emxArray_cell_wrap_0 *x);\n";
+  }
+  std::vector<Diagnostic> d;
+  const std::vector<EntryPoint> e = find_entry_points(dir.string(), &d);
+  fs::remove_all(dir);
+  REQUIRE(e.size() == 2);
+  const EntryPoint& cells = e[0];
+  CHECK(cells.unsupported.empty());
+  REQUIRE(cells.params.size() == 2);
+  CHECK(cells.params[1].role == EntryParam::Role::EmxOut);
+  CHECK(cells.params[1].cell_type == "cell_wrap_0");
+  CHECK(cells.params[1].data_type == "real32_T");
+  CHECK(cells.params[1].elem == ElemType::F32);
+  const std::vector<HarnessOutput> outs = harness_outputs(cells);
+  REQUIRE(outs.size() == 3);
+  CHECK(outs[0].name == "y.size");
+  CHECK(outs[1].name == "y{}.size");
+  CHECK(outs[2].name == "y{}");
+  CHECK(make_harness(cells, "", false).find("p1.data[k].f1->data") != std::string::npos);
+  CHECK(e[1].name == "split");
+  CHECK(e[1].unsupported.find("cell array input") != std::string::npos);
+}
