@@ -21,6 +21,11 @@ struct TargetProfile {
   bool embedded_profile = false;
   std::string opencl_c_version = "1.2";
   std::vector<std::string> build_options;  // passed to clBuildProgram by the generated code
+  // Whether the OpenCL compiler may fuse a * b + c into one FMA (OpenCL C's default, and nvcc's
+  // --fmad=true). Off: every .cl says `#pragma OPENCL FP_CONTRACT OFF`, so kernels round as the
+  // export's C++ (and MATLAB) does, the same on every device; `gc2cl verify` then compares them
+  // bit for bit against the CPU reference.
+  bool fp_contract = false;
   std::string build_system;           // "cmake" (default) or "kalray-make" (also writes a Makefile)
 };
 

@@ -102,6 +102,8 @@ void parse(const std::string& path, const YAML::Node& root, TargetLoadResult* re
       read_bool(path, key, value, &p.fp64, &errors);
     } else if (k == "int64") {
       read_bool(path, key, value, &p.int64, &errors);
+    } else if (k == "fp_contract") {
+      read_bool(path, key, value, &p.fp_contract, &errors);
     } else if (k == "embedded_profile") {
       read_bool(path, key, value, &p.embedded_profile, &errors);
     } else if (k == "opencl_c_version") {
@@ -130,8 +132,8 @@ void parse(const std::string& path, const YAML::Node& root, TargetLoadResult* re
       errors.push_back(error_at(path, key.Mark(), "unknown key '" + k + "' in target profile",
                                 "known keys: name, description, packing, max_kernel_args, "
                                 "max_parameter_size, max_work_group_size, fp64, int64, "
-                                "embedded_profile, opencl_c_version, build_options, "
-                                "build_system"));
+                                "fp_contract, embedded_profile, opencl_c_version, "
+                                "build_options, build_system"));
     }
   }
   if (!has_name && errors.empty())

@@ -67,6 +67,32 @@ TEST_CASE("shipped target profiles load", "[target]") {
   CHECK(k.profile.build_system == "kalray-make");
 }
 
+TEST_CASE("FMA contraction: off unless the target allows it", "[target]") {
+  const std::string cu =
+      "static __global__ void axpy_kernel(const double x[], double a, double y[]) {\n"
+      "  y[threadIdx.x] = a * x[threadIdx.x] + y[threadIdx.x];\n}\n";
+  for (const char* name : {"pocl-cpu", "kalray-mppa-coolidge2", "opencl-1.2-embedded"}) {
+    INFO(name);
+    TargetLoadResult r = load_target_profile(std::string(GC2CL_SOURCE_ROOT) + "/rulesets/targets/" +
+                                             name + ".yaml");
+    REQUIRE(r.ok);
+    CHECK_FALSE(r.profile.fp_contract);
+    const std::string cl = split(cu, name).device;
+    CHECK(cl.find("#pragma OPENCL FP_CONTRACT OFF\n#include \"gc2cl_device.h\"") != std::string::npos);
+  }
+  SourceText src("t.cu", cu);
+  SplitOptions opt;
+  opt.relative_path = "t.cu";
+  opt.cl_file = "t.cl";
+  TargetLoadResult t = load_target_profile(std::string(GC2CL_SOURCE_ROOT) + "/tests/verify/targets/pocl-cpu-fp-contract.yaml");
+  REQUIRE(t.ok);
+  CHECK(t.profile.fp_contract);
+  opt.target = t.profile;
+  const std::string cl = render_pieces(src, split_cuda_tu(src, scan_structure(src), opt).device);
+  CHECK(cl.find("FP_CONTRACT") == std::string::npos);
+  CHECK(cl.find("__kernel") != std::string::npos);
+}
+
 TEST_CASE("target profile errors name file:line of the key", "[target]") {
   struct Case {
     const char* text;

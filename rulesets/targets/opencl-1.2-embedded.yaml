@@ -9,6 +9,9 @@ max_parameter_size: 256
 max_work_group_size: 0
 fp64: false
 int64: false
+# a * b + c rounds twice, as in the export's C++ and MATLAB (no FMA contraction): results
+# reproducible across devices and against `gc2cl verify`'s CPU reference. true: as nvcc --fmad=true.
+fp_contract: false
 embedded_profile: true
 opencl_c_version: "1.2"
 build_options: ["-cl-std=CL1.2"]

@@ -8,6 +8,9 @@ max_parameter_size: 1024
 max_work_group_size: 4096
 fp64: true
 int64: true
+# a * b + c rounds twice, as in the export's C++ and MATLAB (no FMA contraction): results
+# reproducible across devices and against `gc2cl verify`'s CPU reference. true: as nvcc --fmad=true.
+fp_contract: false
 embedded_profile: false
 opencl_c_version: "1.2"
 build_options: ["-cl-std=CL1.2"]

@@ -62,9 +62,9 @@ fi
 rc=$?
 [ $rc -eq 3 ] && pass "--check with build errors: exit 3" || fail "--check: exit $rc"
 cat >want2.err <<'X'
-scale.cu:34:12: error[GC2CL-E060]: OpenCL build fails at scale.cl:21: use of undeclared identifier 'not_an_opencl_function'
+scale.cu:34:12: error[GC2CL-E060]: OpenCL build fails at scale.cl:22: use of undeclared identifier 'not_an_opencl_function'
   hint: reported unsupported (the build fails with them): scale_kernel2
-scale.cu:46:3: warning[GC2CL-W208] rule generator/launch: launch of kernel 'scale_kernel2', which is not translated: the OpenCL build fails: scale.cl:21:12: error: use of undeclared identifier 'not_an_opencl_function'
+scale.cu:46:3: warning[GC2CL-W208] rule generator/launch: launch of kernel 'scale_kernel2', which is not translated: the OpenCL build fails: scale.cl:22:12: error: use of undeclared identifier 'not_an_opencl_function'
   hint: the call is kept as a stub; at run time it sets cudaErrorInvalidDeviceFunction (cudaGetLastError)
 scale.cu:48:3: error[GC2CL-E061]: C++ compile fails at scale.cpp:33: 'undeclared_host_counter' was not declared in this scope
 X
@@ -85,7 +85,7 @@ r = json.load(open(sys.argv[1]))
 k = {x["name"]: x for x in r["kernels"]}
 assert k["scale_kernel1"]["status"] == "translated", k
 assert k["scale_kernel2"]["status"] == "unsupported", k
-assert k["scale_kernel2"]["reason"] == ("the OpenCL build fails: scale.cl:21:12: error: use of "
+assert k["scale_kernel2"]["reason"] == ("the OpenCL build fails: scale.cl:22:12: error: use of "
                                         "undeclared identifier 'not_an_opencl_function'"), k
 assert k["scale_kernel2"]["cl_file"] == ""
 assert r["summary"]["kernels_unsupported"] == 1

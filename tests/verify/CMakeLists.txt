@@ -21,44 +21,37 @@ function(gc2cl_verify_test name regex)
   endif()
 endfunction()
 
-# The Frenet export: every run compares hundreds of candidate costs, and passes. --rtol, because
-# OpenCL's atan2 may differ by up to 6 ulp (the spec's bound) and the costs sum many terms.
+# The Frenet export: every run compares hundreds of candidate costs, and passes under the default
+# 4-ulp bound (bit for bit, measured): the targets forbid FMA contraction (fp_contract: false).
 foreach(target pocl-cpu kalray-mppa-coolidge2)
   gc2cl_verify_test(frenet:${target}
     "run 0 \\(uniform, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*run 3 \\(signed, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*1/1 entry points pass, 4/4 runs.*exit=0"
-    ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export --rtol 1e-13 --target ${target})
+    ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export --target ${target})
 endforeach()
-# The same export under the default 4-ulp bound fails, naming the kernel: the bound is real.
-gc2cl_verify_test(frenet:default-ulp-bound
+# With contraction allowed (as nvcc --fmad=true) the costs' sums round otherwise and the bound
+# catches it, naming the kernel: the bound is real.
+gc2cl_verify_test(frenet:fp-contract-outside-bound
   "cost_data\\[[0-9]+\\]: reference .* max [0-9]+ ulp; written by frenet_planner_kernel2 \\(frenet_planner.cu:81, translated\\).*exit=3"
-  ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export)
+  ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export
+  --target ${CMAKE_CURRENT_SOURCE_DIR}/targets/pocl-cpu-fp-contract.yaml)
 
 # Golden cases: their kernels run on PoCL against the CPU reference of their own CUDA, default
 # bound. shared_barrier and nested_casts are also the controls of the mutations below. The cases
 # not listed cannot be verified yet (docs/verify.md says why for each).
-foreach(case atomics_widths boolean_cast brace_init_array complex_math_constants constant_helpers
-             constant_memory device_helpers dirty_flags_error_checks external_helpers
-             grid_stride_loop half_storage launch_2d mw_device_helpers namespaced_helpers
-             nested_casts nested_launch_args overloads packing_kalray runtime_launch_params
-             shared_barrier unified_memory wrapped_launch)
+foreach(case atomics_cas atomics_widths boolean_cast brace_init_array complex_math_constants
+             constant_helpers constant_memory device_helpers dirty_flags_error_checks
+             external_helpers grid_stride_loop half_storage launch_2d mw_device_helpers
+             namespaced_helpers nested_casts nested_launch_args opencl_reserved_names overloads
+             packing_kalray resident_emx runtime_launch_params shared_barrier unified_memory
+             wrapped_launch)
   gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
     ${golden}/${case}/input --include ${golden}/common)
 endforeach()
-# Sums whose order differs: atomicAdd's order is the device's (float total 8 ulp off on ~5e4), and
-# OpenCL contracts a*b+c into an FMA in a float convolution that cancels (as nvcc does; the
-# reference does not). Verified at a relative bound instead.
-gc2cl_verify_test(golden:atomics_cas "1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/atomics_cas/input --include ${golden}/common --rtol 1e-6)
-gc2cl_verify_test(golden:opencl_reserved_names "1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/opencl_reserved_names/input --include ${golden}/common --rtol 1e-5)
 # emxArray inputs and outputs, a *_data + *_size input, an internal function (its own header, not
-# the project's: not an entry point). y = x * w + i cancels in the signed run, where OpenCL
-# contracts it into an FMA (as nvcc does; the reference does not): up to 488 ulp, absolute 1.4e-14.
+# the project's: not an entry point).
 gc2cl_verify_test(golden:variable_size_io
   "weigh run 0 \\(uniform, seed 1\\): pass \\(2 outputs, [0-9][0-9]+ values\\).*weigh run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/variable_size_io/input --include ${golden}/common --rtol 1e-12)
-gc2cl_verify_test(golden:resident_emx "1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/resident_emx/input --include ${golden}/common --rtol 1e-12)
+  ${golden}/variable_size_io/input --include ${golden}/common)
 # The zeros run divides by an input of 0 in the host code: undefined, so that run is "not
 # compared" (never a pass) and the other three must pass.
 foreach(case warp_primitives warp_reduction)
