@@ -115,6 +115,26 @@ else()
   message(STATUS "clFFT not found: gc2cl::fft (cuFFT emulation) is not built")
 endif()
 
+# `gc2cl verify` links a translation that calls one of these emulations with it and the system
+# library it runs on (engine/verify/executables.cc), "archive,-lsystem" per built emulation, then the
+# bridge; gc2cl depends on them so that they are current whenever it is.
+if(TARGET gc2cl_engine)
+  set(emulations "")
+  foreach(pair gc2cl_blas:clblast gc2cl_solver:lapacke gc2cl_fft:clFFT)
+    string(REPLACE ":" ";" pair "${pair}")
+    list(GET pair 0 target)
+    list(GET pair 1 system)
+    if(TARGET ${target})
+      string(APPEND emulations "$<TARGET_FILE:${target}>,-l${system}|")
+      if(TARGET gc2cl)
+        add_dependencies(gc2cl ${target})
+      endif()
+    endif()
+  endforeach()
+  target_compile_definitions(gc2cl_engine PRIVATE
+    "GC2CL_LIBRARY_EMULATIONS=\"${emulations}$<TARGET_FILE:gc2cl_library_bridge>\"")
+endif()
+
 add_subdirectory(bench)
 if(GC2CL_BUILD_TESTS)
   add_subdirectory(tests)

@@ -11,6 +11,9 @@
 #ifndef GC2CL_RUNTIME_LIBRARIES
 #define GC2CL_RUNTIME_LIBRARIES ""
 #endif
+#ifndef GC2CL_LIBRARY_EMULATIONS
+#define GC2CL_LIBRARY_EMULATIONS ""
+#endif
 #ifndef GC2CL_RUNTIME_LINK_FLAGS
 #define GC2CL_RUNTIME_LINK_FLAGS ""
 #endif
@@ -105,27 +108,39 @@ RunResult run_executable(const std::string& exe, const std::string& in, const st
   return r;
 }
 
+namespace {
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find(separator, pos);
+    if (end == std::string::npos) end = text.size();
+    if (end > pos) parts.push_back(text.substr(pos, end - pos));
+    pos = end + 1;
+  }
+  return parts;
+}
+}  // namespace
+
 std::vector<std::string> translated_libraries(const std::string& out_dir,
                                               const std::vector<std::string>& sources) {
   std::vector<std::string> libs;
-  const std::string all = GC2CL_RUNTIME_LIBRARIES;  // "runtime|core", from CMake
   std::string text;
   for (const std::string& s : sources) {
     std::string t;
     if (read_file((fs::path(out_dir) / s).string(), &t)) text += t;
   }
-  std::size_t pos = 0;
-  while (pos < all.size()) {
-    std::size_t end = all.find('|', pos);
-    if (end == std::string::npos) end = all.size();
-    const std::string lib = all.substr(pos, end - pos);
-    pos = end + 1;
-    // Library emulations only where the code calls them (as the out-dir's CMakeLists does).
-    if (lib.find("gc2cl_blas") != std::string::npos && text.find("cublas") == std::string::npos) continue;
-    if (lib.find("gc2cl_solver") != std::string::npos && text.find("cusolver") == std::string::npos) continue;
-    if (lib.find("gc2cl_fft") != std::string::npos && text.find("cufft") == std::string::npos) continue;
-    if (!lib.empty()) libs.push_back(quote(lib));
+  // Library emulations only where the code calls them (as the out-dir's CMakeLists does), each
+  // followed by the system library it runs on: "archive,-lsystem|...|bridge", from CMake.
+  for (const std::string& group : split(GC2CL_LIBRARY_EMULATIONS, '|')) {
+    const bool needed = group.find("gc2cl_blas") != std::string::npos     ? text.find("cublas") != std::string::npos
+                        : group.find("gc2cl_solver") != std::string::npos ? text.find("cusolver") != std::string::npos
+                        : group.find("gc2cl_fft") != std::string::npos    ? text.find("cufft") != std::string::npos
+                                                                          : true;  // the bridge
+    if (!needed) continue;
+    for (const std::string& part : split(group, ',')) libs.push_back(quote(part));
   }
+  for (const std::string& lib : split(GC2CL_RUNTIME_LIBRARIES, '|')) libs.push_back(quote(lib));
   libs.push_back("-lOpenCL -lpthread -ldl");
   if (*GC2CL_RUNTIME_LINK_FLAGS != '\0') libs.push_back(GC2CL_RUNTIME_LINK_FLAGS);
   return libs;

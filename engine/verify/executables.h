@@ -32,8 +32,8 @@ struct RunResult {
 RunResult run_executable(const std::string& exe, const std::string& in, const std::string& out,
                          const std::vector<std::string>& env, int timeout_s);
 
-// The libraries a translated out-dir needs: gc2cl_runtime (+ blas/solver/fft when its sources call
-// them), as linker arguments.
+// The libraries a translated out-dir needs: gc2cl_runtime (+ blas/solver/fft and the system library
+// each runs on, when its sources call them), as linker arguments.
 std::vector<std::string> translated_libraries(const std::string& out_dir,
                                               const std::vector<std::string>& sources);
 
