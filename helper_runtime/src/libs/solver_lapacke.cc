@@ -211,7 +211,11 @@ template <class T> cusolverStatus_t do_ormqr(cublasSideMode_t side, cublasOperat
 }
 
 // Calls f with a value of the element type `p` names.
+// cuSOLVER factors a matrix holding NaN like any other; LAPACKE's high-level routines refuse it
+// (a negative return naming the array, which rejected() would report as an internal error), so
+// the check is switched off before every call.
 template <class F> cusolverStatus_t dispatch(Precision p, F&& f) {
+  LAPACKE_set_nancheck(0);
   switch (p) {
     case Precision::single: return f(float{});
     case Precision::double_: return f(double{});
