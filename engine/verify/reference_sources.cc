@@ -53,6 +53,7 @@ ReferenceSources make_reference_sources(const std::string& export_dir, const Rul
   const RuleEngine engine(ruleset);
   RuleHits hits;
   const std::string helper_include = helper_runtime_dir("include");
+  bool uses_fft = false, uses_solver = false;
   for (const InventoryEntry& e : inv.files) {
     const bool top_level = e.relative_path.rfind("examples/", 0) != 0;
     std::string bytes;
@@ -76,13 +77,12 @@ ReferenceSources make_reference_sources(const std::string& export_dir, const Rul
       continue;
     }
     if (e.kind == FileKind::CudaTu) {
-      // CUDA's libraries run on the device: the reference has no host version of them yet.
-      static const RE2 library("\\b(cufft|cublas|cusolver)[A-Z]\\w*\\s*\\(");
-      std::string lib;
-      if (out.unsupported.empty() && RE2::PartialMatch(bytes, library, &lib)) {
-        out.unsupported = e.relative_path + " calls " + lib +
-                          ", which the reference does not emulate (no host cuFFT/cuBLAS/cuSOLVER)";
-      }
+      // cuFFT and cuSOLVER run on FFTW and LAPACKE in the reference (helper_runtime/reference's
+      // cufft.h, cusolverDn.h); cuBLAS is plain loops and links nothing.
+      static const RE2 fft("\\bcufft[A-Z]\\w*\\s*\\(|\\bacquireCUFFTPlan\\s*\\(");
+      static const RE2 solver("\\bcusolver[A-Z]\\w*\\s*\\(");
+      if (RE2::PartialMatch(bytes, fft)) uses_fft = true;
+      if (RE2::PartialMatch(bytes, solver)) uses_solver = true;
       auto source = std::make_shared<const SourceText>(e.relative_path, std::move(bytes));
       const std::string cpp = e.relative_path.substr(0, e.relative_path.size() - 3) + ".cpp";
       ApplyOutcome done = engine.apply(Document::from_source(cpp, source), Scope::Host, &hits);
@@ -101,6 +101,8 @@ ReferenceSources make_reference_sources(const std::string& export_dir, const Rul
     }
     out.files.push_back({e.relative_path, std::move(bytes)});
   }
+  if (uses_fft) out.libraries.push_back("-lfftw3 -lfftw3f");
+  if (uses_solver) out.libraries.push_back("-llapacke");
   return out;
 }
 

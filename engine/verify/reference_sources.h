@@ -2,7 +2,8 @@
 // compiler. Each CUDA TU goes through the cuda-cpu-reference ruleset (rulesets/cuda-cpu-reference,
 // applied by the same RuleEngine as translation, as one document per file) and becomes NAME.cpp;
 // headers and plain C/C++ sources are copied; MathWorks runtime files helper_runtime provides are
-// left out (its headers are on the reference's include path). They compile with
+// left out (its headers are on the reference's include path); cuFFT, cuBLAS and cuSOLVER calls go
+// to helper_runtime/reference's host versions of them. They compile with
 // `-include cuda_reference.h -I helper_runtime/reference -I helper_runtime/include`.
 #pragma once
 #include <string>
@@ -20,6 +21,7 @@ struct ReferenceSources {
   std::vector<std::string> compile;     // the .cpp/.c of `files` to compile (no example main)
   std::vector<Diagnostic> diagnostics;
   std::string unsupported;              // why this export has no reference ("" = it has)
+  std::vector<std::string> libraries;   // linker arguments: FFTW for cuFFT, LAPACKE for cuSOLVER calls
 };
 
 ReferenceSources make_reference_sources(const std::string& export_dir, const Ruleset& ruleset);

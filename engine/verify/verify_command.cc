@@ -145,7 +145,7 @@ std::string write_missing_gateway_headers(const std::string& export_dir, const s
 
 void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string& work,
                   const std::string& project, bool call_initialize,
-                  const std::vector<std::string>& ref_includes,
+                  const std::vector<std::string>& ref_includes, const std::vector<std::string>& ref_libs,
                   const std::vector<std::string>& cl_includes, const std::vector<std::string>& cl_libs,
                   const std::map<std::string, std::vector<KernelRef>>& writers,
                   const std::map<std::string, std::string>& statuses, EntryRecord* rec) {
@@ -154,7 +154,7 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
   const std::string ref_exe = (fs::path(work) / (e.name + ".reference")).string();
   const std::string cl_exe = (fs::path(work) / (e.name + ".translated")).string();
   BuildResult b = link_executable(Flavor::Reference, harness, (fs::path(work) / "obj-reference").string(),
-                                  ref_includes, ref_exe, {});
+                                  ref_includes, ref_exe, ref_libs);
   if (!b.ok) {
     rec->status = "error";
     rec->reason = "the reference harness does not build:\n" + b.log;
@@ -387,8 +387,8 @@ CommandResult run_verify(const VerifyOptions& o) {
       rec.status = ref.unsupported.empty() ? "error" : "unsupported";
       rec.reason = build_error;
     } else {
-      verify_entry(o, e, work, project, call_initialize, ref_includes, cl_includes, cl_libs, writers,
-                   statuses, &rec);
+      verify_entry(o, e, work, project, call_initialize, ref_includes, ref.libraries, cl_includes, cl_libs,
+                   writers, statuses, &rec);
       if (rec.status == "error") {
         result.diagnostics.push_back(error(codes::k_verify_run, e.header, rec.reason));
       }

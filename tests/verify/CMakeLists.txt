@@ -50,6 +50,15 @@ gc2cl_verify_test(golden:atomics_cas "1/1 entry points pass, 4/4 runs.*exit=0"
   ${golden}/atomics_cas/input --include ${golden}/common --rtol 1e-6)
 gc2cl_verify_test(golden:opencl_reserved_names "1/1 entry points pass, 4/4 runs.*exit=0"
   ${golden}/opencl_reserved_names/input --include ${golden}/common --rtol 1e-5)
+# cuBLAS, cuSOLVER and cuFFT calls: the reference runs loops, LAPACKE and FFTW on the host, the
+# translation CLBlast, LAPACKE and clFFT on the device. FFTW and clFFT sum in different orders:
+# measured up to 128 ulp, 5.3e-15 in --rtol's measure, so --rtol 1e-12 (about 190 times that).
+foreach(case library_calls library_solver)
+  gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
+    ${golden}/${case}/input --include ${golden}/common)
+endforeach()
+gc2cl_verify_test(golden:library_fft "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/library_fft/input --include ${golden}/common --rtol 1e-12)
 # Mutations: each wrong rule is caught, at the output it corrupts and the kernel that wrote it.
 gc2cl_verify_test(mutation:thread-idx-axis
   "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
