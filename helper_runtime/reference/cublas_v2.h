@@ -292,7 +292,7 @@ template <class T> cublasStatus_t trsm(cublasHandle_t h, cublasSideMode_t side, 
   // case solves M x = alpha b for each column (left) or row (right) b of B. Each of "op
   // transposes" and "right side" turns the triangle over once.
   const bool op_transposes = trans != CUBLAS_OP_N;
-  const bool m_lower = (uplo == CUBLAS_FILL_MODE_LOWER) != op_transposes != !left;
+  const bool m_lower = ((uplo == CUBLAS_FILL_MODE_LOWER) != op_transposes) != !left;
   auto m_at = [&](int i, int j) { return left ? op_at(A, lda, trans, i, j) : op_at(A, lda, trans, j, i); };
   const int count = left ? n : m;
   for (int v = 0; v < count; ++v) {

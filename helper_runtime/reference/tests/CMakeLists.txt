@@ -1,5 +1,5 @@
-# The CPU reference's launch emulation (header-only, helper_runtime/reference): fibers, barriers,
-# shuffles, launch checks, determinism and speed.
+# The CPU reference (header-only, helper_runtime/reference): the launch emulation (fibers, barriers,
+# shuffles, launch checks, determinism and speed) and the host cuFFT/cuBLAS/cuSOLVER.
 if(NOT TARGET Catch2::Catch2)
   find_package(Catch2 2.13 REQUIRED)
 endif()
@@ -15,3 +15,20 @@ add_test(NAME reference:unmarked-barrier-fails
                  $<TARGET_FILE:gc2cl_reference_tests>)
 set_tests_properties(reference:unmarked-barrier-fails PROPERTIES PASS_REGULAR_EXPRESSION
                      "a barrier or warp primitive in a kernel not marked cooperative.*exit=70")
+
+# The host libraries, against hand-worked answers; FFTW and LAPACKE come from tools/setup.sh.
+find_library(GC2CL_FFTW3 fftw3)
+find_library(GC2CL_FFTW3F fftw3f)
+find_library(GC2CL_LAPACKE lapacke)
+if(GC2CL_FFTW3 AND GC2CL_FFTW3F AND GC2CL_LAPACKE)
+  add_executable(gc2cl_reference_library_tests reference_libraries_test.cc)
+  target_include_directories(gc2cl_reference_library_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
+                             ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
+  target_link_libraries(gc2cl_reference_library_tests PRIVATE Catch2::Catch2 ${GC2CL_FFTW3} ${GC2CL_FFTW3F}
+                        ${GC2CL_LAPACKE})
+  gc2cl_link_catch_main(gc2cl_reference_library_tests)
+  gc2cl_warnings(gc2cl_reference_library_tests)
+  catch_discover_tests(gc2cl_reference_library_tests TEST_PREFIX "reference.")
+else()
+  message(STATUS "FFTW3 or LAPACKE not found: the reference's library tests are not built")
+endif()
