@@ -198,6 +198,22 @@ void run_block_loop(F& thread_body) {
 }
 
 bool record_launch_error(dim3 grid, dim3 block);  // cuda_reference.h: CUDA's launch checks
+bool is_device(const void* p);                    // cuda_reference.h: inside a device allocation
+
+// A kernel dereferences its pointer arguments on the device, where a host address is an illegal
+// one (and the translation refuses the launch): the reference would read host memory happily and
+// disagree with the translation for a reason that is no kernel's, so it stops and says why.
+template <class T>
+void check_device_argument(const char* kernel, std::size_t index, const T& value) {
+  if constexpr (std::is_pointer_v<T> && std::is_object_v<std::remove_pointer_t<T>>) {
+    if (value == nullptr || is_device(const_cast<const void*>(static_cast<const volatile void*>(value)))) return;
+    std::string why = std::string("kernel ") + kernel + ": argument " + std::to_string(index) +
+                      " is not device memory (inside no cudaMalloc allocation), an illegal address on CUDA. "
+                      "An entry point whose own array parameters go to kernels takes device pointers "
+                      "(MEX gpuArray I/O).";
+    fail(why.c_str());
+  }
+}
 
 // `kernel<<<grid, block[, shared, stream]>>>(args...)` becomes
 // `gc2cl_ref::launch("kernel", [](auto... a) { kernel(a...); }, grid, block[, ...])(args...)`: the
@@ -212,6 +228,10 @@ struct KernelCall {
   void operator()(A&&... args) const {
     if (record_launch_error(grid, block)) return;
     const std::tuple<std::decay_t<A>...> values(std::forward<A>(args)...);
+    std::apply([&](const auto&... v) {
+      std::size_t index = 0;
+      (check_device_argument(name, index++, v), ...);
+    }, values);
     auto thread_body = [&] { std::apply(call, values); };
     const bool cooperative = cooperative_kernels().count(name) != 0;
     const Builtins saved = g_now;

@@ -15,6 +15,11 @@ add_test(NAME reference:unmarked-barrier-fails
                  $<TARGET_FILE:gc2cl_reference_tests>)
 set_tests_properties(reference:unmarked-barrier-fails PROPERTIES PASS_REGULAR_EXPRESSION
                      "a barrier or warp primitive in a kernel not marked cooperative.*exit=70")
+add_test(NAME reference:host-pointer-fails
+         COMMAND sh -c "GC2CL_REF_TEST_HOST_POINTER=1 \"$0\" '*host pointer*' 2>&1; echo exit=$?"
+                 $<TARGET_FILE:gc2cl_reference_tests>)
+set_tests_properties(reference:host-pointer-fails PROPERTIES PASS_REGULAR_EXPRESSION
+                     "kernel scale: argument 0 is not device memory.*exit=70")
 
 # The host libraries, against hand-worked answers; FFTW and LAPACKE come from tools/setup.sh.
 find_library(GC2CL_FFTW3 fftw3)

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <numeric>
 #include <vector>
@@ -61,11 +62,30 @@ __global__ void needs_barrier_unmarked() { __syncthreads(); }
 __global__ void fill(double* x, double v) { x[threadIdx.x] = v; }
 __global__ void fill(int* x, int v) { x[threadIdx.x] = v + 1; }
 
+// Kernel arguments must be device memory, as on CUDA.
+template <class T>
+struct DeviceVector {
+  T* p = nullptr;
+  std::size_t n = 0;
+  explicit DeviceVector(std::size_t count, T value = T()) : n(count) {
+    cudaMalloc(&p, n * sizeof(T));
+    std::fill(p, p + n, value);
+  }
+  DeviceVector(const DeviceVector&) = delete;
+  DeviceVector& operator=(const DeviceVector&) = delete;
+  ~DeviceVector() { cudaFree(p); }
+  T* data() { return p; }
+  T* begin() { return p; }
+  T* end() { return p + n; }
+  std::size_t size() const { return n; }
+  T& operator[](std::size_t i) { return p[i]; }
+};
+
 }  // namespace
 
 TEST_CASE("reference: overloaded kernels resolve by their arguments", "[reference]") {
-  std::vector<double> d(4, 0.0);
-  std::vector<int> i(4, 0);
+  DeviceVector<double> d(4, 0.0);
+  DeviceVector<int> i(4, 0);
   gc2cl_ref::launch("fill", [](auto... a) { fill(a...); }, dim3(1U), dim3(4U))(d.data(), 2.5);
   gc2cl_ref::launch("fill", [](auto... a) { fill(a...); }, dim3(1U), dim3(4U))(i.data(), 2);
   CHECK(d[3] == 2.5);
@@ -74,7 +94,7 @@ TEST_CASE("reference: overloaded kernels resolve by their arguments", "[referenc
 
 TEST_CASE("reference: a barrier orders the block's threads", "[reference]") {
   const int n = 2500;
-  std::vector<double> in(n), out(n, -1.0);
+  DeviceVector<double> in(n), out(n, -1.0);
   std::iota(in.begin(), in.end(), 0.0);
   gc2cl_ref::launch("reverse_blocks", [](auto... a) { reverse_blocks(a...); }, dim3(3U), dim3(1000U))(in.data(), out.data(), n);
   REQUIRE(cudaGetLastError() == cudaSuccess);
@@ -85,7 +105,7 @@ TEST_CASE("reference: a barrier orders the block's threads", "[reference]") {
 
 TEST_CASE("reference: a 1,000-thread tree sum with barriers is exact and fast", "[reference]") {
   const unsigned blocks = 8U, threads = 1000U;
-  std::vector<double> in(blocks * threads), sums(blocks, 0.0);
+  DeviceVector<double> in(blocks * threads), sums(blocks, 0.0);
   for (std::size_t i = 0; i < in.size(); ++i) in[i] = static_cast<double>(i % 97U);
   const auto start = std::chrono::steady_clock::now();
   gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(blocks), dim3(threads))(in.data(), sums.data());
@@ -106,20 +126,20 @@ TEST_CASE("reference: a 1,000-thread tree sum with barriers is exact and fast", 
 }
 
 TEST_CASE("reference: warp shuffles exchange lanes", "[reference]") {
-  std::vector<int> in(128), out(4, 0);
+  DeviceVector<int> in(128), out(4, 0);
   std::iota(in.begin(), in.end(), 1);
   gc2cl_ref::launch("warp_sum", [](auto... a) { warp_sum(a...); }, dim3(2U), dim3(64U))(in.data(), out.data());
   for (int w = 0; w < 4; ++w) CHECK(out[w] == 32 * (32 * w + 1) + 31 * 32 / 2);
 }
 
 TEST_CASE("reference: a kernel without barriers runs every thread once", "[reference]") {
-  std::vector<double> x(1000, 1.5);
+  DeviceVector<double> x(1000, 1.5);
   gc2cl_ref::launch("scale", [](auto... a) { scale(a...); }, dim3(4U), dim3(256U))(x.data(), 2.0, 1000);
   for (double v : x) CHECK(v == 3.0);
 }
 
 TEST_CASE("reference: CUDA's launch checks set the last error", "[reference]") {
-  std::vector<double> x(1, 1.0);
+  DeviceVector<double> x(1, 1.0);
   gc2cl_ref::launch("scale", [](auto... a) { scale(a...); }, dim3(1U), dim3(2048U))(x.data(), 2.0, 1);
   CHECK(cudaGetLastError() == cudaErrorInvalidConfiguration);
   CHECK(x[0] == 1.0);
@@ -127,7 +147,7 @@ TEST_CASE("reference: CUDA's launch checks set the last error", "[reference]") {
 }
 
 TEST_CASE("reference: runs are deterministic", "[reference]") {
-  std::vector<double> in(3000), first(3), second(3);
+  DeviceVector<double> in(3000), first(3), second(3);
   for (std::size_t i = 0; i < in.size(); ++i) in[i] = 1.0 / static_cast<double>(i + 1);
   gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), first.data());
   gc2cl_ref::launch("block_sum", [](auto... a) { block_sum(a...); }, dim3(3U), dim3(1000U))(in.data(), second.data());
@@ -138,4 +158,11 @@ TEST_CASE("reference: a barrier in an unmarked kernel fails loudly", "[reference
   // Exit code 70 with an explanation; checked by CTest (reference:unmarked-barrier-fails).
   if (std::getenv("GC2CL_REF_TEST_UNMARKED") == nullptr) return;
   gc2cl_ref::launch("needs_barrier_unmarked", [](auto... a) { needs_barrier_unmarked(a...); }, dim3(1U), dim3(2U))();
+}
+
+TEST_CASE("reference: a host pointer as a kernel argument fails loudly", "[reference]") {
+  // Exit code 70 naming the kernel and the argument; checked by CTest (reference:host-pointer-fails).
+  if (std::getenv("GC2CL_REF_TEST_HOST_POINTER") == nullptr) return;
+  std::vector<double> host(4, 1.0);
+  gc2cl_ref::launch("scale", [](auto... a) { scale(a...); }, dim3(1U), dim3(4U))(host.data(), 2.0, 4);
 }
