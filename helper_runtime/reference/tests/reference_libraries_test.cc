@@ -114,6 +114,29 @@ TEST_CASE("reference cuFFT: in-place R2C pads real rows to 2 (n / 2 + 1); host m
   cudaFree(d);
 }
 
+TEST_CASE("reference cuFFT: single precision C2C and R2C (fftwf)", "[reference]") {
+  const int n = 4;
+  std::vector<cuComplex> impulse(n, cuComplex{0, 0});
+  impulse[1] = {1, 0};
+  cuComplex* d = device(impulse);
+  cufftHandle plan;
+  REQUIRE(cufftPlan1d(&plan, n, CUFFT_C2C, 1) == CUFFT_SUCCESS);
+  REQUIRE(cufftExecC2C(plan, d, d, CUFFT_FORWARD) == CUFFT_SUCCESS);
+  CHECK(d[1].x == Approx(0.0f).margin(1e-6));  // exp(-2 pi i / 4) = -i
+  CHECK(d[1].y == Approx(-1.0f));
+  CHECK(cufftExecC2C(plan, d, d, 0) == CUFFT_INVALID_VALUE);
+  float* r = device(std::vector<float>(n, 2.5f));
+  cuComplex* z = device(std::vector<cuComplex>(3, cuComplex{7, 7}));
+  cufftHandle real;
+  REQUIRE(cufftPlan1d(&real, n, CUFFT_R2C, 1) == CUFFT_SUCCESS);
+  REQUIRE(cufftExecR2C(real, r, z) == CUFFT_SUCCESS);
+  CHECK(z[0].x == 10.0f);
+  CHECK(z[2].x == Approx(0.0f).margin(1e-6));
+  cudaFree(d);
+  cudaFree(r);
+  cudaFree(z);
+}
+
 TEST_CASE("reference cuBLAS: gemm and gemv are column-major and honour each operation", "[reference]") {
   cublasHandle_t h = nullptr;
   REQUIRE(cublasCreate(&h) == CUBLAS_STATUS_SUCCESS);
