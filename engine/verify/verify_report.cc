@@ -94,7 +94,9 @@ std::string verify_report_json(const VerifyRecord& r) {
       {"summary", {{"entry_points", r.entries.size()}, {"passed", passed}, {"failed", failed},
                    {"unsupported", unsupported}, {"errors", errors}, {"runs_passed", runs_passed},
                    {"runs_failed", runs_failed}, {"all_pass", r.all_pass()}}}};
-  return doc.dump(2) + "\n";
+  // Reasons quote the tail of compiler output, whose cut can split a UTF-8 character (gcc's
+  // quotes), and export sources, which need not be UTF-8: neither may abort the report.
+  return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string verify_summary(const VerifyRecord& r, const std::string& report_path) {

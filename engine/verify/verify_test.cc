@@ -10,6 +10,7 @@
 #include "verify/entry_point.h"
 #include "verify/harness.h"
 #include "verify/inputs.h"
+#include "verify/verify_report.h"
 
 using namespace gc2cl;
 
@@ -136,4 +137,15 @@ TEST_CASE("verify: elements the two poisoned reference runs disagree on are not 
   CHECK(c.pass);
   CHECK(c.undefined == 1);
   CHECK_FALSE(compare_output("b", ElemType::I32, 3, ref, 3, bytes_of<int32_t>({2, 77, 3}), t, &alt).pass);
+}
+
+TEST_CASE("verify: a reason quoting non-UTF-8 source bytes still gives a report", "[verify]") {
+  VerifyRecord r;
+  EntryRecord e;
+  e.name = "conv2";
+  e.status = "error";
+  e.reason = "conv2.cpp:1: error: MATLAB\x99 comment";  // half of gcc's closing quote
+  r.entries.push_back(e);
+  const std::string json = verify_report_json(r);
+  CHECK(json.find("MATLAB\xEF\xBF\xBD comment") != std::string::npos);  // U+FFFD
 }
