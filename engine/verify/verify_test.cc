@@ -12,6 +12,7 @@
 #include "verify/entry_point.h"
 #include "verify/harness.h"
 #include "verify/inputs.h"
+#include "verify/verify_report.h"
 
 using namespace gc2cl;
 
@@ -278,4 +279,15 @@ TEST_CASE("verify: a cell array output is driven, a cell array input is not", "[
   CHECK(make_harness(cells, "", false).find("p1.data[k].f1->data") != std::string::npos);
   CHECK(e[1].name == "split");
   CHECK(e[1].unsupported.find("cell array input") != std::string::npos);
+}
+
+TEST_CASE("verify: a reason quoting non-UTF-8 source bytes still gives a report", "[verify]") {
+  VerifyRecord r;
+  EntryRecord e;
+  e.name = "conv2";
+  e.status = "error";
+  e.reason = "conv2.cpp:1: error: MATLAB\x99 comment";  // half of gcc's closing quote
+  r.entries.push_back(e);
+  const std::string json = verify_report_json(r);
+  CHECK(json.find("MATLAB\xEF\xBF\xBD comment") != std::string::npos);  // U+FFFD
 }

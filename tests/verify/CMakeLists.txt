@@ -63,6 +63,15 @@ endforeach()
 # on those pointers: undefined on CUDA, and hours of fibers in the reference. The first three runs.
 gc2cl_verify_test(golden:helper_address_spaces "1/1 entry points pass, 3/3 runs.*exit=0"
   ${golden}/helper_address_spaces/input --include ${golden}/common --runs 3)
+# cuBLAS, cuSOLVER and cuFFT calls: the reference runs loops, LAPACKE and FFTW on the host, the
+# translation CLBlast, LAPACKE and clFFT on the device. FFTW and clFFT sum in different orders:
+# measured up to 128 ulp, 5.3e-15 in --rtol's measure, so --rtol 1e-12 (about 190 times that).
+foreach(case library_calls library_solver)
+  gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
+    ${golden}/${case}/input --include ${golden}/common)
+endforeach()
+gc2cl_verify_test(golden:library_fft "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/library_fft/input --include ${golden}/common --rtol 1e-12)
 # Mutations: each wrong rule is caught, at the output it corrupts and the kernel that wrote it.
 gc2cl_verify_test(mutation:thread-idx-axis
   "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
