@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include <re2/re2.h>
 
@@ -191,6 +192,19 @@ bool is_helper_header(const std::string& stem) {
          stem.rfind("MW", 0) == 0 || stem == "main";
 }
 
+// The parameters the entry point hands to a kernel launch as they are (`k<<<g, b>>>(x, ...)`):
+// MEX code built for gpuArray inputs and outputs takes device pointers.
+std::set<std::string> launched_directly(const std::string& source, const std::string& entry) {
+  std::set<std::string> names;
+  const SourceText text("entry.cu", source);
+  const Structure st = scan_structure(text);
+  for (const Launch& l : st.launches) {
+    if (l.enclosing_function < 0 || st.functions[static_cast<std::size_t>(l.enclosing_function)].name != entry) continue;
+    for (const std::string& a : l.args) names.insert(a);
+  }
+  return names;
+}
+
 // The dimensions of a *_data input: those the code reads (`x_size[k]`) take the run's length;
 // one it does not read takes the constant it is multiplied by where the element count is formed
 // (`x_size[0] * 4` copies an N-by-4 input), the others 1.
@@ -228,6 +242,7 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
   // The entry point's own TU, where the sizes of its parameters are read.
   const std::string source =
       file_text(fs::path(export_dir) / (fs::path(header).stem().string() + ".cu"));
+  const std::set<std::string> on_device = launched_directly(source, f.name);
   std::map<std::string, int> by_name;
   for (const Param& p : f.params) {
     EntryParam q;
@@ -305,6 +320,14 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
     } else {
       q.role = EntryParam::Role::ScalarIn;
       q.count = static_cast<std::uint64_t>(lanes);
+    }
+    if (on_device.count(p.name) != 0 && (p.is_array || p.pointer_depth > 0)) {  // scalars go by value
+      if ((q.role == EntryParam::Role::ArrayIn || q.role == EntryParam::Role::InOut) && !q.extent.empty() &&
+          q.fields.empty()) {
+        q.on_device = true;
+      } else if (e.unsupported.empty()) {
+        e.unsupported = "parameter '" + p.name + "' goes to a kernel as it is (a device pointer), which verify drives only for arrays";
+      }
     }
     e.params.push_back(q);
     if (!e.unsupported.empty()) return e;

@@ -57,6 +57,9 @@ struct EntryParam {
   // An EmxOut that is a cell array of arrays (emxArray of `cell_wrap_N { emxArray_T *f1; }`):
   // the cell type; data_type is then the element type of every cell's array.
   std::string cell_type;
+  // An array the entry point passes to a kernel as it is (MEX code for gpuArray I/O takes device
+  // pointers): the harness hands it a cudaMalloc'd copy and copies an output back after the call.
+  bool on_device = false;
 };
 
 struct EntryPoint {

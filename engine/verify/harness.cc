@@ -1,5 +1,7 @@
 #include "verify/harness.h"
 
+#include <algorithm>
+
 namespace gc2cl {
 
 namespace {
@@ -78,6 +80,11 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   } else {
     s += "#include \"" + entry.header + "\"\n";
   }
+  // Device copies: the reference's CUDA is cuda_reference.h (always included), the translation's
+  // the runtime's opencl_helper.h.
+  if (std::any_of(entry.params.begin(), entry.params.end(), [](const EntryParam& p) { return p.on_device; })) {
+    s += "#ifndef GC2CL_CUDA_REFERENCE_H\n#include \"opencl_helper.h\"\n#endif\n";
+  }
   if (!project.empty()) {
     if (call_initialize) s += "#include \"" + project + "_initialize.h\"\n";
     s += "#include \"" + project + "_terminate.h\"\n";
@@ -107,6 +114,9 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
     } else {
       s += "static " + p.c_type + " " + var(i) + ";\n";
     }
+  }
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    if (entry.params[i].on_device) s += "static " + entry.params[i].c_type + "* " + var(i) + "_dev;\n";
   }
   s += "\nint main(int argc, char** argv) {\n"
        "  if (argc != 3) return 64;\n"
@@ -161,15 +171,27 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
     s += "  }\n";
   }
   if (call_initialize) s += "  " + project + "_initialize();\n";
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    if (!entry.params[i].on_device) continue;
+    const std::string v = var(i);
+    s += "  if (cudaMalloc(reinterpret_cast<void**>(&" + v + "_dev), sizeof " + v + ") != cudaSuccess ||\n"
+         "      cudaMemcpy(" + v + "_dev, " + v + ", sizeof " + v + ", cudaMemcpyHostToDevice) != cudaSuccess) return 71;\n";
+  }
   s += "  ";
   if (entry.return_type != "void") s += "const " + entry.return_type + " result = ";
   s += entry.name + "(";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
     if (i) s += ", ";
-    s += (p.pointer_depth == 1 ? "&" : "") + var(i);
+    s += p.on_device ? var(i) + "_dev" : (p.pointer_depth == 1 ? "&" : "") + var(i);
   }
   s += ");\n";
+  for (std::size_t i = 0; i < entry.params.size(); ++i) {
+    const EntryParam& p = entry.params[i];
+    if (!p.on_device || p.role != Role::InOut) continue;
+    s += "  if (cudaMemcpy(" + var(i) + ", " + var(i) + "_dev, sizeof " + var(i) +
+         ", cudaMemcpyDeviceToHost) != cudaSuccess) return 71;\n";
+  }
   if (entry.return_type != "void") {
     const int n = entry.return_type.rfind("creal", 0) == 0 ? 2 : 1;
     s += "  give(&result, " + std::to_string(n) + ", " +

@@ -291,3 +291,19 @@ TEST_CASE("verify: a reason quoting non-UTF-8 source bytes still gives a report"
   const std::string json = verify_report_json(r);
   CHECK(json.find("MATLAB\xEF\xBF\xBD comment") != std::string::npos);  // U+FFFD
 }
+
+TEST_CASE("verify: arrays the entry point hands to a kernel as they are go to the device", "[verify]") {
+  std::vector<Diagnostic> d;
+  const std::vector<EntryPoint> e = find_entry_points(GC2CL_SOURCE_ROOT "/tests/golden/device_pointer_params/input", &d);
+  REQUIRE(e.size() == 1);
+  REQUIRE(e[0].params.size() == 2);
+  CHECK(e[0].params[0].on_device);
+  CHECK(e[0].params[1].on_device);
+  const std::string h = make_harness(e[0], "", false);
+  CHECK(h.find("gpu_io(p0_dev, p1_dev)") != std::string::npos);
+  CHECK(h.find("cudaMemcpy(p1, p1_dev, sizeof p1, cudaMemcpyDeviceToHost)") != std::string::npos);
+  CHECK(h.find("cudaMemcpy(p0, p0_dev") == std::string::npos);  // const: not copied back
+  // The Frenet entry point copies its inputs itself: nothing is on the device.
+  const EntryPoint f = find_entry_points(GC2CL_SOURCE_ROOT "/frenet_case/gpucoder_export", &d)[0];
+  for (const EntryParam& p : f.params) CHECK_FALSE(p.on_device);
+}

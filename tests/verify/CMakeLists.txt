@@ -52,6 +52,9 @@ endforeach()
 gc2cl_verify_test(golden:variable_size_io
   "weigh run 0 \\(uniform, seed 1\\): pass \\(2 outputs, [0-9][0-9]+ values\\).*weigh run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 4/4 runs.*exit=0"
   ${golden}/variable_size_io/input --include ${golden}/common)
+# An entry point built for gpuArray I/O: its arrays go to the kernel as they are (device pointers).
+gc2cl_verify_test(golden:device_pointer_params "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/device_pointer_params/input --include ${golden}/common)
 # The zeros run divides by an input of 0 in the host code: undefined, so that run is "not
 # compared" (never a pass) and the other three must pass.
 foreach(case warp_primitives warp_reduction)
