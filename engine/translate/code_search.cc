@@ -1,6 +1,7 @@
 #include "translate/code_search.h"
 
 #include <cctype>
+#include <string_view>
 
 namespace gc2cl {
 
@@ -13,10 +14,13 @@ std::vector<std::size_t> find_identifier(const std::string& code, Span within,
   std::vector<std::size_t> hits;
   if (word.empty()) return hits;
   const std::size_t end = std::min(within.end, code.size());
+  // Searched within the span only: a span of a few lines in a large TU must not cost a scan to
+  // the TU's end for each call (export 28: 84% of a run went there).
+  const std::string_view in(code.data(), end);
   std::size_t pos = within.begin;
   while (pos < end) {
-    pos = code.find(word, pos);
-    if (pos == std::string::npos || pos + word.size() > end) break;
+    pos = in.find(word, pos);
+    if (pos == std::string_view::npos) break;
     const bool left_ok = pos == 0 || !is_ident_char(code[pos - 1]);
     const bool right_ok = pos + word.size() >= code.size() || !is_ident_char(code[pos + word.size()]);
     if (left_ok && right_ok) hits.push_back(pos);
