@@ -3,10 +3,12 @@
 
 For every export folder under DIR, runs `gc2cl translate EXPORT -o OUT` with verification off
 (--no-check) and on (the default: every .cl built on the OpenCL device, every .cpp compiled),
-interleaved, --runs times each, one process per run. The verified run is measured twice: "cold",
-with a fresh PoCL program cache (POCL_CACHE_DIR) per run, as after any change to the kernels, and
-"warm", with a cache the run before filled. gc2cl's own cache (GC2CL_CACHE_DIR: the parsed
-ruleset, the precompiled helper header) does not depend on the export and is warm in both;
+interleaved, --runs times each, one process per run. The verified run is measured four ways:
+"cold", with the verification cache (GC2CL_CACHE_DIR/verify) emptied and a fresh PoCL program
+cache (POCL_CACHE_DIR), as after a change to every file; "warm", PoCL's cache filled and the
+verification cache off (GC2CL_VERIFY_CACHE=0: every build runs); "cached", the verification cache
+the cold run filled; "cached_cold_pocl", the same with a fresh PoCL cache. The rest of gc2cl's
+cache (the parsed ruleset, the precompiled helper header) does not depend on the export and is warm;
 --first-run adds "first", with both caches empty (a machine's first translation). With
 --compare OLD_GC2CL the same three runs of another gc2cl binary are interleaved with them (before
 and after a change, side by side). Prints per export and in total the medians and the ratios
@@ -15,7 +17,7 @@ default/--no-check, and writes the figures as JSON with --json. Optionally times
 
   bench/export_latency.py --gc2cl build/release/engine/gc2cl DIR [--runs 5] [--json F]
                           [--compare OLD_GC2CL] [--hipify PATH] [--only NN,NN] [--first-run]
-                          [-- OPTIONS]
+                          [--no-check-only] [-- OPTIONS]
 """
 import argparse
 import json
@@ -63,8 +65,11 @@ def main():
     ap.add_argument("--hipify", default="")
     ap.add_argument("--only", default="", help="comma-separated export name prefixes")
     ap.add_argument("--first-run", action="store_true")
+    ap.add_argument("--no-check-only", action="store_true",
+                    help="time only --no-check (and hipify-perl): the translation without builds")
     ap.add_argument("extra", nargs="*")
     a = ap.parse_args()
+    load0 = open("/proc/loadavg").read().split()[:3]
     work = tempfile.mkdtemp(prefix="gc2cl-latency-")
     binaries = [("", a.gc2cl)] + ([("old_", a.compare)] if a.compare else [])
     warm = {p: {"POCL_CACHE_DIR": os.path.join(work, p + "warm-pocl"),
@@ -82,10 +87,15 @@ def main():
             for p, binary in binaries:
                 env = dict(os.environ, **warm[p])
                 if run == 0:  # fill the caches once before the first measurement
-                    measure({}, "fill", binary, export, out, a.extra, env)
+                    measure({}, "fill", binary, export, out, a.extra + (["--no-check"] if a.no_check_only else []), env)
                 measure(t, p + "no_check", binary, export, out, a.extra + ["--no-check"], env)
+                if a.no_check_only:
+                    continue
+                # cold: nothing of this export in any cache (the verification cache emptied, a
+                # fresh PoCL cache); it fills the verification cache for "cached" below.
                 cold_pocl = os.path.join(work, "cold-pocl")
                 shutil.rmtree(cold_pocl, ignore_errors=True)
+                shutil.rmtree(os.path.join(env["GC2CL_CACHE_DIR"], "verify"), ignore_errors=True)
                 measure(t, p + "cold", binary, export, out, a.extra, dict(env, POCL_CACHE_DIR=cold_pocl))
                 if a.first_run:
                     first = {"POCL_CACHE_DIR": os.path.join(work, "first-pocl"),
@@ -93,41 +103,56 @@ def main():
                     for d in first.values():
                         shutil.rmtree(d, ignore_errors=True)
                     measure(t, p + "first", binary, export, out, a.extra, dict(os.environ, **first))
-                measure(t, p + "warm", binary, export, out, a.extra, env)
+                # warm: PoCL's program cache filled, no verification cache (every build runs)
+                measure(t, p + "warm", binary, export, out, a.extra, dict(env, GC2CL_VERIFY_CACHE="0"))
+                # cached: the verification cache filled by the cold run; PoCL's cache warm, then cold
+                measure(t, p + "cached", binary, export, out, a.extra, env)
+                shutil.rmtree(cold_pocl, ignore_errors=True)
+                measure(t, p + "cached_cold_pocl", binary, export, out, a.extra, dict(env, POCL_CACHE_DIR=cold_pocl))
             if a.hipify:
                 t.setdefault("hipify", []).append(sum(timed([a.hipify, "-quiet-warnings", f]) for f in cus))
         med = {k: statistics.median(v) for k, v in t.items() if v}
         row = {"export": name, "cu_lines": lines_of(cus), **{k + "_s": round(v, 4) for k, v in med.items()}}
         for p, _ in binaries:
-            for k in ("cold", "warm", "first"):
+            if "hipify" in med:
+                row[p + "hipify_over_no_check"] = round(med["hipify"] / med[p + "no_check"], 2)
+            for k in ("cold", "warm", "cached", "cached_cold_pocl", "first"):
                 if p + k in med:
                     row[p + k + "_over_no_check"] = round(med[p + k] / med[p + "no_check"], 2)
         rows.append(row)
         text = "%-40s %6d lines" % (name[:40], row["cu_lines"])
         for p, _ in binaries:
-            text += "  %s--no-check %.3f cold %.3f (%.1fx) warm %.3f (%.1fx)" % (
-                p, med[p + "no_check"], med[p + "cold"], row[p + "cold_over_no_check"], med[p + "warm"],
-                row[p + "warm_over_no_check"])
+            text += "  %s--no-check %.3f" % (p, med[p + "no_check"])
+            if p + "cold" in med:
+                text += " cold %.3f (%.1fx) warm %.3f (%.1fx) cached %.3f (%.1fx) cached/cold PoCL %.3f (%.1fx)" % (
+                    med[p + "cold"], row[p + "cold_over_no_check"], med[p + "warm"], row[p + "warm_over_no_check"],
+                    med[p + "cached"], row[p + "cached_over_no_check"], med[p + "cached_cold_pocl"],
+                    row[p + "cached_cold_pocl_over_no_check"])
             if p + "first" in med:
                 text += " first %.3f" % med[p + "first"]
         if "hipify" in med:
-            text += "  hipify %.3f s" % med["hipify"]
+            text += "  hipify %.3f s (%.1fx --no-check)" % (med["hipify"], row["hipify_over_no_check"])
         print(text, flush=True)
-    kinds = ("no_check", "cold", "warm") + (("first",) if a.first_run else ())
+    kinds = ("no_check",) + (() if a.no_check_only else ("cold", "warm", "cached", "cached_cold_pocl") +
+                             (("first",) if a.first_run else ()))
     keys = [p + k for p, _ in binaries for k in kinds] + (["hipify"] if a.hipify else [])
     tot = {k: round(sum(r[k + "_s"] for r in rows), 4) for k in keys}
     lines = sum(r["cu_lines"] for r in rows)
     for p, _ in binaries:
-        print("total %s: %d lines; --no-check %.2f s (%.0f lines/s), cold %.2f s (%.1fx), warm %.2f s (%.1fx)" % (
-            p or "new", lines, tot[p + "no_check"], lines / tot[p + "no_check"], tot[p + "cold"],
-            tot[p + "cold"] / tot[p + "no_check"], tot[p + "warm"], tot[p + "warm"] / tot[p + "no_check"])
-              + (", first %.2f s" % tot[p + "first"] if a.first_run else ""))
+        text = "total %s: %d lines; --no-check %.2f s (%.0f lines/s)" % (
+            p or "new", lines, tot[p + "no_check"], lines / tot[p + "no_check"])
+        if not a.no_check_only:
+            for k in ("cold", "warm", "cached", "cached_cold_pocl"):
+                text += ", %s %.2f s (%.1fx)" % (k, tot[p + k], tot[p + k] / tot[p + "no_check"])
+        print(text + (", first %.2f s" % tot[p + "first"] if p + "first" in tot else ""))
     if a.hipify:
-        print("hipify-perl: %.2f s (%.0f lines/s)" % (tot["hipify"], lines / tot["hipify"]))
+        ratios = sorted(r["hipify_over_no_check"] for r in rows)
+        print("hipify-perl: %.2f s (%.0f lines/s); per export hipify / --no-check: median %.1fx, min %.1fx" % (
+            tot["hipify"], lines / tot["hipify"], statistics.median(ratios), ratios[0]))
     load = open("/proc/loadavg").read().split()[:3]
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"runs": a.runs, "options": a.extra, "load_at_end": load, "exports": rows,
+            json.dump({"runs": a.runs, "options": a.extra, "load_at_start": load0, "load_at_end": load, "exports": rows,
                        "total": tot, "cu_lines": lines}, f, indent=1)
     shutil.rmtree(work, ignore_errors=True)
 

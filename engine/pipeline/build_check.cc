@@ -31,6 +31,7 @@ struct ClDeviceCompiler::Api {
   decltype(&clGetPlatformIDs) get_platforms = nullptr;
   decltype(&clGetDeviceIDs) get_devices = nullptr;
   decltype(&clGetDeviceInfo) device_info = nullptr;
+  decltype(&clGetPlatformInfo) platform_info = nullptr;
   decltype(&clCreateContext) create_context = nullptr;
   decltype(&clReleaseContext) release_context = nullptr;
   decltype(&clCreateProgramWithSource) create_program = nullptr;
@@ -60,6 +61,7 @@ ClDeviceCompiler::ClDeviceCompiler() : m_api(std::make_unique<Api>()) {
   if (!resolve(a.lib, "clGetPlatformIDs", &a.get_platforms) ||
       !resolve(a.lib, "clGetDeviceIDs", &a.get_devices) ||
       !resolve(a.lib, "clGetDeviceInfo", &a.device_info) ||
+      !resolve(a.lib, "clGetPlatformInfo", &a.platform_info) ||
       !resolve(a.lib, "clCreateContext", &a.create_context) ||
       !resolve(a.lib, "clReleaseContext", &a.release_context) ||
       !resolve(a.lib, "clCreateProgramWithSource", &a.create_program) ||
@@ -76,7 +78,9 @@ ClDeviceCompiler::ClDeviceCompiler() : m_api(std::make_unique<Api>()) {
   }
   std::vector<cl_platform_id> platforms(count);
   a.get_platforms(count, platforms.data(), nullptr);
+  cl_platform_id platform = nullptr;
   for (cl_platform_id p : platforms) {
+    platform = p;
     if (a.get_devices(p, CL_DEVICE_TYPE_ALL, 1, &a.device, nullptr) == CL_SUCCESS) break;
     a.device = nullptr;
   }
@@ -87,6 +91,15 @@ ClDeviceCompiler::ClDeviceCompiler() : m_api(std::make_unique<Api>()) {
   char name[256] = {0};
   a.device_info(a.device, CL_DEVICE_NAME, sizeof name - 1, name, nullptr);
   m_device_name = name;
+  auto text = [](auto query, auto* object, cl_uint what) {
+    char buf[1024] = {0};
+    query(object, what, sizeof buf - 1, buf, nullptr);
+    return std::string(buf) + "\n";
+  };
+  m_identity = text(a.platform_info, platform, CL_PLATFORM_NAME) +
+               text(a.platform_info, platform, CL_PLATFORM_VERSION) + m_device_name + "\n" +
+               text(a.device_info, a.device, CL_DEVICE_VERSION) +
+               text(a.device_info, a.device, CL_DRIVER_VERSION);
   cl_int err = CL_SUCCESS;
   a.context = a.create_context(nullptr, 1, &a.device, nullptr, nullptr, &err);
   if (err != CL_SUCCESS || a.context == nullptr) {

@@ -4,6 +4,7 @@
 // engine has no link dependency on OpenCL and a machine without it just skips the device check.
 #pragma once
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ class ClDeviceCompiler {
   bool available() const { return m_ready; }
   const std::string& unavailable_reason() const { return m_why; }
   const std::string& device_name() const { return m_device_name; }
+  // The platform's and device's names and versions (and the driver's), one per line.
+  const std::string& identity() const { return m_identity; }
   // Builds `text` with `options`; false (with the build log) when the build fails. Safe to call
   // from several threads at once (OpenCL's calls are thread-safe; each build is its own program).
   bool build(const std::string& text, const std::string& options, std::string* log) const;
@@ -32,6 +35,22 @@ class ClDeviceCompiler {
   bool m_ready = false;
   std::string m_why;
   std::string m_device_name;
+  std::string m_identity;
+};
+
+// A ClDeviceCompiler made on first use (from any thread): a run whose every build the
+// verification cache holds never starts the platform.
+class LazyDevice {
+ public:
+  void start() { get(); }
+  ClDeviceCompiler& get() {
+    std::call_once(m_once, [this] { m_device = std::make_unique<ClDeviceCompiler>(); });
+    return *m_device;
+  }
+
+ private:
+  std::once_flag m_once;
+  std::unique_ptr<ClDeviceCompiler> m_device;
 };
 
 // One "FILE:LINE:COL: error|warning: MESSAGE" line of a compiler's output (clang, gcc, PoCL).

@@ -20,7 +20,12 @@
 #include "pipeline/inventory.h"
 #include "pipeline/out_dir.h"
 #include "pipeline/compiler_chatter.h"
+#include "pipeline/cl_includes.h"
+#include "pipeline/device_identity.h"
+#include "pipeline/host_check_cache.h"
 #include "pipeline/host_pch.h"
+#include "pipeline/cache_dir.h"
+#include "pipeline/verify_cache.h"
 #include "pipeline/report_json.h"
 #include "pipeline/ruleset_cache.h"
 #include "pipeline/translate_unit.h"
@@ -632,7 +637,9 @@ CommandResult run_translate(const TranslateOptions& options) {
   // Verification: the OpenCL device (if any) and the system C++ compiler.
   const bool verify = options.check != TranslateOptions::Check::Off;
   const bool required = options.check == TranslateOptions::Check::Required;
-  std::unique_ptr<ClDeviceCompiler> device;
+  auto device = std::make_shared<LazyDevice>();
+  const VerifyCache verify_cache(gc2cl_cache_dir());
+  auto hits = std::make_shared<CacheHits>();
   BuildCheck check;
   bool missing_platform = false;
   if (!verify) check.no_device_reason = "--no-check";
@@ -645,28 +652,56 @@ CommandResult run_translate(const TranslateOptions& options) {
       check.notes.push_back(std::move(d));
     };
     const std::string flag = required ? "--check: " : "verification: ";
-    device = std::make_unique<ClDeviceCompiler>();
-    if (device->available()) {
-      std::string cl_options = "-cl-std=CL1.2 -I " + helper_runtime_dir("device");
+    // With a recorded identity that still holds, the platform starts only for a build the
+    // verification cache does not hold (device_identity.h).
+    std::string identity = verify_cache.enabled() ? recorded_device_identity(verify_cache) : "";
+    if (identity.empty()) {
+      device->start();
+      if (device->get().available() && verify_cache.enabled()) {
+        identity = record_device_identity(verify_cache, device->get().identity());
+      }
+    }
+    if (!identity.empty() || device->get().available()) {
+      std::vector<std::string> cl_dirs = {helper_runtime_dir("device")};
+      std::string cl_options = "-cl-std=CL1.2 -I " + cl_dirs[0];
       for (const std::string& o : loaded.target.build_options) {
         if (o != "-cl-std=CL1.2") cl_options += " " + o;
       }
       const fs::path export_root(options.export_dir);
-      std::string header_dirs;  // an export split into src/ and include/ finds both
+      std::vector<std::string> header_dirs;  // an export split into src/ and include/ finds both
       for (const std::string& d : export_header_dirs(options.export_dir))
-        header_dirs += " -I " + (export_root / d).string();
-      check.build_cl = [&device, cl_options, export_root, header_dirs](const std::string& text,
-                                                                       const std::string& cl_rel,
-                                                                       std::string* log) {
-        const fs::path dir = (export_root / cl_rel).parent_path();
-        const bool ok = device->build(text, cl_options + " -I " + dir.string() + header_dirs, log);
+        header_dirs.push_back((export_root / d).string());
+      check.build_cl = [device, cl_options, cl_dirs, export_root, header_dirs, identity,
+                        hits, &verify_cache](const std::string& text, const std::string& cl_rel,
+                                             std::string* log) {
+        std::vector<std::string> dirs = cl_dirs;
+        dirs.push_back((export_root / cl_rel).parent_path().string());
+        dirs.insert(dirs.end(), header_dirs.begin(), header_dirs.end());
+        std::string build_options = cl_options;
+        for (std::size_t i = 1; i < dirs.size(); ++i) build_options += " -I " + dirs[i];
+        // Everything the outcome depends on; the log is kept raw (normalized on every use).
+        std::string key = "gc2cl-verify-cl 1\n" + gc2cl_version() + "\n" + identity + "options " +
+                          build_options + "\n" + std::to_string(text.size()) + "\n" + text + "\n";
+        const bool cacheable = !identity.empty() && append_cl_include_closure(text, dirs, &key);
+        bool ok = false;
+        if (const auto value = cacheable ? verify_cache.lookup("cl", key) : std::nullopt;
+            value && (value->compare(0, 3, "ok\n") == 0 || value->compare(0, 5, "fail\n") == 0)) {
+          ok = value->compare(0, 3, "ok\n") == 0;
+          *log = value->substr(ok ? 3 : 5);
+          ++hits->cl;
+        } else if (ClDeviceCompiler& d = device->get(); !d.available()) {
+          *log = "the OpenCL device could not be started: " + d.unavailable_reason();
+        } else {
+          ok = d.build(text, build_options, log);
+          if (cacheable) verify_cache.store("cl", key, (ok ? "ok\n" : "fail\n") + *log);
+        }
         *log = normalize_build_log(*log, fs::path(cl_rel).filename().string());
         return ok;
       };
     } else {
       missing_platform = true;
-      check.no_device_reason = device->unavailable_reason();
-      skipped(flag + device->unavailable_reason() + ": the .cl files were not built, kernels are unverified",
+      check.no_device_reason = device->get().unavailable_reason();
+      skipped(flag + device->get().unavailable_reason() + ": the .cl files were not built, kernels are unverified",
               required ? Severity::Error : Severity::Warning);
     }
     const char* env_cxx = std::getenv("CXX");
@@ -685,11 +720,12 @@ CommandResult run_translate(const TranslateOptions& options) {
         return e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain;
       });
       pch->prepare_async(tus >= 2);
-      check.compile_cpp = [&writer, cxx, include, header_dirs, pch](const std::string& cpp_rel,
-                                                                    std::string* output) {
+      auto host_cache = std::make_shared<HostCheckCache>(verify_cache,
+                                                         host_compiler_identity(cxx, version.output));
+      check.compile_cpp = [&writer, cxx, include, header_dirs, pch, host_cache, hits](
+                              const std::string& cpp_rel, std::string* output) {
         const std::string tmp = writer.tmp_dir();
         std::vector<std::string> argv = {cxx, "-std=c++17", "-fsyntax-only"};
-        if (!pch->dir().empty()) argv.insert(argv.end(), {"-I", pch->dir()});
         argv.insert(argv.end(), {"-I", tmp});
         for (const std::string& d : header_dirs) {
           argv.push_back("-I");
@@ -698,9 +734,15 @@ CommandResult run_translate(const TranslateOptions& options) {
         argv.push_back("-I");
         argv.push_back(include);
         argv.push_back(tmp + "/" + cpp_rel);
-        ProcessResult p = run_process(argv);
-        *output = p.output;
-        return p.ran && p.status == 0;
+        // The PCH only saves time (GCC ignores one that does not fit): not part of the key.
+        auto pch_args = [pch]() -> std::vector<std::string> {
+          if (pch->dir().empty()) return {};
+          return {"-I", pch->dir()};
+        };
+        const HostCheckResult r = host_cache->check(argv, pch_args, tmp, tmp + "/" + cpp_rel);
+        if (r.cached) ++hits->cpp;
+        *output = r.process.output;
+        return r.process.ran && r.process.status == 0;
       };
     }
   }
@@ -726,6 +768,8 @@ CommandResult run_translate(const TranslateOptions& options) {
     t = translate_export(options.export_dir, *loaded.ruleset, loaded.target,
                          !options.diff_path.empty(), sink, control);
   }
+  t.verification.cl_cached = hits->cl;
+  t.verification.cpp_cached = hits->cpp;
   const std::string verify_time = verification_line(t.verification, options.jobs);
   if (t.failed) {  // nothing was emitted, so nothing went unverified
     t.diagnostics.erase(std::remove_if(t.diagnostics.begin(), t.diagnostics.end(),

@@ -57,6 +57,8 @@ struct VerificationTime {
   double cl_seconds = 0;
   int cpp_compiles = 0;
   double cpp_seconds = 0;
+  int cl_cached = 0;        // of the builds and compiles, results from the verification cache
+  int cpp_cached = 0;
 };
 
 // One translated export, in memory (what `translate` writes and `scan` prints).

@@ -92,6 +92,9 @@ std::string verification_line(const VerificationTime& time, int jobs) {
                 time.cl_builds, time.cl_builds == 1 ? "" : "s", time.cl_seconds, time.cpp_compiles,
                 time.cpp_compiles == 1 ? "" : "s", time.cpp_seconds);
   std::string line = buf;
+  if (const int cached = time.cl_cached + time.cpp_cached; cached > 0) {
+    line += " (" + std::to_string(cached) + " of them from the verification cache)";
+  }
   if (jobs > 1) line += " (summed over --jobs " + std::to_string(jobs) + ")";
   return line;
 }

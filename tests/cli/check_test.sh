@@ -18,6 +18,7 @@ same() {  # NAME WANT_FILE GOT_FILE
 command -v c++ >/dev/null || { echo "no c++: skipped"; exit 77; }
 cp -r "$root/tests/cli/data/check_export" "$work/export"
 cd "$work"
+export GC2CL_CACHE_DIR=$work/cache  # a verification cache of this test's own, empty at first
 
 # --- --check and no OpenCL platform: an error (exit 3); the host half still runs
 OCL_ICD_VENDORS=$work/no-vendors "$gc2cl" translate export -o out0 --check >got0.out 2>got0.err
@@ -53,7 +54,7 @@ assert r["summary"]["kernels_unverified"] == 2
 PY
 
 # --- with a device
-"$gc2cl" translate export -o probe --check >/dev/null 2>probe.err
+GC2CL_VERIFY_CACHE=0 "$gc2cl" translate export -o probe --check >/dev/null 2>probe.err  # leaves the cache empty
 if grep -q 'GC2CL-E064' probe.err; then
   echo "no OpenCL device: the device half is skipped ($(head -1 probe.err))"
   [ $failures -eq 0 ] && exit 77 || exit 1
@@ -100,8 +101,15 @@ grep -q 'not_an_opencl_function' out2/scale.cl && fail "scale.cl keeps the faili
 grep -q '/\* gc2cl: kernel scale_kernel2 is not translated (see the report) \*/' out2/scale.cpp &&
   pass "its launch in scale.cpp is a stub" || fail "scale.cpp still launches scale_kernel2 with its arguments"
 # Deterministic: a second run gives the same bytes (no temporary file names in the report).
-"$gc2cl" translate export -o out3 --check >/dev/null 2>&1
+"$gc2cl" translate export -o out3 --check >got3.out 2>got3.err
 diff -r out2 out3 >/dev/null && pass "--check output is deterministic" || fail "--check output differs between runs"
+# That second run took every result from the verification cache, said so, and reported the same.
+grep -q '^gc2cl: verification took: 2 OpenCL builds .*, 1 C++ compile .* (3 of them from the verification cache)$' got3.out \
+  && pass "second run: results from the verification cache, said in the summary" || { fail "second run: cache"; cat got3.out; }
+same "second run: stderr as the first" got2.err got3.err
+GC2CL_VERIFY_CACHE=0 "$gc2cl" translate export -o out4 --check >got4.out 2>got4.err
+grep -q 'verification cache' got4.out && fail "GC2CL_VERIFY_CACHE=0 still used the cache" || pass "GC2CL_VERIFY_CACHE=0: every build ran"
+diff -r out2 out4 >/dev/null && pass "GC2CL_VERIFY_CACHE=0: same output" || fail "GC2CL_VERIFY_CACHE=0: output differs"
 
 # --- the default verifies as --check does, but build errors do not fail the run
 "$gc2cl" translate export -o out5 >got5.out 2>got5.err
