@@ -361,7 +361,9 @@ std::unique_ptr<Pattern> Pattern::compile(const std::string& source, std::string
     p->m_first_literal_prefix = literal_prefix(first.regex->pattern());
     // A one- or two-byte prefix ("(") hits too often for memmem + anchored matching to pay off.
     if (p->m_first_literal_prefix.size() < 3) p->m_first_literal_prefix.clear();
-    if (p->m_steps.size() > 1 && !p->m_steps[1].is_regex) {
+    // Only a first segment without a literal prefix is searched with it (find()); the others
+    // jump from literal to literal, and compiling an unused RE2 was a tenth of a small run.
+    if (p->m_first_literal_prefix.empty() && p->m_steps.size() > 1 && !p->m_steps[1].is_regex) {
       const HoleKind next = p->m_steps[1].kind;
       const char* opener = next == HoleKind::Parens     ? "\\("
                            : next == HoleKind::Brackets ? "\\["
