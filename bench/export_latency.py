@@ -10,10 +10,12 @@ verification cache off (GC2CL_VERIFY_CACHE=0: every build runs); "cached", the v
 the cold run filled; "cached_cold_pocl", the same with a fresh PoCL cache. The rest of gc2cl's
 cache (the parsed ruleset, the precompiled helper header) does not depend on the export and is warm;
 --first-run adds "first", with both caches empty (a machine's first translation). With
---compare OLD_GC2CL the same three runs of another gc2cl binary are interleaved with them (before
+--compare OLD_GC2CL the same runs of another gc2cl binary are interleaved with them (before
 and after a change, side by side). Prints per export and in total the medians and the ratios
-default/--no-check, and writes the figures as JSON with --json. Optionally times hipify-perl
--quiet-warnings on the same .cu files. Extra gc2cl options (e.g. --jobs 2) go after --.
+default/--no-check, and writes the figures as JSON with --json (with the CPU time, user + sys, of
+each kind as KIND_cpu_s: on a loaded machine the wall clock of a 20 ms process is mostly waiting
+for a core). Optionally times hipify-perl -quiet-warnings on the same .cu files, one process per
+file as it is run. Extra gc2cl options (e.g. --jobs 2) go after --.
 
   bench/export_latency.py --gc2cl build/release/engine/gc2cl DIR [--runs 5] [--json F]
                           [--compare OLD_GC2CL] [--hipify PATH] [--only NN,NN] [--first-run]
@@ -22,6 +24,7 @@ default/--no-check, and writes the figures as JSON with --json. Optionally times
 import argparse
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -44,15 +47,24 @@ def lines_of(files):
     return sum(sum(1 for _ in open(f, "rb")) for f in files)
 
 
-def timed(cmd, env=None):
+CPU = {}  # key -> CPU seconds (user + sys of the process and its children) per run
+
+
+def timed(cmd, env=None, cpu=None):
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if cpu is not None:
+        cpu.append(r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime)
+    return wall
 
 
 def measure(t, key, binary, export, out, extra, env):
     shutil.rmtree(out, ignore_errors=True)
-    t.setdefault(key, []).append(timed([binary, "translate", export, "-o", out, "--quiet"] + extra, env))
+    t.setdefault(key, []).append(timed([binary, "translate", export, "-o", out, "--quiet"] + extra, env,
+                                       t.setdefault(key + "_cpu", [])))
 
 
 def main():
@@ -110,12 +122,15 @@ def main():
                 shutil.rmtree(cold_pocl, ignore_errors=True)
                 measure(t, p + "cached_cold_pocl", binary, export, out, a.extra, dict(env, POCL_CACHE_DIR=cold_pocl))
             if a.hipify:
-                t.setdefault("hipify", []).append(sum(timed([a.hipify, "-quiet-warnings", f]) for f in cus))
+                cpu = []
+                t.setdefault("hipify", []).append(sum(timed([a.hipify, "-quiet-warnings", f], cpu=cpu) for f in cus))
+                t.setdefault("hipify_cpu", []).append(sum(cpu))
         med = {k: statistics.median(v) for k, v in t.items() if v}
         row = {"export": name, "cu_lines": lines_of(cus), **{k + "_s": round(v, 4) for k, v in med.items()}}
         for p, _ in binaries:
             if "hipify" in med:
                 row[p + "hipify_over_no_check"] = round(med["hipify"] / med[p + "no_check"], 2)
+                row[p + "hipify_over_no_check_cpu"] = round(med["hipify_cpu"] / max(med[p + "no_check_cpu"], 1e-4), 2)
             for k in ("cold", "warm", "cached", "cached_cold_pocl", "first"):
                 if p + k in med:
                     row[p + k + "_over_no_check"] = round(med[p + k] / med[p + "no_check"], 2)
@@ -131,7 +146,9 @@ def main():
             if p + "first" in med:
                 text += " first %.3f" % med[p + "first"]
         if "hipify" in med:
-            text += "  hipify %.3f s (%.1fx --no-check)" % (med["hipify"], row["hipify_over_no_check"])
+            text += "  hipify %.3f s (%.1fx --no-check; CPU %.3f / %.3f s, %.1fx)" % (
+                med["hipify"], row["hipify_over_no_check"], med["hipify_cpu"], med["no_check_cpu"],
+                row["hipify_over_no_check_cpu"])
         print(text, flush=True)
     kinds = ("no_check",) + (() if a.no_check_only else ("cold", "warm", "cached", "cached_cold_pocl") +
                              (("first",) if a.first_run else ()))
@@ -147,8 +164,11 @@ def main():
         print(text + (", first %.2f s" % tot[p + "first"] if p + "first" in tot else ""))
     if a.hipify:
         ratios = sorted(r["hipify_over_no_check"] for r in rows)
-        print("hipify-perl: %.2f s (%.0f lines/s); per export hipify / --no-check: median %.1fx, min %.1fx" % (
-            tot["hipify"], lines / tot["hipify"], statistics.median(ratios), ratios[0]))
+        cpu = sorted(r["hipify_over_no_check_cpu"] for r in rows)
+        print("hipify-perl: %.2f s (%.0f lines/s); per export hipify / --no-check: median %.1fx, min %.1fx"
+              "; CPU time: median %.1fx, min %.1fx" % (
+                  tot["hipify"], lines / tot["hipify"], statistics.median(ratios), ratios[0],
+                  statistics.median(cpu), cpu[0]))
     load = open("/proc/loadavg").read().split()[:3]
     if a.json:
         with open(a.json, "w") as f:
