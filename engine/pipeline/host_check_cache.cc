@@ -220,7 +220,13 @@ HostCheckResult HostCheckCache::check(const std::vector<std::string>& argv,
     r.process = run_process(with_extra());
     return r;
   }
-  std::string key = "gc2cl-verify-cpp 1\n" + gc2cl_version() + "\n" + m_compiler + "\nargv\n";
+  std::string key = "gc2cl-verify-cpp 1\n" + gc2cl_version() + "\n" + m_compiler + "\n";
+  // Variables GCC reads that change where headers are found or which compiler parts run.
+  for (const char* v : {"CPATH", "CPLUS_INCLUDE_PATH", "C_INCLUDE_PATH", "GCC_EXEC_PREFIX",
+                        "COMPILER_PATH", "GCC_COMPARE_DEBUG"}) {
+    if (const char* value = std::getenv(v)) key += std::string(v) + "=" + value + "\n";
+  }
+  key += "argv\n";
   for (std::string a : argv) {
     replace_all(&a, out_dir, k_out);
     key += a + "\n";

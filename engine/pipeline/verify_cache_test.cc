@@ -8,8 +8,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "pipeline/cl_includes.h"
+#include "pipeline/device_identity.h"
 #include "pipeline/host_check_cache.h"
 #include "pipeline/verify_cache.h"
 
@@ -25,6 +27,26 @@ struct TempDir {
     fs::create_directories(path);
   }
   ~TempDir() { fs::remove_all(path); }
+};
+
+// Sets (or, with nullptr, removes) a variable for one scope, then puts back what was there.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : m_name(name) {
+    const char* old = std::getenv(name);
+    m_had = old != nullptr;
+    if (m_had) m_old = old;
+    set(value);
+  }
+  ~ScopedEnv() { set(m_had ? m_old.c_str() : nullptr); }
+  void set(const char* value) {
+    if (value != nullptr) setenv(m_name.c_str(), value, 1);
+    else unsetenv(m_name.c_str());
+  }
+
+ private:
+  std::string m_name, m_old;
+  bool m_had = false;
 };
 
 void write(const fs::path& p, const std::string& text) {
@@ -50,9 +72,10 @@ TEST_CASE("verify cache: a hit needs the stored key byte for byte, not just its 
 
 TEST_CASE("verify cache: GC2CL_VERIFY_CACHE=0 turns it off") {
   TempDir t;
-  setenv("GC2CL_VERIFY_CACHE", "0", 1);
+  std::optional<ScopedEnv> env_off;
+  env_off.emplace("GC2CL_VERIFY_CACHE", "0");
   VerifyCache off(t.path.string());
-  unsetenv("GC2CL_VERIFY_CACHE");
+  env_off.reset();
   CHECK_FALSE(off.enabled());
   CHECK_FALSE(off.store("cl", "k", "v"));
   CHECK_FALSE(off.lookup("cl", "k"));
@@ -84,6 +107,23 @@ TEST_CASE("verify cache: a .cl's key holds every header its includes reach, in -
   CHECK_FALSE(append_cl_include_closure("#include HEADER_MACRO\n", {d1}, &k));
   CHECK(append_cl_include_closure("#include <opencl-c-base.h>\n", {d1}, &k));
   CHECK(k.find("absent") != std::string::npos);
+}
+
+TEST_CASE("verify cache: a recorded device identity holds while the OpenCL environment is unchanged") {
+  TempDir t;
+  VerifyCache cache(t.path.string());
+  ScopedEnv devices("POCL_DEVICES", nullptr);
+  CHECK(recorded_device_identity(cache).empty());
+  const std::string id = record_device_identity(cache, "platform\ndevice\n");
+  CHECK(id.find("names platform\ndevice\n") != std::string::npos);
+  CHECK(id.find("object ") != std::string::npos);  // this process's executable at least
+  CHECK(recorded_device_identity(cache) == id);
+  devices.set("basic");  // another device would build
+  CHECK(recorded_device_identity(cache).empty());
+  devices.set(nullptr);
+  CHECK(recorded_device_identity(cache) == id);
+  ScopedEnv pocl_cache("POCL_CACHE_DIR", (t.path / "elsewhere").c_str());  // where binaries go
+  CHECK(recorded_device_identity(cache) == id);
 }
 
 TEST_CASE("verify cache: dependency files") {
@@ -138,6 +178,11 @@ TEST_CASE("verify cache: a cached host check is redone when what it read may hav
   r = check();
   CHECK_FALSE(r.cached);
   CHECK(r.process.status == 0);
+  CHECK(check().cached);
+  {
+    ScopedEnv cpath("CPATH", inc.string().c_str());  // an include folder from the environment
+    CHECK_FALSE(check().cached);
+  }
   // Turned off: never cached.
   VerifyCache off("");
   HostCheckCache uncached(off, "c++");
