@@ -19,7 +19,7 @@ file as it is run. Extra gc2cl options (e.g. --jobs 2) go after --.
 
   bench/export_latency.py --gc2cl build/release/engine/gc2cl DIR [--runs 5] [--json F]
                           [--compare OLD_GC2CL] [--hipify PATH] [--only NN,NN] [--first-run]
-                          [--no-check-only] [-- OPTIONS]
+                          [--no-check-only | --cached-only] [-- OPTIONS]
 """
 import argparse
 import json
@@ -77,6 +77,8 @@ def main():
     ap.add_argument("--hipify", default="")
     ap.add_argument("--only", default="", help="comma-separated export name prefixes")
     ap.add_argument("--first-run", action="store_true")
+    ap.add_argument("--cached-only", action="store_true",
+                    help="time --no-check and the cached kinds only (the verification cache filled once)")
     ap.add_argument("--no-check-only", action="store_true",
                     help="time only --no-check (and hipify-perl): the translation without builds")
     ap.add_argument("extra", nargs="*")
@@ -102,6 +104,13 @@ def main():
                     measure({}, "fill", binary, export, out, a.extra + (["--no-check"] if a.no_check_only else []), env)
                 measure(t, p + "no_check", binary, export, out, a.extra + ["--no-check"], env)
                 if a.no_check_only:
+                    continue
+                if a.cached_only:  # the fill run above filled the verification cache
+                    measure(t, p + "cached", binary, export, out, a.extra, env)
+                    cold_pocl = os.path.join(work, "cold-pocl")
+                    shutil.rmtree(cold_pocl, ignore_errors=True)
+                    measure(t, p + "cached_cold_pocl", binary, export, out, a.extra,
+                            dict(env, POCL_CACHE_DIR=cold_pocl))
                     continue
                 # cold: nothing of this export in any cache (the verification cache emptied, a
                 # fresh PoCL cache); it fills the verification cache for "cached" below.
@@ -132,12 +141,16 @@ def main():
                 row[p + "hipify_over_no_check"] = round(med["hipify"] / med[p + "no_check"], 2)
                 row[p + "hipify_over_no_check_cpu"] = round(med["hipify_cpu"] / max(med[p + "no_check_cpu"], 1e-4), 2)
             for k in ("cold", "warm", "cached", "cached_cold_pocl", "first"):
-                if p + k in med:
+                if p + k in med and p + k + "_over_no_check" not in row:
                     row[p + k + "_over_no_check"] = round(med[p + k] / med[p + "no_check"], 2)
         rows.append(row)
         text = "%-40s %6d lines" % (name[:40], row["cu_lines"])
         for p, _ in binaries:
             text += "  %s--no-check %.3f" % (p, med[p + "no_check"])
+            if p + "cached" in med and p + "cold" not in med:
+                text += " cached %.3f (%.1fx) cached/cold PoCL %.3f (%.1fx)" % (
+                    med[p + "cached"], row[p + "cached_over_no_check"], med[p + "cached_cold_pocl"],
+                    row[p + "cached_cold_pocl_over_no_check"])
             if p + "cold" in med:
                 text += " cold %.3f (%.1fx) warm %.3f (%.1fx) cached %.3f (%.1fx) cached/cold PoCL %.3f (%.1fx)" % (
                     med[p + "cold"], row[p + "cold_over_no_check"], med[p + "warm"], row[p + "warm_over_no_check"],
@@ -150,16 +163,20 @@ def main():
                 med["hipify"], row["hipify_over_no_check"], med["hipify_cpu"], med["no_check_cpu"],
                 row["hipify_over_no_check_cpu"])
         print(text, flush=True)
-    kinds = ("no_check",) + (() if a.no_check_only else ("cold", "warm", "cached", "cached_cold_pocl") +
-                             (("first",) if a.first_run else ()))
+    if a.no_check_only:
+        kinds = ("no_check",)
+    elif a.cached_only:
+        kinds = ("no_check", "cached", "cached_cold_pocl")
+    else:
+        kinds = ("no_check", "cold", "warm", "cached", "cached_cold_pocl") + (("first",) if a.first_run else ())
     keys = [p + k for p, _ in binaries for k in kinds] + (["hipify"] if a.hipify else [])
     tot = {k: round(sum(r[k + "_s"] for r in rows), 4) for k in keys}
     lines = sum(r["cu_lines"] for r in rows)
     for p, _ in binaries:
         text = "total %s: %d lines; --no-check %.2f s (%.0f lines/s)" % (
             p or "new", lines, tot[p + "no_check"], lines / tot[p + "no_check"])
-        if not a.no_check_only:
-            for k in ("cold", "warm", "cached", "cached_cold_pocl"):
+        for k in ("cold", "warm", "cached", "cached_cold_pocl"):
+            if p + k in tot:
                 text += ", %s %.2f s (%.1fx)" % (k, tot[p + k], tot[p + k] / tot[p + "no_check"])
         print(text + (", first %.2f s" % tot[p + "first"] if p + "first" in tot else ""))
     if a.hipify:
