@@ -125,8 +125,35 @@ Manifest manifest_of(const std::vector<std::string>& deps, const std::vector<std
   return m;
 }
 
+}  // namespace
+
+// A header's digest and a place's existence, looked up once per run: the TUs of an export read
+// mostly the same few hundred headers.
+std::string HostCheckCache::digest_of(const std::string& path) const {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const auto it = m_digests.find(path);
+    if (it != m_digests.end()) return it->second;
+  }
+  std::string bytes;
+  const std::string d = read_file(path, &bytes) ? digest128(bytes) : "";
+  std::lock_guard<std::mutex> lock(m_mutex);
+  return m_digests.emplace(path, d).first->second;
+}
+
+bool HostCheckCache::exists_now(const std::string& path) const {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const auto it = m_exists.find(path);
+    if (it != m_exists.end()) return it->second;
+  }
+  const bool e = exists(path);
+  std::lock_guard<std::mutex> lock(m_mutex);
+  return m_exists.emplace(path, e).first->second;
+}
+
 // True while every line of the manifest still holds.
-bool manifest_holds(const std::string& text, const std::string& abs_out) {
+bool HostCheckCache::manifest_holds(const std::string& text, const std::string& abs_out) const {
   std::istringstream lines(text);
   std::string line;
   while (std::getline(lines, line)) {
@@ -137,10 +164,10 @@ bool manifest_holds(const std::string& text, const std::string& abs_out) {
     std::string path = line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1);
     if (path.compare(0, std::string(k_out).size(), k_out) == 0) path = abs_out + path.substr(5);
     if (what == "absent") {
-      if (exists(path)) return false;
+      if (exists_now(path)) return false;
     } else if (what == "dep" && tab2 != std::string::npos) {
-      std::string bytes;
-      if (!read_file(path, &bytes) || digest128(bytes) != line.substr(tab2 + 1)) return false;
+      const std::string d = digest_of(path);
+      if (d.empty() || d != line.substr(tab2 + 1)) return false;
     } else {
       return false;
     }
@@ -148,7 +175,6 @@ bool manifest_holds(const std::string& text, const std::string& abs_out) {
   return true;
 }
 
-}  // namespace
 
 std::vector<std::string> parse_depfile(const std::string& text) {
   std::vector<std::string> out;

@@ -6,6 +6,8 @@
 // found one; it is used only while every digest matches and every such place is still empty.
 #pragma once
 #include <functional>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,14 +28,22 @@ class HostCheckCache {
   // Runs `argv` (a -fsyntax-only compile of `cpp` under `out_dir`, with -I folders among its
   // arguments; `extra` makes arguments that cannot change the outcome, e.g. a PCH folder, asked for
   // only when the compile runs) unless a
-  // cache entry proves its outcome. Safe from several threads.
+  // cache entry proves its outcome. Safe from several threads. One object serves one run: the
+  // files it has hashed are taken not to change until it is destroyed.
   HostCheckResult check(const std::vector<std::string>& argv,
                         const std::function<std::vector<std::string>()>& extra,
                         const std::string& out_dir, const std::string& cpp) const;
 
  private:
+  bool manifest_holds(const std::string& text, const std::string& abs_out) const;
+  std::string digest_of(const std::string& path) const;  // "" when it cannot be read
+  bool exists_now(const std::string& path) const;
+
   const VerifyCache& m_cache;
   std::string m_compiler;
+  mutable std::mutex m_mutex;
+  mutable std::map<std::string, std::string> m_digests;
+  mutable std::map<std::string, bool> m_exists;
 };
 
 // The compiler's identity for keys: its resolved path, the size, mtime and inode of that file and

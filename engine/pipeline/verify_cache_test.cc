@@ -139,7 +139,7 @@ TEST_CASE("verify cache: a cached host check is redone when what it read may hav
   }
   TempDir t;
   VerifyCache cache((t.path / "cache").string());
-  HostCheckCache host(cache, host_compiler_identity("c++", run_process({"c++", "--version"}).output));
+  const std::string compiler = host_compiler_identity("c++", run_process({"c++", "--version"}).output);
   const fs::path out = t.path / "out", inc = t.path / "inc", late = t.path / "late";
   write(out / "x.cpp", "#include \"h.h\"\n#include <cstddef>\nint f() { return H; }\n");
   write(late / "h.h", "#define H 1\n");
@@ -148,7 +148,10 @@ TEST_CASE("verify cache: a cached host check is redone when what it read may hav
                                          "-I", inc.string(), "-I", late.string(),
                                          (out / "x.cpp").string()};
   auto none = [] { return std::vector<std::string>{}; };
-  auto check = [&] { return host.check(argv, none, out.string(), (out / "x.cpp").string()); };
+  auto check = [&] {  // one object per run, as translate makes (it remembers what it hashed)
+    const HostCheckCache host(cache, compiler);
+    return host.check(argv, none, out.string(), (out / "x.cpp").string());
+  };
   HostCheckResult r = check();
   CHECK_FALSE(r.cached);
   CHECK(r.process.status == 0);
