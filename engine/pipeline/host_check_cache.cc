@@ -205,7 +205,10 @@ std::vector<std::string> parse_depfile(const std::string& text) {
   return out;
 }
 
-std::string host_compiler_identity(const std::string& cxx, const std::string& version_output) {
+namespace {
+
+// "compiler CXX -> RESOLVED\nSIZE MTIME INODE\n"; without the second line when it is not found.
+std::string resolved_compiler(const std::string& cxx) {
   std::string path = cxx;
   if (cxx.find('/') == std::string::npos) {
     const char* env_path = std::getenv("PATH");
@@ -222,11 +225,34 @@ std::string host_compiler_identity(const std::string& cxx, const std::string& ve
   const std::string real = fs::canonical(path, ec).string();
   struct stat st {};
   std::string id = "compiler " + cxx + " -> " + real + "\n";
-  if (stat(real.c_str(), &st) == 0) {
+  if (!ec && stat(real.c_str(), &st) == 0) {
     id += std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
           std::to_string(st.st_mtim.tv_nsec) + " " + std::to_string(st.st_ino) + "\n";
   }
-  return id + version_output;
+  return id;
+}
+
+}  // namespace
+
+std::string host_compiler_identity(const std::string& cxx, const std::string& version_output) {
+  return resolved_compiler(cxx) + version_output;
+}
+
+ProcessResult compiler_version(const VerifyCache& cache, const std::string& cxx) {
+  const std::string key = "gc2cl-cxx-version 1\n" + resolved_compiler(cxx);
+  const bool found = std::count(key.begin(), key.end(), '\n') == 3;
+  if (found) {
+    if (std::optional<std::string> v = cache.lookup("cxx", key)) {
+      ProcessResult r;
+      r.ran = true;
+      r.status = 0;
+      r.output = std::move(*v);
+      return r;
+    }
+  }
+  ProcessResult r = run_process({cxx, "--version"});
+  if (found && r.ran && r.status == 0) cache.store("cxx", key, r.output);
+  return r;
 }
 
 HostCheckCache::HostCheckCache(const VerifyCache& cache, std::string compiler)

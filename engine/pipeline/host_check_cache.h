@@ -50,6 +50,11 @@ class HostCheckCache {
 // its `--version` output.
 std::string host_compiler_identity(const std::string& cxx, const std::string& version_output);
 
+// `CXX --version`, kept in the cache under the resolved compiler's path, size, mtime and inode
+// (ccache's default compiler check): a verified run then starts no process at all when every
+// result is cached.
+ProcessResult compiler_version(const VerifyCache& cache, const std::string& cxx);
+
 // The files listed in a make dependency file after the target ("a.o: x.cpp y.h \").
 std::vector<std::string> parse_depfile(const std::string& text);
 

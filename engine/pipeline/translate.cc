@@ -708,7 +708,7 @@ CommandResult run_translate(const TranslateOptions& options) {
     const std::string cxx = env_cxx != nullptr && *env_cxx != '\0' ? env_cxx : "c++";
     if (options.dry_run) {
       if (required) skipped("--check with --dry-run: the .cpp files are not written, their compile was skipped");
-    } else if (const ProcessResult version = run_process({cxx, "--version"}); !version.ran) {
+    } else if (const ProcessResult version = compiler_version(verify_cache, cxx); !version.ran) {
       skipped(flag + "no C++ compiler '" + cxx + "' (set CXX): the compile of the .cpp files was skipped");
     } else {
       check.out_prefix = writer.tmp_dir();

@@ -126,6 +126,22 @@ TEST_CASE("verify cache: a recorded device identity holds while the OpenCL envir
   CHECK(recorded_device_identity(cache) == id);
 }
 
+TEST_CASE("verify cache: the compiler's --version is kept under its path and stat") {
+  TempDir t;
+  VerifyCache cache(t.path.string());
+  CHECK_FALSE(compiler_version(cache, "gc2cl-no-such-compiler").ran);
+  const ProcessResult direct = run_process({"c++", "--version"});
+  if (!direct.ran) return;
+  CHECK(compiler_version(cache, "c++").output == direct.output);  // stored
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(t.path / "verify" / "cxx")) entries += e.is_regular_file();
+  CHECK(entries == 1);
+  const ProcessResult cached = compiler_version(cache, "c++");
+  CHECK(cached.ran);
+  CHECK(cached.status == 0);
+  CHECK(cached.output == direct.output);
+}
+
 TEST_CASE("verify cache: dependency files") {
   const std::vector<std::string> want = {"a.cpp", "/x/b c.h", "d.h"};
   CHECK(parse_depfile("a.o: a.cpp /x/b\\ c.h \\\n d.h\n") == want);
