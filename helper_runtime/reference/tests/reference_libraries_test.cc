@@ -14,9 +14,20 @@
 
 namespace {
 
+// Device arrays a test did not free are freed when the program ends (LeakSanitizer runs in CI).
+struct DeviceArrays {
+  std::vector<void*> made;
+  ~DeviceArrays() {
+    for (void* p : made)
+      if (gc2cl_ref::allocations().count(reinterpret_cast<std::uintptr_t>(p)) != 0) cudaFree(p);
+  }
+};
+
 template <class T> T* device(const std::vector<T>& host) {
   T* p = nullptr;
   REQUIRE(cudaMalloc(&p, host.size() * sizeof(T)) == cudaSuccess);
+  static DeviceArrays arrays;  // constructed after the reference's allocation table: destroyed first
+  arrays.made.push_back(p);
   std::memcpy(p, host.data(), host.size() * sizeof(T));
   return p;
 }
