@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages gc2cl needs to build, test and run on PoCL. Idempotent: installs only
-# what is missing, so it is cheap to call at the start of every top-level command.
+# what is missing, so it is cheap to call at the start of every top-level command. (python3-pyopencl:
+# tools/eval-corpus builds every translated .cl of a corpus with it.)
 set -euo pipefail
 
 packages=(
@@ -8,7 +9,7 @@ packages=(
   libre2-dev libyaml-cpp-dev nlohmann-json3-dev catch2
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
   clang libclang-rt-14-dev
-  python3 patch patchutils gnuplot-nox chromium valgrind
+  python3 python3-pyopencl patch patchutils gnuplot-nox chromium valgrind
   libclblast-dev libclfft-dev liblapacke-dev libfftw3-dev libvkfft-dev
 )
 
