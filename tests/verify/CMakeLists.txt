@@ -38,7 +38,7 @@ gc2cl_verify_test(frenet:fp-contract-outside-bound
 # Golden cases: their kernels run on PoCL against the CPU reference of their own CUDA, default
 # bound. shared_barrier and nested_casts are also the controls of the mutations below. The cases
 # not listed cannot be verified yet (docs/verify.md says why for each).
-foreach(case atomics_cas atomics_widths boolean_cast brace_init_array complex_math_constants
+foreach(case atomics_widths boolean_cast brace_init_array complex_math_constants
              constant_helpers constant_memory device_helpers dirty_flags_error_checks
              external_helpers grid_stride_loop half_storage launch_2d mw_device_helpers
              namespaced_helpers nested_casts nested_launch_args opencl_reserved_names overloads
@@ -47,6 +47,10 @@ foreach(case atomics_cas atomics_widths boolean_cast brace_init_array complex_ma
   gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
     ${golden}/${case}/input --include ${golden}/common)
 endforeach()
+# A float atomicAdd total: the order of the additions is the device's, so the last bits vary from
+# run to run (measured: equal in some runs, 7 ulp off on ~5e4 in another). A relative bound.
+gc2cl_verify_test(golden:atomics_cas "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/atomics_cas/input --include ${golden}/common --rtol 1e-6)
 # emxArray inputs and outputs, a *_data + *_size input, an internal function (its own header, not
 # the project's: not an entry point).
 gc2cl_verify_test(golden:variable_size_io
