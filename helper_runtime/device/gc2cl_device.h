@@ -227,8 +227,16 @@ static inline double __longlong_as_double(long x) { return as_double(x); }
    CUDA's warps are 32 consecutive linear thread ids of a block; a partial last warp has fewer
    lanes. __ballot_sync(member_mask, predicate): bit j set when lane j of the caller's warp voted
    true. Through __local votes (gc2cl_votes, one per work-item, declared by the kernel), so every
-   work-item of the group must call it: its barriers need the whole group. */
-static inline uint gc2cl_ballot(uint member_mask, int predicate, __local uint* votes) {
+   work-item of the group must call it: its barriers need the whole group.
+   GC2CL_LOCAL_HELPER (always_inline) on every helper that takes a kernel's __local array: a
+   `static inline` one that clang leaves out of line, called only with that one array, gets the
+   array's address propagated into its body, and PoCL 3.1 then keeps the array as one static
+   variable of the kernel's binary, shared by all its worker threads, instead of giving each
+   work-group its own (seen: prims_kernel1.gc2cl_votes in the .so's .bss; votes and shuffles of
+   concurrent work-groups mixed, about 1 run in 15 under load). Inlined first, the array is used by
+   the kernel itself, which PoCL allocates per work-group. */
+#define GC2CL_LOCAL_HELPER static inline __attribute__((always_inline))
+GC2CL_LOCAL_HELPER uint gc2cl_ballot(uint member_mask, int predicate, __local uint* votes) {
   const uint lid = (uint)(get_local_id(0) +
                           get_local_size(0) * (get_local_id(1) + get_local_size(1) * get_local_id(2)));
   const uint size = (uint)(get_local_size(0) * get_local_size(1) * get_local_size(2));
@@ -248,10 +256,10 @@ static inline uint gc2cl_activemask(void) {
   const uint left = (uint)mwGetThreadsPerBlock() - (lid & ~31U);
   return left >= 32U ? 0xFFFFFFFFU : ((1U << left) - 1U);
 }
-static inline int gc2cl_any(uint member_mask, int predicate, __local uint* votes) {
+GC2CL_LOCAL_HELPER int gc2cl_any(uint member_mask, int predicate, __local uint* votes) {
   return gc2cl_ballot(member_mask, predicate, votes) != 0U;
 }
-static inline int gc2cl_all(uint member_mask, int predicate, __local uint* votes) {
+GC2CL_LOCAL_HELPER int gc2cl_all(uint member_mask, int predicate, __local uint* votes) {
   return gc2cl_ballot(member_mask, predicate, votes) == (member_mask & gc2cl_activemask());
 }
 /* __shfl_sync / __shfl_up_sync / __shfl_down_sync / __shfl_xor_sync(mask, v, arg, width) through
@@ -269,8 +277,8 @@ static inline uint gc2cl_shfl_source(uint mode, uint lane, uint arg, uint width)
   }
 }
 #define GC2CL_SHFL(T)                                                                             \
-  static inline __attribute__((overloadable)) T gc2cl_shfl_mode(uint mode, T v, uint arg,        \
-                                                                uint width, __local ulong* lanes) { \
+  GC2CL_LOCAL_HELPER __attribute__((overloadable)) T gc2cl_shfl_mode(uint mode, T v, uint arg,    \
+                                                                    uint width, __local ulong* lanes) { \
     __local T* values = (__local T*)lanes;                                                        \
     const uint lid = (uint)mwGetThreadIndexWithinBlock();                                         \
     const uint src = (lid & ~31U) + gc2cl_shfl_source(mode, lid & 31U, arg, width);               \

@@ -102,6 +102,17 @@ if(TARGET gc2cl_runtime)
   endforeach()
 endif()
 
+# The golden cases whose kernels declare __local arrays: PoCL must give each work-group its own.
+if(TARGET gc2cl_runtime)
+  set(local_array_runs)
+  foreach(case atomics_widths helper_address_spaces shared_barrier warp_primitives warp_reduction)
+    list(APPEND local_array_runs $<TARGET_FILE:golden_run_${case}> ${CMAKE_CURRENT_SOURCE_DIR}/${case}/expected)
+  endforeach()
+  add_test(NAME pocl-local-arrays-per-work-group
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pocl_local_arrays.sh ${local_array_runs})
+  set_tests_properties(pocl-local-arrays-per-work-group PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
+endif()
+
 # Kernels that break a .cl's OpenCL build are found and cut (for --check), on a real compiler.
 add_executable(build_isolation_test build_isolation/build_isolation_test.cc)
 target_link_libraries(build_isolation_test PRIVATE gc2cl_engine OpenCL::OpenCL)

@@ -80,9 +80,15 @@ int main() {
             const int i = first + static_cast<int>(l);
             if (i >= n) continue;
             const uint32_T want_vote = (any ? 1U : 0U) | (all ? 2U : 0U);
-            bad += vote[i] != want_vote || active[i] != mask;
-            if (full_warps)
-              bad += sum[i] != s[l] || bcast[i] != bc[l] || scan[i] != v[l] || seg[i] != dd[l];
+            const bool wrong_votes = vote[i] != want_vote || active[i] != mask;
+            const bool wrong_shuffles =
+                full_warps && (sum[i] != s[l] || bcast[i] != bc[l] || scan[i] != v[l] || seg[i] != dd[l]);
+            if ((wrong_votes || wrong_shuffles) && bad < 4) {
+              std::printf("  block %u lane %u (i %d): vote %u/%u active %x/%x sum %g/%g bcast %d/%d scan %d/%d seg %g/%g\n",
+                          b, w * 32U + l, i, vote[i], want_vote, active[i], mask, sum[i], s[l], bcast[i], bc[l],
+                          scan[i], v[l], seg[i], dd[l]);
+            }
+            bad += wrong_votes + wrong_shuffles;
           }
         }
       }
