@@ -60,6 +60,19 @@ inline bool mwGetLaunchParameters(double numberOfThreads, dim3* grid, dim3* bloc
   return mwGetLaunchParameters1D(numberOfThreads, grid, block, 1024U, max_blocks);
 }
 
+// Newest output (R2023b+): `void mwGetLaunchParameters1D(numIters, &grid, &block, maxBlocksPerGrid)`
+// followed by mwValidateLaunchParameters(grid, block). Its kernels are grid-stride loops, so any
+// covering grid is correct: blocks of up to 512 threads (a multiple of 32), grid.x = the blocks
+// numIters needs, at most maxBlocksPerGrid. numIters = 0 leaves grid.x = block.x = 0, which
+// mwValidateLaunchParameters rejects.
+inline void mwGetLaunchParameters1D(unsigned long long numIters, dim3* grid, dim3* block,
+                                    unsigned int maxBlocksPerGrid) {
+  const unsigned long long threads = numIters >= 512ULL ? 512ULL : (numIters + 31ULL) / 32ULL * 32ULL;
+  const unsigned long long blocks = threads == 0ULL ? 0ULL : (numIters + threads - 1ULL) / threads;
+  *block = dim3(static_cast<unsigned int>(threads), 1U, 1U);
+  *grid = dim3(static_cast<unsigned int>(blocks < maxBlocksPerGrid ? blocks : maxBlocksPerGrid), 1U, 1U);
+}
+
 // Newer output: start from the generator's hints and shrink grid.x so that the launch does not
 // exceed what numIters needs (grid-stride loops make any covering grid correct). numIters <= 0
 // leaves grid.x = 0, which mwValidateLaunchParameters rejects.

@@ -96,6 +96,31 @@ TEST_CASE("mwApplyLaunchParameters + mwValidateLaunchParameters", "[launch_param
   CHECK(mwValidateLaunchParameters(dim3(100000U), dim3(1024U)));
 }
 
+TEST_CASE("four-argument mwGetLaunchParameters1D of the newest output covers numIters", "[launch_parameters]") {
+  struct Case {
+    unsigned long long n;
+    unsigned max_blocks;
+    const char* grid;
+    const char* block;
+    bool valid;
+  } cases[] = {
+      {0ULL, 2147483647U, "(0,1,1)", "(0,1,1)", false},  // nothing to do: the launch is skipped
+      {1ULL, 2147483647U, "(1,1,1)", "(32,1,1)", true},
+      {33ULL, 2147483647U, "(1,1,1)", "(64,1,1)", true},
+      {512ULL, 2147483647U, "(1,1,1)", "(512,1,1)", true},
+      {4097ULL, 2147483647U, "(9,1,1)", "(512,1,1)", true},
+      {4097ULL, 4U, "(4,1,1)", "(512,1,1)", true},  // capped: the grid-stride loop covers the rest
+  };
+  for (const Case& c : cases) {
+    INFO("numIters = " << c.n << ", max blocks " << c.max_blocks);
+    dim3 grid(7U, 7U, 7U), block(7U, 7U, 7U);
+    mwGetLaunchParameters1D(c.n, &grid, &block, c.max_blocks);
+    CHECK(str(grid) == c.grid);
+    CHECK(str(block) == c.block);
+    CHECK(mwValidateLaunchParameters(grid, block) == c.valid);
+  }
+}
+
 TEST_CASE("pointer-form utilities of the launch-parameter runtime", "[launch_parameters]") {
   dim3 d(5U, 3U, 1U);
   CHECK(mwTotalThreads(&d) == 15.0);
