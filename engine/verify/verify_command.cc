@@ -196,6 +196,8 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
     std::string alt_bytes;
     const bool have_alt = a2.exit_code == 0 && read_file(base + ".reference-poisoned.out", &alt_bytes) &&
                           read_outputs(alt_bytes, types, &alt_out);
+    // 76: the reference has no defined answer to compare (an integer division trap, or a call
+    // into MATLAB, which the MEX stand-in cannot make).
     if (a.exit_code == 76) {
       rr.not_comparable = true;
       rr.error = a.log;

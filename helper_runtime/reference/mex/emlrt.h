@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "matrix.h"
+
 #ifndef CODEGEN_EXPORT_SYM
 #define CODEGEN_EXPORT_SYM
 #endif
@@ -86,8 +88,41 @@ GC2CL_VERIFY_NOOP(emlrtMEXProfilingFunctionExit)
 GC2CL_VERIFY_NOOP(emlrtMEXProfilingStatement)
 GC2CL_VERIFY_NOOP(mwGpuCoderRuntimeLog)
 GC2CL_VERIFY_NOOP(emlrtRemoveHeapReference)
+GC2CL_VERIFY_NOOP(emlrtInitGPU)
+GC2CL_VERIFY_NOOP(emlrtCleanupOnException)
 #undef GC2CL_VERIFY_NOOP
 inline void emlrtDestroyRootTLS(emlrtCTX* tls) { *tls = nullptr; }
+
+// Calls back into MATLAB (feval of a MATLAB function, mxArray values): there is no MATLAB here, so
+// the run that reaches one stops with exit 76, which verify reports as "not compared" with this
+// reason. They only have to compile for an entry point that never reaches them.
+namespace gc2cl_verify {
+[[noreturn]] inline void needs_matlab(const char* what) {
+  std::fprintf(stderr, "calls into MATLAB (%s), which a run outside MATLAB cannot do\n", what);
+  std::exit(76);
+}
+// Stands for whatever pointer a call site expects (mxArray*, a data pointer); never returned.
+struct AnyPointer {
+  template <class T>
+  operator T*() const { return nullptr; }
+};
+}  // namespace gc2cl_verify
+#define GC2CL_VERIFY_CALLS_MATLAB(name) \
+  template <class... A>                 \
+  [[noreturn]] inline gc2cl_verify::AnyPointer name(A&&...) { gc2cl_verify::needs_matlab(#name); }
+GC2CL_VERIFY_CALLS_MATLAB(emlrtCallMATLABR2012b)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtAlias)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtAssign)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtDestroyArray)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtCreateDoubleScalar)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtCreateCharArray)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtInitCharArrayR2013a)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtCheckVsBuiltInR2012b)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtImportArrayR2015b)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtImportCharArrayR2015b)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtCheckBuiltInR2012b)
+GC2CL_VERIFY_CALLS_MATLAB(emlrtMxGetData)
+#undef GC2CL_VERIFY_CALLS_MATLAB
 
 inline void* emlrtMallocMex(std::size_t bytes) { return std::malloc(bytes ? bytes : 1); }
 inline void* emlrtCallocMex(std::size_t n, std::size_t size) { return std::calloc(n ? n : 1, size ? size : 1); }

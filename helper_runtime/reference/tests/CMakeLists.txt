@@ -21,6 +21,16 @@ add_test(NAME reference:host-pointer-fails
 set_tests_properties(reference:host-pointer-fails PROPERTIES PASS_REGULAR_EXPRESSION
                      "kernel scale: argument 0 is not device memory.*exit=70")
 
+# The MEX stand-in: MATLAB callbacks build, and a run that reaches one stops as "not compared".
+add_executable(gc2cl_mex_standin_test mex_standin_test.cc)
+target_include_directories(gc2cl_mex_standin_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../mex)
+gc2cl_warnings(gc2cl_mex_standin_test)
+add_test(NAME reference:mex-standin-without-matlab COMMAND gc2cl_mex_standin_test)
+add_test(NAME reference:mex-standin-matlab-callback-not-compared
+         COMMAND sh -c "\"$0\" feval 2>&1; echo exit=$?" $<TARGET_FILE:gc2cl_mex_standin_test>)
+set_tests_properties(reference:mex-standin-matlab-callback-not-compared PROPERTIES PASS_REGULAR_EXPRESSION
+                     "calls into MATLAB \\(emlrtCreateDoubleScalar\\), which a run outside MATLAB cannot do\nexit=76")
+
 # The host libraries, against hand-worked answers; FFTW and LAPACKE come from tools/setup.sh.
 find_library(GC2CL_FFTW3 fftw3)
 find_library(GC2CL_FFTW3F fftw3f)
