@@ -24,51 +24,32 @@ std::int64_t ordered(F v) {
   return (b & sign) ? -static_cast<std::int64_t>(b & ~sign) : static_cast<std::int64_t>(b);
 }
 
-template <class F>
-std::string show(F v) {
-  std::ostringstream s;
-  s.precision(sizeof(F) == 8 ? 17 : 9);
-  s << v;
-  return s.str();
-}
-
 // Element i of the reference is defined when both poisonings gave the same bytes.
 bool defined(const std::string* alt, const std::string& ref, std::uint64_t i, std::size_t size) {
   return alt == nullptr || alt->compare(i * size, size, ref, i * size, size) == 0;
 }
 
+// One element of a floating-point output, read from both runs: the two values as doubles (exact
+// for every stored type) and their distance in ULPs of the stored type.
+struct FloatElement {
+  double a, b;
+  std::uint64_t ulps;
+  bool is_nan_a, is_nan_b;
+};
+
+// float and double.
 template <class F>
-void compare_floats(const std::string& ref, const std::string& got, std::uint64_t n,
-                    const Tolerance& tol, const std::string* alt, OutputComparison* c) {
-  for (std::uint64_t i = 0; i < n; ++i) {
-    if (!defined(alt, ref, i, sizeof(F))) {
-      ++c->undefined;
-      continue;
-    }
-    const F a = load<F>(ref, i), b = load<F>(got, i);
-    bool equal;
-    if (std::isnan(a) || std::isnan(b)) {
-      equal = std::isnan(a) && std::isnan(b);
-    } else {
-      const std::uint64_t ulps = ulp_distance(a, b);
-      const double abs = std::isinf(a) || std::isinf(b) ? (a == b ? 0.0 : INFINITY)
-                                                        : std::fabs(static_cast<double>(a) - b);
-      if (ulps > c->max_ulp_error) c->max_ulp_error = ulps;
-      if (abs > c->max_abs_error) c->max_abs_error = abs;
-      equal = tol.rtol > 0.0
-                  ? (a == b || abs <= tol.rtol * std::fmax(1.0, std::fmax(std::fabs(static_cast<double>(a)),
-                                                                          std::fabs(static_cast<double>(b)))))
-                  : ulps <= tol.ulp;
-    }
-    if (!equal) {
-      ++c->mismatches;
-      if (c->first_index < 0) {
-        c->first_index = static_cast<std::int64_t>(i);
-        c->reference_value = show(a);
-        c->translated_value = show(b);
-      }
-    }
-  }
+struct IeeeReader {
+  static constexpr std::size_t size = sizeof(F);
+  static constexpr int digits = sizeof(F) == 8 ? 17 : 9;
+  static FloatElement read(const std::string& ref, const std::string& got, std::uint64_t i);
+};
+
+template <class F>
+FloatElement IeeeReader<F>::read(const std::string& ref, const std::string& got, std::uint64_t i) {
+  const F a = load<F>(ref, i), b = load<F>(got, i);
+  const bool nan = std::isnan(a) || std::isnan(b);
+  return {a, b, nan ? 0 : ulp_distance(a, b), std::isnan(a), std::isnan(b)};
 }
 
 // The value of IEEE binary16 bits (exact in float).
@@ -81,37 +62,52 @@ float half_value(std::uint16_t h) {
   return (h & 0x8000U) ? -v : v;
 }
 
-// Half precision (real16_T, __half) as numbers: NaN equals NaN whatever its payload, and ULPs are
-// half's, counted on the ordered bit patterns.
-void compare_halves(const std::string& ref, const std::string& got, std::uint64_t n,
+// Half precision (real16_T, __half): NaN equals NaN whatever its payload, and ULPs are half's,
+// counted on the ordered bit patterns.
+struct HalfReader {
+  static constexpr std::size_t size = 2;
+  static constexpr int digits = 9;
+  static FloatElement read(const std::string& ref, const std::string& got, std::uint64_t i) {
+    const std::uint16_t x = load<std::uint16_t>(ref, i), y = load<std::uint16_t>(got, i);
+    const std::int64_t ox = (x & 0x8000U) ? -static_cast<std::int64_t>(x & 0x7fffU) : x;
+    const std::int64_t oy = (y & 0x8000U) ? -static_cast<std::int64_t>(y & 0x7fffU) : y;
+    const float a = half_value(x), b = half_value(y);
+    return {a, b, static_cast<std::uint64_t>(ox > oy ? ox - oy : oy - ox), std::isnan(a), std::isnan(b)};
+  }
+};
+
+std::string show(double v, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+template <class Reader>
+void compare_floats(const std::string& ref, const std::string& got, std::uint64_t n,
                     const Tolerance& tol, const std::string* alt, OutputComparison* c) {
   for (std::uint64_t i = 0; i < n; ++i) {
-    if (!defined(alt, ref, i, 2)) {
+    if (!defined(alt, ref, i, Reader::size)) {
       ++c->undefined;
       continue;
     }
-    const std::uint16_t x = load<std::uint16_t>(ref, i), y = load<std::uint16_t>(got, i);
-    const float a = half_value(x), b = half_value(y);
+    const FloatElement e = Reader::read(ref, got, i);
     bool equal;
-    if (std::isnan(a) || std::isnan(b)) {
-      equal = std::isnan(a) && std::isnan(b);
+    if (e.is_nan_a || e.is_nan_b) {
+      equal = e.is_nan_a && e.is_nan_b;
     } else {
-      const std::int64_t ox = (x & 0x8000U) ? -static_cast<std::int64_t>(x & 0x7fffU) : x;
-      const std::int64_t oy = (y & 0x8000U) ? -static_cast<std::int64_t>(y & 0x7fffU) : y;
-      const std::uint64_t ulps = static_cast<std::uint64_t>(ox > oy ? ox - oy : oy - ox);
-      const double abs = std::isinf(a) || std::isinf(b) ? (a == b ? 0.0 : INFINITY)
-                                                        : std::fabs(static_cast<double>(a) - b);
-      if (ulps > c->max_ulp_error) c->max_ulp_error = ulps;
+      const double abs = std::isinf(e.a) || std::isinf(e.b) ? (e.a == e.b ? 0.0 : INFINITY) : std::fabs(e.a - e.b);
+      if (e.ulps > c->max_ulp_error) c->max_ulp_error = e.ulps;
       if (abs > c->max_abs_error) c->max_abs_error = abs;
-      equal = tol.rtol > 0.0 ? (a == b || abs <= tol.rtol * std::fmax(1.0, std::fmax(std::fabs(a), std::fabs(b))))
-                             : ulps <= tol.ulp;
+      equal = tol.rtol > 0.0 ? (e.a == e.b || abs <= tol.rtol * std::fmax(1.0, std::fmax(std::fabs(e.a), std::fabs(e.b))))
+                             : e.ulps <= tol.ulp;
     }
     if (!equal) {
       ++c->mismatches;
       if (c->first_index < 0) {
         c->first_index = static_cast<std::int64_t>(i);
-        c->reference_value = show(a);
-        c->translated_value = show(b);
+        c->reference_value = show(e.a, Reader::digits);
+        c->translated_value = show(e.b, Reader::digits);
       }
     }
   }
@@ -180,9 +176,9 @@ OutputComparison compare_output(const std::string& name, ElemType elem, std::uin
   const std::uint64_t n = ref_count < got_count ? ref_count : got_count;
   const std::string* alt = ref_alt != nullptr && ref_alt->size() == ref.size() ? ref_alt : nullptr;
   switch (elem) {
-    case ElemType::F64: compare_floats<double>(ref, got, n, tolerance, alt, &c); break;
-    case ElemType::F32: compare_floats<float>(ref, got, n, tolerance, alt, &c); break;
-    case ElemType::F16: compare_halves(ref, got, n, tolerance, alt, &c); break;
+    case ElemType::F64: compare_floats<IeeeReader<double>>(ref, got, n, tolerance, alt, &c); break;
+    case ElemType::F32: compare_floats<IeeeReader<float>>(ref, got, n, tolerance, alt, &c); break;
+    case ElemType::F16: compare_floats<HalfReader>(ref, got, n, tolerance, alt, &c); break;
     case ElemType::I8: compare_ints<std::int8_t>(ref, got, n, alt, &c); break;
     case ElemType::U8: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;
     case ElemType::Bool: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;
