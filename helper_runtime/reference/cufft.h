@@ -13,40 +13,8 @@
 #include <map>
 #include <vector>
 
-#include "cuComplex.h"
 #include "cuda_reference.h"
-
-typedef enum cufftResult_t {
-  CUFFT_SUCCESS = 0,
-  CUFFT_INVALID_PLAN = 1,
-  CUFFT_ALLOC_FAILED = 2,
-  CUFFT_INVALID_TYPE = 3,
-  CUFFT_INVALID_VALUE = 4,
-  CUFFT_INTERNAL_ERROR = 5,
-  CUFFT_EXEC_FAILED = 6,
-  CUFFT_SETUP_FAILED = 7,
-  CUFFT_INVALID_SIZE = 8,
-  CUFFT_UNALIGNED_DATA = 9,
-  CUFFT_NOT_SUPPORTED = 16
-} cufftResult;
-
-typedef enum cufftType_t {
-  CUFFT_R2C = 0x2a,
-  CUFFT_C2R = 0x2c,
-  CUFFT_C2C = 0x29,
-  CUFFT_D2Z = 0x6a,
-  CUFFT_Z2D = 0x6c,
-  CUFFT_Z2Z = 0x69
-} cufftType;
-
-#define CUFFT_FORWARD -1
-#define CUFFT_INVERSE 1
-
-typedef int cufftHandle;
-typedef float cufftReal;
-typedef double cufftDoubleReal;
-typedef cuComplex cufftComplex;
-typedef cuDoubleComplex cufftDoubleComplex;
+#include "cufft_types.h"
 
 namespace gc2cl_ref {
 namespace fft {
