@@ -49,20 +49,42 @@ std::string file_text(const fs::path& path) {
   return read_file(path.string(), &text) ? text : std::string();
 }
 
+// The export's files that parameters are looked up in, read once for all its entry points:
+// the headers at its top (by name) and every .cu/.cpp/.c below it.
+struct ExportTexts {
+  std::string dir;
+  std::vector<std::pair<fs::path, std::string>> headers;
+  std::vector<std::string> sources;
+};
+
+ExportTexts read_export_texts(const std::string& export_dir) {
+  ExportTexts t;
+  t.dir = export_dir;
+  std::error_code ec;
+  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file(ec) && it->path().extension() == ".h") t.headers.push_back({it->path(), ""});
+  }
+  std::sort(t.headers.begin(), t.headers.end());
+  for (auto& h : t.headers) h.second = file_text(h.first);
+  std::vector<fs::path> sources;
+  for (fs::recursive_directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string ext = it->path().extension().string();
+    if (it->is_regular_file(ec) && (ext == ".cu" || ext == ".cpp" || ext == ".c")) sources.push_back(it->path());
+  }
+  std::sort(sources.begin(), sources.end());
+  for (const fs::path& f : sources) t.sources.push_back(file_text(f));
+  return t;
+}
+
 // Largest N in `name[N]` anywhere in the export's sources (example main, kernel parameters); else
 // the elements of its device buffer, `cudaMalloc(&gpu_name, BYTES)` or GPU Coder's
 // `mwCudaMalloc(&gpu_name, static_cast<uint64_T>(N * sizeof(T)))`; else 0.
-std::uint64_t declared_capacity(const std::string& export_dir, const std::string& name,
-                                std::size_t elem_bytes) {
+std::uint64_t declared_capacity(const ExportTexts& files, const std::string& name, std::size_t elem_bytes) {
   const RE2 decl("\\b" + name + "\\s*\\[\\s*(\\d+)\\s*\\]");
   const RE2 alloc("(?:mw)?cudaMalloc\\(\\s*&gpu_" + name +
                   "\\s*,\\s*(?:static_cast<\\w+>\\(\\s*)?(\\d+)U?L*(\\s*\\*\\s*sizeof)?");
   std::uint64_t best = 0, allocated = 0;
-  std::error_code ec;
-  for (fs::recursive_directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string ext = it->path().extension().string();
-    if (!it->is_regular_file(ec) || (ext != ".cu" && ext != ".cpp" && ext != ".c")) continue;
-    const std::string text = file_text(it->path());
+  for (const std::string& text : files.sources) {
     re2::StringPiece in(text);
     std::uint64_t n = 0;
     while (RE2::FindAndConsume(&in, decl, &n)) best = std::max(best, n);
@@ -92,26 +114,22 @@ std::vector<bool> dims_read(const std::string& source, const std::string& size_e
 
 // The emxArray type of a cell array's element, `struct cell_wrap_N { emxArray_T *f1; }` (GPU Coder's
 // wrapper of one cell); "" when `type` is not such a struct.
-std::string cell_element(const std::string& export_dir, const std::string& type) {
+std::string cell_element(const ExportTexts& files, const std::string& type) {
   const RE2 body("struct\\s+" + type + "\\s*\\{\\s*(emxArray_\\w+)\\s*\\*\\s*f1\\s*;\\s*\\}");
-  std::error_code ec;
-  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (!it->is_regular_file(ec) || it->path().extension() != ".h") continue;
+  for (const auto& h : files.headers) {
     std::string inner;
-    if (RE2::PartialMatch(file_text(it->path()), body, &inner)) return inner;
+    if (RE2::PartialMatch(h.second, body, &inner)) return inner;
   }
   return "";
 }
 
 // The element type of `struct emxArray_T { T *data; int32_T *size; int32_T allocatedSize;
 // int32_T numDimensions; ... }` in the export's headers; "" when the struct is not of that shape.
-std::string emx_element(const std::string& export_dir, const std::string& type) {
+std::string emx_element(const ExportTexts& files, const std::string& type) {
   const RE2 body("struct\\s+" + type + "\\s*\\{([^}]*)\\}");
   const RE2 data("(\\w+)\\s*\\*\\s*data\\s*;");
-  std::error_code ec;
-  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (!it->is_regular_file(ec) || it->path().extension() != ".h") continue;
-    const std::string text = file_text(it->path());
+  for (const auto& h : files.headers) {
+    const std::string& text = h.second;
     std::string fields, elem;
     if (!RE2::PartialMatch(text, body, &fields)) continue;
     if (!RE2::PartialMatch(fields, data, &elem) ||
@@ -127,15 +145,11 @@ std::string emx_element(const std::string& export_dir, const std::string& type) 
 
 // The fields of `typedef struct { T a; U b; } NAME;` in the export's headers, when every field is
 // a scalar of a known type; empty otherwise.
-std::vector<std::pair<std::string, ElemType>> struct_fields(const std::string& export_dir,
-                                                           const std::string& name) {
-  std::error_code ec;
+std::vector<std::pair<std::string, ElemType>> struct_fields(const ExportTexts& files, const std::string& name) {
   const RE2 field("^\\s*(\\w+(?:\\s+\\w+)?)\\s+(\\w+)\\s*$");
-  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (!it->is_regular_file(ec) || it->path().extension() != ".h") continue;
-    std::string bytes;
-    if (!read_file(it->path().string(), &bytes)) continue;
-    const SourceText text(it->path().filename().string(), std::move(bytes));
+  for (const auto& h : files.headers) {
+    if (h.second.find(name) == std::string::npos) continue;
+    const SourceText text(h.first.filename().string(), std::string(h.second));
     for (const TypeBlock& t : scan_structure(text).types) {
       if (t.name != name) continue;
       const std::string decl = text.code_view().substr(t.decl.begin, t.decl.end - t.decl.begin);
@@ -227,7 +241,7 @@ std::vector<int> var_dims(const std::string& source, const std::string& base, in
 }
 
 EntryPoint classify(const Function& f, const std::string& header, const SourceText& text,
-                    const std::string& export_dir) {
+                    const ExportTexts& files) {
   EntryPoint e;
   e.name = f.name;
   e.header = header;
@@ -241,7 +255,7 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
   }
   // The entry point's own TU, where the sizes of its parameters are read.
   const std::string source =
-      file_text(fs::path(export_dir) / (fs::path(header).stem().string() + ".cu"));
+      file_text(fs::path(files.dir) / (fs::path(header).stem().string() + ".cu"));
   const std::set<std::string> on_device = launched_directly(source, f.name);
   std::map<std::string, int> by_name;
   for (const Param& p : f.params) {
@@ -261,12 +275,12 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
     } else if (p.type == "emlrtStack" || p.type == "emlrtCTX") {
       e.unsupported = "parameter '" + p.name + "' is an " + p.type + " passed in an unexpected form";
     } else if (p.type.rfind("emxArray_", 0) == 0) {
-      q.data_type = emx_element(export_dir, p.type);
+      q.data_type = emx_element(files, p.type);
       // A cell array of arrays (emxArray of cell_wrap_N): its elements' own emxArray type.
-      const std::string cell = q.data_type.empty() ? "" : cell_element(export_dir, q.data_type);
+      const std::string cell = q.data_type.empty() ? "" : cell_element(files, q.data_type);
       if (!cell.empty()) {
         q.cell_type = q.data_type;
-        q.data_type = emx_element(export_dir, cell);
+        q.data_type = emx_element(files, cell);
       }
       const bool sized_by_code =
           RE2::PartialMatch(source, "\\bemxEnsureCapacity\\w*\\(\\s*" + p.name + "\\s*,");
@@ -292,7 +306,7 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
       q.role = EntryParam::Role::Workspace;  // GPU Coder's large-stack struct, passed as SD
       q.count = 0;
     } else if (!elem_type_of(p.type, &q.elem, &lanes) &&
-               (q.fields = struct_fields(export_dir, p.type)).empty()) {
+               (q.fields = struct_fields(files, p.type)).empty()) {
       e.unsupported = "parameter '" + p.name + "' has type '" + p.type +
                       "' (only structs of scalars are driven by verify)";
     } else if (p.is_reference || p.pointer_depth > 1 || (p.pointer_depth == 1 && p.is_array)) {
@@ -305,7 +319,7 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
       q.extent = std::to_string(k_open_extent);
     } else if (p.is_array && p.array_extent.empty()) {
       q.role = p.is_const ? EntryParam::Role::VarIn : EntryParam::Role::DataOut;
-      q.count = declared_capacity(export_dir, p.name, elem_info(q.elem).bytes * lanes);
+      q.count = declared_capacity(files, p.name, elem_info(q.elem).bytes * lanes);
       if (q.count == 0) q.count = p.is_const ? k_open_extent : std::uint64_t{1} << 20;
       q.count *= static_cast<std::uint64_t>(lanes);
     } else if (p.is_array) {
@@ -406,22 +420,14 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
                                           std::vector<Diagnostic>* diagnostics) {
   std::vector<EntryPoint> found;
   std::error_code ec;
-  std::vector<fs::path> headers;
-  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (it->is_regular_file(ec) && it->path().extension() == ".h" &&
-        !is_helper_header(it->path().stem().string())) {
-      headers.push_back(it->path());
-    }
-  }
-  std::sort(headers.begin(), headers.end());
-  for (const fs::path& h : headers) {
-    std::string bytes;
-    if (!read_file(h.string(), &bytes)) continue;
-    const SourceText text(h.filename().string(), std::move(bytes));
+  const ExportTexts files = read_export_texts(export_dir);
+  for (const auto& [h, bytes] : files.headers) {
+    if (is_helper_header(h.stem().string())) continue;
+    const SourceText text(h.filename().string(), std::string(bytes));
     const Structure s = scan_structure(text);
     for (const Function& f : s.functions) {
       if (f.is_definition || f.name != h.stem().string()) continue;
-      found.push_back(classify(f, h.filename().string(), text, export_dir));
+      found.push_back(classify(f, h.filename().string(), text, files));
       break;
     }
   }
@@ -442,7 +448,7 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
             f.name != cu.stem().string()) {
           continue;
         }
-        EntryPoint e = classify(f, cu.filename().string(), text, export_dir);
+        EntryPoint e = classify(f, cu.filename().string(), text, files);
         e.prototype = std::string(text.bytes().substr(f.signature.begin, f.signature.end - f.signature.begin)) + ";";
         e.header.clear();
         found.push_back(std::move(e));
