@@ -88,8 +88,8 @@ bool conditions_ok(const CompiledRule& rule, const PatternMatch& m, const std::s
   for (const Condition& c : rule.conditions) {
     const HoleValue* h = m.hole(c.hole);
     const std::string value = h ? bytes.substr(h->span.begin, h->span.size()) : std::string();
-    if (c.matches && !RE2::FullMatch(value, *c.matches)) return false;
-    if (c.not_matches && RE2::FullMatch(value, *c.not_matches)) return false;
+    if (c.matches && !RE2::FullMatch(value, c.matches->get())) return false;
+    if (c.not_matches && RE2::FullMatch(value, c.not_matches->get())) return false;
   }
   return true;
 }

@@ -1,7 +1,12 @@
 // Pattern compilation (holes -> RE2 segments + structural steps) and matching.
 #include "rules/pattern.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+
+#include "rules/regex_text.h"
 
 namespace gc2cl {
 namespace {
@@ -29,6 +34,9 @@ const char* k_number_re =
 const char* k_type_re =
     "[A-Za-z_][A-Za-z0-9_]*(?:\\s+[A-Za-z_][A-Za-z0-9_]*)*(?:\\s*\\*(?:\\s*const\\b)?)*";
 
+// Each any-of literal is one memmem over the text per find() that the gate answers.
+constexpr std::size_t k_max_any_of = 16;
+
 bool parse_kind(const std::string& name, HoleKind* kind) {
   static const struct { const char* name; HoleKind kind; } table[] = {
       {"ident", HoleKind::Ident},       {"number", HoleKind::Number},
@@ -43,115 +51,6 @@ bool parse_kind(const std::string& name, HoleKind* kind) {
     }
   }
   return false;
-}
-
-// Characters that stand for themselves in RE2 when unescaped.
-bool is_plain_literal(char c) {
-  return std::strchr(".^$|?*+()[]{}\\", c) == nullptr && static_cast<unsigned char>(c) >= 0x20 &&
-         static_cast<unsigned char>(c) < 0x7f;
-}
-bool is_escaped_literal(char c) {
-  return std::strchr(".^$|?*+()[]{}\\/-<>#&~,;:=!%'\"@`", c) != nullptr;
-}
-
-bool has_top_level_alternation(const std::string& re) {
-  int depth = 0;
-  bool in_class = false;
-  for (std::size_t i = 0; i < re.size(); ++i) {
-    char c = re[i];
-    if (c == '\\') { ++i; continue; }
-    if (in_class) { if (c == ']') in_class = false; continue; }
-    if (c == '[') in_class = true;
-    else if (c == '(') ++depth;
-    else if (c == ')') --depth;
-    else if (c == '|' && depth == 0) return true;
-  }
-  return false;
-}
-
-// Reads one literal character at re[i] (plain or escaped); returns its width, 0 if not literal.
-std::size_t literal_at(const std::string& re, std::size_t i, char* out) {
-  if (i >= re.size()) return 0;
-  char c = re[i];
-  if (c == '\\') {
-    if (i + 1 < re.size() && is_escaped_literal(re[i + 1])) {
-      *out = re[i + 1];
-      return 2;
-    }
-    return 0;
-  }
-  if (is_plain_literal(c)) {
-    *out = c;
-    return 1;
-  }
-  return 0;
-}
-
-// The literal every match of `re` starts with (after leading \b / ^), "" if none is certain.
-std::string literal_prefix(const std::string& re) {
-  if (has_top_level_alternation(re)) return "";
-  std::size_t i = 0;
-  while (true) {
-    if (re.compare(i, 2, "\\b") == 0) i += 2;
-    else if (i < re.size() && re[i] == '^') i += 1;
-    else break;
-  }
-  std::string out;
-  while (i < re.size()) {
-    char c;
-    std::size_t w = literal_at(re, i, &c);
-    if (w == 0) break;
-    char next = i + w < re.size() ? re[i + w] : '\0';
-    if (next == '?' || next == '*' || next == '{') break;
-    out += c;
-    i += w;
-    if (next == '+') break;
-  }
-  return out;
-}
-
-// The longest literal run at the top level of `re` that every match contains.
-std::string longest_required_literal(const std::string& re) {
-  if (has_top_level_alternation(re)) return "";
-  std::string best, run;
-  int depth = 0;
-  bool in_class = false;
-  auto finish = [&] {
-    if (run.size() > best.size()) best = run;
-    run.clear();
-  };
-  for (std::size_t i = 0; i < re.size();) {
-    char c = re[i];
-    if (in_class) {
-      if (c == '\\') { i += 2; continue; }
-      if (c == ']') in_class = false;
-      ++i;
-      continue;
-    }
-    if (depth == 0) {
-      char lit;
-      std::size_t w = literal_at(re, i, &lit);
-      if (w > 0) {
-        char next = i + w < re.size() ? re[i + w] : '\0';
-        if (next == '?' || next == '*' || next == '{') {
-          finish();
-        } else {
-          run += lit;
-          if (next == '+') finish();
-        }
-        i += w;
-        continue;
-      }
-    }
-    finish();
-    if (c == '\\') { i += 2; continue; }
-    if (c == '[') in_class = true;
-    else if (c == '(') ++depth;
-    else if (c == ')') --depth;
-    ++i;
-  }
-  finish();
-  return best;
 }
 
 std::size_t skip_space(std::string_view view, std::size_t pos) {
@@ -268,27 +167,19 @@ bool Pattern::has_hole(const std::string& name) const {
   return false;
 }
 
-std::unique_ptr<Pattern> Pattern::compile(const std::string& source, std::string* error) {
+std::unique_ptr<Pattern> Pattern::read(const std::string& source, bool build, std::string* error) {
   std::unique_ptr<Pattern> p(new Pattern());
+  p->m_source = source;
   std::string segment;
-  std::vector<std::string> structural_names;
+  // `build`: each segment's RE2 is built as the segment ends, so that errors come in the order
+  // they always did (an RE2 error before a later hole's syntax error).
   auto flush = [&](bool force) -> bool {
     if (segment.empty() && !force) return true;
     Step step;
     step.is_regex = true;
-    RE2::Options options;
-    options.set_log_errors(false);
-    step.regex = std::make_unique<RE2>(segment, options);
-    if (!step.regex->ok()) {
-      *error = "invalid RE2 pattern: " + step.regex->error();
-      return false;
-    }
-    step.group_count = step.regex->NumberOfCapturingGroups();
-    step.group_names.assign(static_cast<std::size_t>(step.group_count), "");
-    for (const auto& entry : step.regex->CapturingGroupNames()) {
-      step.group_names[static_cast<std::size_t>(entry.first - 1)] = entry.second;
-      p->m_hole_names.push_back(entry.second);
-    }
+    step.source = segment;
+    if (build && !build_segment(&step, error)) return false;
+    for (std::string& name : named_groups(segment)) p->m_hole_names.push_back(std::move(name));
     p->m_steps.push_back(std::move(step));
     segment.clear();
     return true;
@@ -347,50 +238,160 @@ std::unique_ptr<Pattern> Pattern::compile(const std::string& source, std::string
     }
   }
   if (!flush(p->m_steps.empty())) return nullptr;
-  // Duplicate names across segments (RE2 rejects duplicates within one segment itself).
-  for (std::size_t a = 0; a < p->m_hole_names.size(); ++a) {
-    for (std::size_t b = a + 1; b < p->m_hole_names.size(); ++b) {
-      if (p->m_hole_names[a] == p->m_hole_names[b]) {
-        *error = "hole '" + p->m_hole_names[a] + "' is defined twice";
-        return nullptr;
-      }
-    }
-  }
   Step& first = p->m_steps.front();
   if (first.is_regex) {
-    p->m_first_literal_prefix = literal_prefix(first.regex->pattern());
+    p->m_first_literal_prefix = literal_prefix(first.source);
     // A one- or two-byte prefix ("(") hits too often for memmem + anchored matching to pay off.
     if (p->m_first_literal_prefix.size() < 3) p->m_first_literal_prefix.clear();
-    // Only a first segment without a literal prefix is searched with it (find()); the others
-    // jump from literal to literal, and compiling an unused RE2 was a tenth of a small run.
-    if (p->m_first_literal_prefix.empty() && p->m_steps.size() > 1 && !p->m_steps[1].is_regex) {
-      const HoleKind next = p->m_steps[1].kind;
-      const char* opener = next == HoleKind::Parens     ? "\\("
-                           : next == HoleKind::Brackets ? "\\["
-                           : next == HoleKind::Braces   ? "\\{"
-                           : next == HoleKind::Angles   ? "<"
-                                                        : nullptr;
-      if (opener != nullptr) {
-        RE2::Options options;
-        options.set_log_errors(false);
-        auto search = std::make_unique<RE2>("(?:" + first.regex->pattern() + ")\\s*" + opener, options);
-        if (search->ok() && search->NumberOfCapturingGroups() == first.group_count) {
-          first.search_regex = std::move(search);
-        }
-      }
-    }
   } else {
     p->m_first_is_bracket = true;
   }
   for (const Step& step : p->m_steps) {
     if (!step.is_regex) continue;
-    std::string lit = longest_required_literal(step.regex->pattern());
+    std::string lit = longest_required_literal(step.source);
     if (lit.size() > p->m_required_literal.size()) p->m_required_literal = lit;
   }
   if (p->m_first_literal_prefix.size() > p->m_required_literal.size()) {
     p->m_required_literal = p->m_first_literal_prefix;
   }
+  for (const Step& step : p->m_steps) {
+    if (!step.is_regex || folds_case(step.source)) continue;
+    std::vector<std::string> set = literal_alternatives(step.source);
+    // A literal holding another one adds nothing to "one of these is there" (__float2half_rn).
+    std::vector<std::string> kept;
+    for (const std::string& lit : set) {
+      bool redundant = false;
+      for (const std::string& other : set) {
+        redundant = redundant || (&other != &lit && lit.find(other) != std::string::npos &&
+                                  (other.size() < lit.size() || &other < &lit));
+      }
+      if (!redundant) kept.push_back(lit);
+    }
+    set = std::move(kept);
+    // What all the alternatives start with is required too ("atomic" for atomicAdd|atomicSub).
+    std::string common = set.empty() ? "" : set.front();
+    for (const std::string& lit : set) {
+      std::size_t n = 0;
+      while (n < common.size() && n < lit.size() && common[n] == lit[n]) ++n;
+      common.resize(n);
+    }
+    if (common.size() > p->m_required_literal.size()) p->m_required_literal = common;
+    // A gate only when it says more than the required literal, and costs a few memmem at most.
+    if (set.size() <= k_max_any_of &&
+        shortest(set) > std::max<std::size_t>(shortest(p->m_any_of_literals), p->m_required_literal.size())) {
+      p->m_any_of_literals = std::move(set);
+    }
+  }
+  if (shortest(p->m_any_of_literals) <= p->m_required_literal.size()) p->m_any_of_literals.clear();
   return p;
+}
+
+namespace {
+// Duplicate names across segments (RE2 rejects duplicates within one segment itself).
+bool duplicate_hole(const std::vector<std::string>& names, std::string* error) {
+  for (std::size_t a = 0; a < names.size(); ++a) {
+    for (std::size_t b = a + 1; b < names.size(); ++b) {
+      if (names[a] == names[b]) {
+        *error = "hole '" + names[a] + "' is defined twice";
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+RE2::Options quiet_options() {
+  RE2::Options options;
+  options.set_log_errors(false);
+  return options;
+}
+}  // namespace
+
+bool Pattern::build_segment(Step* step, std::string* error) {
+  step->regex = std::make_unique<RE2>(step->source, quiet_options());
+  if (!step->regex->ok()) {
+    *error = "invalid RE2 pattern: " + step->regex->error();
+    return false;
+  }
+  step->group_count = step->regex->NumberOfCapturingGroups();
+  step->group_names.assign(static_cast<std::size_t>(step->group_count), "");
+  for (const auto& entry : step->regex->CapturingGroupNames()) {
+    step->group_names[static_cast<std::size_t>(entry.first - 1)] = entry.second;
+  }
+  return true;
+}
+
+bool Pattern::build_regexes(std::string* error) {
+  for (Step& step : m_steps) {
+    if (step.is_regex && !step.regex && !build_segment(&step, error)) return false;
+  }
+  // Only a first segment without a literal prefix is searched with it (find()); the others
+  // jump from literal to literal, and compiling an unused RE2 was a tenth of a small run.
+  Step& first = m_steps.front();
+  if (first.is_regex && m_first_literal_prefix.empty() && m_steps.size() > 1 &&
+      !m_steps[1].is_regex) {
+    const HoleKind next = m_steps[1].kind;
+    const char* opener = next == HoleKind::Parens     ? "\\("
+                         : next == HoleKind::Brackets ? "\\["
+                         : next == HoleKind::Braces   ? "\\{"
+                         : next == HoleKind::Angles   ? "<"
+                                                      : nullptr;
+    if (opener != nullptr) {
+      auto search = std::make_unique<RE2>("(?:" + first.source + ")\\s*" + opener, quiet_options());
+      if (search->ok() && search->NumberOfCapturingGroups() == first.group_count) {
+        first.search_regex = std::move(search);
+      }
+    }
+  }
+  m_built_ok = true;
+  return true;
+}
+
+std::unique_ptr<Pattern> Pattern::compile(const std::string& source, std::string* error) {
+  std::unique_ptr<Pattern> p = read(source, /*build=*/true, error);
+  if (!p) return nullptr;
+  bool ok = false;
+  std::call_once(p->m_built, [&] { ok = p->build_regexes(error); });  // the search regex
+  if (!ok) return nullptr;
+  // The hole names as RE2 reads the segments (what the engine always used), in order.
+  std::vector<std::string> names;
+  for (const Step& step : p->m_steps) {
+    if (!step.is_regex) {
+      names.push_back(step.hole_name);
+      continue;
+    }
+    for (const std::string& name : step.group_names) {
+      if (!name.empty()) names.push_back(name);
+    }
+  }
+  if (duplicate_hole(names, error)) return nullptr;
+  p->m_parse_agrees = names == p->m_hole_names;
+  p->m_hole_names = std::move(names);
+  return p;
+}
+
+std::unique_ptr<Pattern> Pattern::parse(const std::string& source, std::string* error) {
+  std::unique_ptr<Pattern> p = read(source, /*build=*/false, error);
+  if (p && duplicate_hole(p->m_hole_names, error)) return nullptr;
+  return p;
+}
+
+bool Pattern::regexes_built() const { return m_built_ok; }
+
+void Pattern::ensure_regexes() const {
+  // call_once: the threads of `translate --jobs N` share one Ruleset; the first to need this
+  // pattern builds it, the others wait, and all then read the RE2s it built.
+  std::call_once(m_built, [this] {
+    std::string error;
+    if (!const_cast<Pattern*>(this)->build_regexes(&error)) {
+      std::fprintf(stderr,
+                   "gc2cl: error: a pattern of a validated ruleset does not compile: %s\n"
+                   "  pattern: %s\n  (delete the gc2cl cache folder to validate the ruleset again)\n",
+                   error.c_str(), m_source.c_str());
+      std::fflush(stderr);
+      std::_Exit(2);
+    }
+  });
 }
 
 void Pattern::record_groups(const Step& step, const MatchSubject& subject,
@@ -445,6 +446,20 @@ bool Pattern::find(const MatchSubject& subject, std::size_t from, PatternMatch* 
       find_literal(v, m_required_literal, from) == std::string_view::npos) {
     return false;
   }
+  // Before this pattern's RE2s are built, a text holding none of its any-of literals is answered
+  // without building them (an alternation's words: "(" alone says little); once built, RE2 is
+  // quicker at saying no than several memmem.
+  if (!m_any_of_literals.empty() && !m_built_ok.load(std::memory_order_acquire)) {
+    bool any = false;
+    for (const std::string& lit : m_any_of_literals) {
+      if (find_literal(v, lit, from) != std::string_view::npos) {
+        any = true;
+        break;
+      }
+    }
+    if (!any) return false;
+  }
+  ensure_regexes();
   re2::StringPiece text(v.data(), v.size());
   std::size_t pos = from;
   const Step& first = m_steps.front();

@@ -2,7 +2,9 @@
 // segments and structural holes (balanced groups, arguments) that the engine matches itself,
 // because RE2 cannot balance brackets. See rulesets/README.md, "Patterns and holes".
 #pragma once
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,18 +41,33 @@ class Pattern {
  public:
   // Compiles `source`; on failure returns nullptr and sets `*error` (RE2's message for bad RE2).
   static std::unique_ptr<Pattern> compile(const std::string& source, std::string* error);
+  // Reads the holes and literals of `source` now (every error but RE2's is reported the same) and
+  // leaves its RE2 segments to the first find() that gets past the required literal: for a pattern
+  // already known to compile (a validated ruleset, pipeline/ruleset_validated.h). Should RE2 reject
+  // it after all, that first find() stops the process with exit code 2.
+  static std::unique_ptr<Pattern> parse(const std::string& source, std::string* error);
 
-  // The first match whose start is >= `from`, or false.
+  // The first match whose start is >= `from`, or false. Safe to call from several threads at once.
   bool find(const MatchSubject& subject, std::size_t from, PatternMatch* out) const;
+
+  // Whether the RE2 segments are built (compile(), or a parse() that find() needed).
+  bool regexes_built() const;
+  // Whether parse() of this source gives the same hole names, in order, as RE2 did here; only a
+  // compile()d pattern knows (a parse()d one answers true).
+  bool parse_agrees() const { return m_parse_agrees; }
 
   const std::vector<std::string>& hole_names() const { return m_hole_names; }
   bool has_hole(const std::string& name) const;
   // A literal every match contains (for a quick "cannot match this text" test); may be empty.
   const std::string& required_literal() const { return m_required_literal; }
+  // Literals one of which every match contains (e.g. an alternation's words); may be empty.
+  const std::vector<std::string>& any_of_literals() const { return m_any_of_literals; }
 
  private:
   struct Step {
     bool is_regex = false;
+    std::string source;                     // is_regex: the segment's RE2 text
+    // The RE2 parts below are built by build_regexes(), once, before any match reads them.
     std::unique_ptr<RE2> regex;             // is_regex
     // The regex followed by `\s*` and the opening bracket of the structural hole after it, used to
     // search for the first step: far fewer candidates than the regex alone (same capture groups).
@@ -60,14 +77,23 @@ class Pattern {
     HoleKind kind = HoleKind::Parens;       // !is_regex
     std::string hole_name;                  // !is_regex
   };
+  static std::unique_ptr<Pattern> read(const std::string& source, bool build, std::string* error);
+  static bool build_segment(Step* step, std::string* error);  // false: RE2 rejected it
+  bool build_regexes(std::string* error);  // the segments not built yet, and the search regex
+  void ensure_regexes() const;
   bool match_steps(const MatchSubject& subject, std::size_t step_index, std::size_t pos,
                    PatternMatch* out) const;
   void record_groups(const Step& step, const MatchSubject& subject,
                      const re2::StringPiece* groups, PatternMatch* out) const;
 
+  std::string m_source;
   std::vector<Step> m_steps;
-  std::vector<std::string> m_hole_names;
+  std::vector<std::string> m_hole_names;  // from RE2 once compile()d; from the text when parse()d
+  bool m_parse_agrees = true;
+  mutable std::once_flag m_built;
+  mutable std::atomic<bool> m_built_ok{false};
   std::string m_required_literal;
+  std::vector<std::string> m_any_of_literals;
   std::string m_first_literal_prefix;  // literal the first segment's matches start with
   bool m_first_is_bracket = false;
 };

@@ -46,20 +46,22 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
-std::unique_ptr<RE2> compile_condition(const std::string& re, std::string* error) {
+std::unique_ptr<LazyRegex> compile_condition(const std::string& re, RegexBuild build,
+                                             std::string* error) {
   if (re.empty()) return nullptr;
-  RE2::Options options;
-  options.set_log_errors(false);
-  auto compiled = std::make_unique<RE2>(re, options);
-  if (!compiled->ok()) *error = compiled->error();
-  return compiled;
+  return build == RegexBuild::Now ? LazyRegex::compile(re, error) : LazyRegex::later(re);
 }
 
+// `*parse_agrees` is cleared when a pattern's holes read without RE2 differ from RE2's.
 void compile_pattern(const std::string& source, const SpecLocation& where, const std::string& id,
-                     std::unique_ptr<Pattern>* out, std::vector<Diagnostic>* errors) {
+                     RegexBuild build, std::unique_ptr<Pattern>* out,
+                     std::vector<Diagnostic>* errors, bool* parse_agrees) {
   std::string error;
-  *out = Pattern::compile(source, &error);
-  if (*out) return;
+  *out = build == RegexBuild::Now ? Pattern::compile(source, &error) : Pattern::parse(source, &error);
+  if (*out) {
+    if (!(*out)->parse_agrees()) *parse_agrees = false;
+    return;
+  }
   const bool re2_error = error.rfind("invalid RE2 pattern", 0) == 0;
   errors->push_back(error_at(where, re2_error ? codes::k_bad_regex : codes::k_bad_hole, id, error,
                              re2_error ? "RE2 syntax: https://github.com/google/re2/wiki/Syntax; "
@@ -68,8 +70,9 @@ void compile_pattern(const std::string& source, const SpecLocation& where, const
 }
 
 void compile_rule(RuleSpec spec, const std::map<std::string, int>& phase_index,
-                  const std::vector<std::string>& phases, std::vector<CompiledRule>* out,
-                  std::vector<Diagnostic>* errors) {
+                  const std::vector<std::string>& phases, RegexBuild build,
+                  std::vector<CompiledRule>* out, std::vector<Diagnostic>* errors,
+                  bool* parse_agrees) {
   const std::size_t errors_before = errors->size();
   CompiledRule rule;
   const std::string& id = spec.id;
@@ -143,7 +146,8 @@ void compile_rule(RuleSpec spec, const std::map<std::string, int>& phase_index,
   if (spec.pattern.empty()) {
     missing("pattern");
   } else {
-    compile_pattern(spec.pattern, key_location(spec, "pattern"), id, &rule.pattern, errors);
+    compile_pattern(spec.pattern, key_location(spec, "pattern"), id, build, &rule.pattern, errors,
+                    parse_agrees);
   }
   rule.report_only = !spec.has_replace;
   if (rule.report_only && spec.message.empty()) {
@@ -184,8 +188,8 @@ void compile_rule(RuleSpec spec, const std::map<std::string, int>& phase_index,
     Condition cond;
     cond.hole = c.hole;
     std::string error;
-    cond.matches = compile_condition(c.matches, &error);
-    if (error.empty()) cond.not_matches = compile_condition(c.not_matches, &error);
+    cond.matches = compile_condition(c.matches, build, &error);
+    if (error.empty()) cond.not_matches = compile_condition(c.not_matches, build, &error);
     if (!error.empty()) {
       errors->push_back(error_at(c.where, codes::k_bad_regex, id,
                                  "invalid RE2 pattern in condition on '" + c.hole + "': " + error));
@@ -234,10 +238,11 @@ const BuiltinLeftover k_builtin_leftovers[] = {
 };
 
 bool compile_leftover(const std::string& id, Scope scope, const std::string& pattern,
-                      std::string message, Leftover* out, std::string* error) {
+                      std::string message, RegexBuild build, Leftover* out, std::string* error) {
   out->id = id;
   out->scope = scope;
-  out->pattern = Pattern::compile(pattern, error);
+  out->pattern = build == RegexBuild::Now ? Pattern::compile(pattern, error)
+                                          : Pattern::parse(pattern, error);
   out->message = std::move(message);
   return out->pattern != nullptr;
 }
@@ -253,19 +258,19 @@ const char* scope_name(Scope scope) {
   return "all";
 }
 
-std::vector<Leftover> builtin_leftovers() {
+std::vector<Leftover> builtin_leftovers(RegexBuild build) {
   std::vector<Leftover> out;
   for (const BuiltinLeftover& b : k_builtin_leftovers) {
     Leftover lo;
     std::string error;
-    compile_leftover(b.id, b.scope, b.pattern, b.message, &lo, &error);
+    compile_leftover(b.id, b.scope, b.pattern, b.message, build, &lo, &error);
     lo.hint = "no rule translated this; see rulesets/README.md, \"Leftover scan\"";
     out.push_back(std::move(lo));
   }
   return out;
 }
 
-RulesetLoadResult compile_ruleset(RulesetSpec spec) {
+RulesetLoadResult compile_ruleset(RulesetSpec spec, RegexBuild build) {
   RulesetLoadResult result;
   auto ruleset = std::make_unique<Ruleset>();
   ruleset->dir = spec.dir;
@@ -293,9 +298,10 @@ RulesetLoadResult compile_ruleset(RulesetSpec spec) {
         continue;
       }
     }
-    compile_rule(std::move(rule), phase_index, spec.phases, &ruleset->rules, &result.errors);
+    compile_rule(std::move(rule), phase_index, spec.phases, build, &ruleset->rules, &result.errors,
+                 &result.parse_agrees);
   }
-  ruleset->leftovers = builtin_leftovers();
+  ruleset->leftovers = builtin_leftovers(build);
   for (const LeftoverSpec& lo : spec.leftovers) {
     const std::size_t before = result.errors.size();
     auto loc = [&](const char* key) {
@@ -326,7 +332,8 @@ RulesetLoadResult compile_ruleset(RulesetSpec spec) {
       result.errors.push_back(error_at(lo.where, codes::k_bad_shape, lo.id,
                                        "leftover has no 'pattern'"));
     } else {
-      compile_pattern(lo.pattern, loc("pattern"), lo.id, &compiled.pattern, &result.errors);
+      compile_pattern(lo.pattern, loc("pattern"), lo.id, build, &compiled.pattern, &result.errors,
+                      &result.parse_agrees);
     }
     if (result.errors.size() != before) continue;
     compiled.id = lo.id;

@@ -9,6 +9,7 @@
 #include <re2/re2.h>
 
 #include "diagnostic.h"
+#include "rules/lazy_regex.h"
 #include "rules/pattern.h"
 #include "rules/rule_spec.h"
 #include "rules/template.h"
@@ -28,9 +29,15 @@ enum SeesBits : unsigned {
 
 struct Condition {
   std::string hole;
-  std::unique_ptr<RE2> matches;      // nullptr = none
-  std::unique_ptr<RE2> not_matches;  // nullptr = none
+  std::unique_ptr<LazyRegex> matches;      // nullptr = none
+  std::unique_ptr<LazyRegex> not_matches;  // nullptr = none
 };
+
+// When a ruleset's RE2s (patterns, conditions) are built. Now: every one when it loads, so that
+// a bad regex is an error there (file:line, rule id). OnFirstUse: holes, literals and every other
+// check still at load, each RE2 only when a document needs it; only for a ruleset whose exact
+// bytes built Now before (pipeline/ruleset_validated.h).
+enum class RegexBuild { Now, OnFirstUse };
 
 struct CompiledRule {
   RuleSpec spec;               // the data it came from (id, description, examples, maps, ...)
@@ -72,6 +79,9 @@ struct Ruleset {
 struct RulesetLoadResult {
   std::unique_ptr<Ruleset> ruleset;  // null when there are errors
   std::vector<Diagnostic> errors;
+  // RegexBuild::Now: whether every pattern's holes read without RE2 are those RE2 found
+  // (Pattern::parse_agrees), i.e. whether OnFirstUse would load this ruleset the same.
+  bool parse_agrees = true;
   bool ok() const { return ruleset != nullptr && errors.empty(); }
 };
 
@@ -79,10 +89,10 @@ struct RulesetLoadResult {
 RulesetLoadResult load_ruleset(const std::string& ruleset_dir,
                                const std::vector<std::string>& extra_rule_dirs);
 // Second phase alone (tests build specs by hand or from YAML text).
-RulesetLoadResult compile_ruleset(RulesetSpec spec);
+RulesetLoadResult compile_ruleset(RulesetSpec spec, RegexBuild build = RegexBuild::Now);
 
 // The built-in leftover checks (rulesets/README.md, "Leftover scan"), compiled.
-std::vector<Leftover> builtin_leftovers();
+std::vector<Leftover> builtin_leftovers(RegexBuild build = RegexBuild::Now);
 
 const char* scope_name(Scope scope);
 

@@ -1,0 +1,34 @@
+// LazyRegex: an RE2 for a rule's `where:` condition, built when the ruleset loads (compile()) or,
+// for a ruleset already validated (pipeline/ruleset_validated.h), the first time a match needs it.
+// Building is thread-safe (std::call_once): `translate --jobs N` shares one Ruleset.
+#pragma once
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <re2/re2.h>
+
+namespace gc2cl {
+
+class LazyRegex {
+ public:
+  // Builds now; nullptr and `*error` (RE2's message) when RE2 rejects `source`.
+  static std::unique_ptr<LazyRegex> compile(const std::string& source, std::string* error);
+  // Builds on the first get(); should RE2 reject it then, the process stops with exit code 2.
+  static std::unique_ptr<LazyRegex> later(const std::string& source);
+
+  const RE2& get() const;
+  bool built() const { return m_built_ok; }
+
+ private:
+  explicit LazyRegex(std::string source) : m_source(std::move(source)) {}
+  bool build(std::string* error) const;
+
+  std::string m_source;
+  mutable std::once_flag m_once;
+  mutable std::unique_ptr<RE2> m_re;  // written inside m_once's call_once only
+  mutable std::atomic<bool> m_built_ok{false};
+};
+
+}  // namespace gc2cl
