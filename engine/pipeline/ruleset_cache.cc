@@ -8,6 +8,7 @@
 
 #include "file_bytes.h"
 #include "pipeline/cache_dir.h"
+#include "pipeline/ruleset_validated.h"
 #include "pipeline/translate.h"
 
 namespace gc2cl {
@@ -193,20 +194,27 @@ std::vector<fs::path> yaml_below(const fs::path& root) {
   return out;
 }
 
-// The cache file for the ruleset's current bytes; "" when it cannot be cached.
-std::string cache_path(const std::string& ruleset_dir) {
-  const std::string dir = gc2cl_cache_dir();
-  if (dir.empty()) return "";
+// The key of the ruleset's current bytes (every YAML file's path and bytes, and gc2cl's version);
+// false when a file cannot be read.
+bool ruleset_key(const std::string& ruleset_dir, std::uint64_t* key) {
   std::uint64_t h = fnv1a(k_fnv_offset, k_format);
   h = fnv1a(h, gc2cl_version());
   h = fnv1a(h, ruleset_dir);
   for (const fs::path& p : yaml_below(ruleset_dir)) {
     std::string bytes;
-    if (!read_file(p.string(), &bytes)) return "";
+    if (!read_file(p.string(), &bytes)) return false;
     h = fnv1a(fnv1a(h, p.string()), bytes);
   }
+  *key = h;
+  return true;
+}
+
+// The cache file for the ruleset whose bytes have key `key`; "" when nothing is cached.
+std::string cache_path(std::uint64_t key) {
+  const std::string dir = gc2cl_cache_dir();
+  if (dir.empty()) return "";
   char name[48];
-  std::snprintf(name, sizeof name, "ruleset-%016llx.bin", static_cast<unsigned long long>(h));
+  std::snprintf(name, sizeof name, "ruleset-%016llx.bin", static_cast<unsigned long long>(key));
   return (fs::path(dir) / name).string();
 }
 
@@ -263,17 +271,32 @@ bool decode_ruleset_spec(const std::string& bytes, RulesetSpec* spec) {
 
 RulesetLoadResult load_ruleset_cached(const std::string& ruleset_dir,
                                       const std::vector<std::string>& extra_rule_dirs, bool cacheable) {
-  const std::string path = cacheable && extra_rule_dirs.empty() ? cache_path(ruleset_dir) : "";
+  std::uint64_t key = 0;
+  const bool keyed = cacheable && extra_rule_dirs.empty() && ruleset_key(ruleset_dir, &key);
+  const std::string path = keyed ? cache_path(key) : "";
+  const std::string marker = keyed ? validated_marker_path(key) : "";
+  const RegexBuild build = validated_marker_present(marker) ? RegexBuild::OnFirstUse : RegexBuild::Now;
+  // Only a load that built every RE2 without an error, and whose holes read the same without RE2,
+  // vouches for these bytes.
+  auto vouch = [&](const RulesetLoadResult& r) {
+    if (build == RegexBuild::Now && r.ok() && r.parse_agrees) write_validated_marker(marker);
+  };
   std::string bytes;
   RulesetSpec spec;
   if (!path.empty() && read_file(path, &bytes) && decode_ruleset_spec(bytes, &spec) && rule_dirs_inside(spec)) {
-    return compile_ruleset(std::move(spec));
+    RulesetLoadResult result = compile_ruleset(std::move(spec), build);
+    vouch(result);
+    return result;
   }
   RulesetReadResult read = read_ruleset_spec(ruleset_dir, extra_rule_dirs);
   if (!path.empty() && read.errors.empty() && rule_dirs_inside(read.spec)) {
     write_cache_file(path, encode_ruleset_spec(read.spec));
   }
-  RulesetLoadResult result = compile_ruleset(std::move(read.spec));
+  // The key covers the files below the ruleset folder only; a ruleset that read with errors has
+  // every error reported, its RE2s' included.
+  const bool vouchable = read.errors.empty() && rule_dirs_inside(read.spec);
+  RulesetLoadResult result = compile_ruleset(std::move(read.spec), vouchable ? build : RegexBuild::Now);
+  if (vouchable) vouch(result);
   if (!read.errors.empty()) {  // as load_ruleset
     read.errors.insert(read.errors.end(), result.errors.begin(), result.errors.end());
     result.errors = std::move(read.errors);

@@ -31,10 +31,13 @@ class ScopedCacheDir {
     else unsetenv("GC2CL_CACHE_DIR");
     fs::remove_all(m_dir);
   }
+  // Parsed-ruleset entries (ruleset-*.bin); the validated-ruleset markers beside them not counted.
   std::size_t entries() const {
     std::size_t n = 0;
     std::error_code ec;
-    for (auto it = fs::directory_iterator(m_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) ++n;
+    for (auto it = fs::directory_iterator(m_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      n += it->path().extension() == ".bin";
+    }
     return n;
   }
   const fs::path& dir() const { return m_dir; }

@@ -1,0 +1,70 @@
+#include "pipeline/ruleset_validated.h"
+
+#include <dlfcn.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include <re2/re2.h>
+
+#include "pipeline/cache_dir.h"
+#include "pipeline/translate.h"
+
+namespace gc2cl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* k_marker_format = "gc2cl-ruleset-validated 1";
+
+std::uint64_t file_identity(std::uint64_t h, const std::string& path) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(path, ec);
+  const std::string name = ec ? path : real.string();
+  struct stat st {};
+  if (stat(name.c_str(), &st) != 0) return fnv1a(h, name + " (no stat)");
+  const std::string facts = std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+                            std::to_string(st.st_mtim.tv_nsec) + " " + std::to_string(st.st_ino);
+  return fnv1a(fnv1a(h, name), facts);
+}
+
+}  // namespace
+
+std::uint64_t binary_identity(std::uint64_t h) {
+  h = fnv1a(h, gc2cl_version());
+  h = file_identity(h, "/proc/self/exe");
+  // The RE2 library this process runs with (the binary itself when RE2 is linked in statically).
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<const void*>(&RE2::QuoteMeta), &info) != 0 && info.dli_fname != nullptr) {
+    h = file_identity(h, info.dli_fname);
+  } else {
+    h = fnv1a(h, "re2: unknown");
+  }
+  return h;
+}
+
+std::string validated_marker_path(std::uint64_t ruleset_key) {
+  const char* lazy = std::getenv("GC2CL_LAZY_RULES");
+  if (lazy != nullptr && std::strcmp(lazy, "0") == 0) return "";
+  const std::string dir = gc2cl_cache_dir();
+  if (dir.empty()) return "";
+  const std::uint64_t h = binary_identity(fnv1a(fnv1a(k_fnv_offset, k_marker_format), std::to_string(ruleset_key)));
+  char name[48];
+  std::snprintf(name, sizeof name, "ruleset-valid-%016llx", static_cast<unsigned long long>(h));
+  return (fs::path(dir) / name).string();
+}
+
+bool validated_marker_present(const std::string& path) {
+  std::error_code ec;
+  return !path.empty() && fs::is_regular_file(path, ec);
+}
+
+void write_validated_marker(const std::string& path) {
+  if (!path.empty()) write_cache_file(path, std::string(k_marker_format) + "\n");
+}
+
+}  // namespace gc2cl
