@@ -254,36 +254,43 @@ std::unique_ptr<Pattern> Pattern::read(const std::string& source, bool build, st
   if (p->m_first_literal_prefix.size() > p->m_required_literal.size()) {
     p->m_required_literal = p->m_first_literal_prefix;
   }
-  for (const Step& step : p->m_steps) {
-    if (!step.is_regex || folds_case(step.source)) continue;
-    std::vector<std::string> set = literal_alternatives(step.source);
-    // A literal holding another one adds nothing to "one of these is there" (__float2half_rn).
-    std::vector<std::string> kept;
-    for (const std::string& lit : set) {
-      bool redundant = false;
-      for (const std::string& other : set) {
-        redundant = redundant || (&other != &lit && lit.find(other) != std::string::npos &&
-                                  (other.size() < lit.size() || &other < &lit));
-      }
-      if (!redundant) kept.push_back(lit);
-    }
-    set = std::move(kept);
-    // What all the alternatives start with is required too ("atomic" for atomicAdd|atomicSub).
-    std::string common = set.empty() ? "" : set.front();
-    for (const std::string& lit : set) {
-      std::size_t n = 0;
-      while (n < common.size() && n < lit.size() && common[n] == lit[n]) ++n;
-      common.resize(n);
-    }
-    if (common.size() > p->m_required_literal.size()) p->m_required_literal = common;
-    // A gate only when it says more than the required literal, and costs a few memmem at most.
-    if (set.size() <= k_max_any_of &&
-        shortest(set) > std::max<std::size_t>(shortest(p->m_any_of_literals), p->m_required_literal.size())) {
-      p->m_any_of_literals = std::move(set);
-    }
-  }
-  if (shortest(p->m_any_of_literals) <= p->m_required_literal.size()) p->m_any_of_literals.clear();
   return p;
+}
+
+const std::vector<std::string>& Pattern::any_of_literals() const {
+  // Worked out on the first find() that gets past the required literal (few patterns do), not
+  // when the ruleset loads.
+  std::call_once(m_any_of_once, [this] {
+    std::vector<std::string> best;
+    for (const Step& step : m_steps) {
+      if (!step.is_regex || folds_case(step.source)) continue;
+      std::vector<std::string> set = literal_alternatives(step.source);
+      // A literal holding another one adds nothing to "one of these is there" (__float2half_rn).
+      std::vector<std::string> kept;
+      for (const std::string& lit : set) {
+        bool redundant = false;
+        for (const std::string& other : set) {
+          redundant = redundant || (&other != &lit && lit.find(other) != std::string::npos &&
+                                    (other.size() < lit.size() || &other < &lit));
+        }
+        if (!redundant) kept.push_back(lit);
+      }
+      if (kept.size() > k_max_any_of) {
+        // Too many to look for one by one: what they all start with is required too.
+        std::string common = kept.front();
+        for (const std::string& lit : kept) {
+          std::size_t n = 0;
+          while (n < common.size() && n < lit.size() && common[n] == lit[n]) ++n;
+          common.resize(n);
+        }
+        kept = {common};
+      }
+      if (shortest(kept) > shortest(best)) best = std::move(kept);
+    }
+    // A gate only where it says more than the required literal.
+    if (shortest(best) > m_required_literal.size()) m_any_of_literals = std::move(best);
+  });
+  return m_any_of_literals;
 }
 
 namespace {
@@ -449,7 +456,7 @@ bool Pattern::find(const MatchSubject& subject, std::size_t from, PatternMatch* 
   // Before this pattern's RE2s are built, a text holding none of its any-of literals is answered
   // without building them (an alternation's words: "(" alone says little); once built, RE2 is
   // quicker at saying no than several memmem.
-  if (!m_any_of_literals.empty() && !m_built_ok.load(std::memory_order_acquire)) {
+  if (!m_built_ok.load(std::memory_order_acquire) && !any_of_literals().empty()) {
     bool any = false;
     for (const std::string& lit : m_any_of_literals) {
       if (find_literal(v, lit, from) != std::string_view::npos) {

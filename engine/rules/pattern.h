@@ -61,7 +61,7 @@ class Pattern {
   // A literal every match contains (for a quick "cannot match this text" test); may be empty.
   const std::string& required_literal() const { return m_required_literal; }
   // Literals one of which every match contains (e.g. an alternation's words); may be empty.
-  const std::vector<std::string>& any_of_literals() const { return m_any_of_literals; }
+  const std::vector<std::string>& any_of_literals() const;
 
  private:
   struct Step {
@@ -93,7 +93,8 @@ class Pattern {
   mutable std::once_flag m_built;
   mutable std::atomic<bool> m_built_ok{false};
   std::string m_required_literal;
-  std::vector<std::string> m_any_of_literals;
+  mutable std::once_flag m_any_of_once;
+  mutable std::vector<std::string> m_any_of_literals;  // written inside m_any_of_once's call_once
   std::string m_first_literal_prefix;  // literal the first segment's matches start with
   bool m_first_is_bracket = false;
 };
