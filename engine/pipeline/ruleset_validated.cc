@@ -21,15 +21,15 @@ namespace {
 
 constexpr const char* k_marker_format = "gc2cl-ruleset-validated 1";
 
+// stat() follows symlinks (/proc/self/exe, libre2.so.9): the facts are the real file's. No
+// canonical path: resolving one costs a readlink per path component.
 std::uint64_t file_identity(std::uint64_t h, const std::string& path) {
-  std::error_code ec;
-  const fs::path real = fs::canonical(path, ec);
-  const std::string name = ec ? path : real.string();
   struct stat st {};
-  if (stat(name.c_str(), &st) != 0) return fnv1a(h, name + " (no stat)");
-  const std::string facts = std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
-                            std::to_string(st.st_mtim.tv_nsec) + " " + std::to_string(st.st_ino);
-  return fnv1a(fnv1a(h, name), facts);
+  if (stat(path.c_str(), &st) != 0) return fnv1a(h, path + " (no stat)");
+  const std::string facts = std::to_string(st.st_dev) + " " + std::to_string(st.st_ino) + " " +
+                            std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+                            std::to_string(st.st_mtim.tv_nsec);
+  return fnv1a(fnv1a(h, path), facts);
 }
 
 }  // namespace

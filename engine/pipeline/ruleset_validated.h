@@ -17,7 +17,8 @@ std::string validated_marker_path(std::uint64_t ruleset_key);
 bool validated_marker_present(const std::string& path);
 void write_validated_marker(const std::string& path);
 
-// FNV-1a of what identifies the running gc2cl and its RE2: each file's path, size, mtime, inode.
+// FNV-1a of what identifies the running gc2cl and its RE2: gc2cl's version, and each file's
+// device, inode, size and mtime.
 std::uint64_t binary_identity(std::uint64_t h);
 
 }  // namespace gc2cl
