@@ -199,6 +199,12 @@ std::vector<std::string> literal_alternatives(std::string_view re) {
     }
     return out;
   }
+  // Most branches are plain words (atomicAdd): the word itself, without the general readers.
+  if (std::all_of(re.begin(), re.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+      })) {
+    return re.empty() ? std::vector<std::string>{} : std::vector<std::string>{std::string(re)};
+  }
   std::vector<std::string> best;
   if (std::string lit = best_literal(re); !lit.empty()) best = {lit};
   if (re.find('(') == std::string_view::npos) return best;
