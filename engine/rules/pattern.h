@@ -60,7 +60,8 @@ class Pattern {
   bool has_hole(const std::string& name) const;
   // A literal every match contains (for a quick "cannot match this text" test); may be empty.
   const std::string& required_literal() const { return m_required_literal; }
-  // Literals one of which every match contains (e.g. an alternation's words); may be empty.
+  // Literals one of which every match contains (an alternation's words), when they say more than
+  // required_literal(); may be empty. Worked out on the first call, thread-safe.
   const std::vector<std::string>& any_of_literals() const;
 
  private:
