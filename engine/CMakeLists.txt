@@ -12,7 +12,7 @@ endforeach()
 add_library(gc2cl_engine STATIC ${engine_sources})
 add_library(gc2cl::engine ALIAS gc2cl_engine)
 target_include_directories(gc2cl_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gc2cl_engine PUBLIC PkgConfig::RE2 gc2cl_yaml nlohmann_json::nlohmann_json
+target_link_libraries(gc2cl_engine PUBLIC gc2cl_re2 gc2cl_yaml nlohmann_json::nlohmann_json
                                           Threads::Threads)
 # Where the built-in rulesets and helper runtime live in a source checkout; an installed gc2cl
 # finds them relative to its executable instead.
@@ -40,6 +40,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
     add_dependencies(gc2cl gc2cl_runtime)  # what `gc2cl verify` links translated code with
   endif()
   gc2cl_warnings(gc2cl)
+  if(gc2cl_static_deps)
+    # The C++ runtime too: it loads nothing that shares C++ objects with it (libOpenCL, dlopen'ed
+    # for verification, is a C API).
+    target_link_options(gc2cl PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
 endif()
 
 # One test executable per area, so a half-finished area does not stop the others' tests building.
