@@ -14,6 +14,12 @@ bool is_ident_char(unsigned char c) {
 
 bool is_digit(unsigned char c) { return c >= '0' && c <= '9'; }
 
+// The bytes that can change the scanner's state from code: a newline, a backslash (splice), the
+// start of a comment, a quote, a directive's '#'.
+bool is_scanner_special(unsigned char c) {
+  return c == '\n' || c == '\\' || c == '/' || c == '"' || c == '\'' || c == '#';
+}
+
 // A backslash that splices lines: `\` followed by "\n" or "\r\n". Returns the number of bytes
 // after the backslash that belong to the splice (1 or 2), 0 when it is not a splice.
 std::size_t splice_length(const std::string& b, std::size_t backslash) {
@@ -90,6 +96,14 @@ SourceText::SourceText(std::string path, std::string bytes)
             run_start = i;
           }
           at_line_start = false;
+          ++i;
+          continue;
+        }
+        if (!in_pp && !is_scanner_special(c)) {
+          // Punctuation and blanks outside a directive: nothing opens or ends, the mask is
+          // already Code.
+          if (c != ' ' && c != '\t' && c != '\r' && c != '\f' && c != '\v') at_line_start = false;
+          in_run = false;
           ++i;
           continue;
         }
@@ -190,6 +204,17 @@ SourceText::SourceText(std::string path, std::string bytes)
         continue;
       }
       case State::LineComment: {
+        // Jump to the line's end when no backslash splices it to the next: comment bodies (GPU
+        // Coder's function headers) need no per-byte decisions.
+        if (const void* nl = std::memchr(b.data() + i, '\n', n - i); nl != nullptr) {
+          const std::size_t e = static_cast<std::size_t>(static_cast<const char*>(nl) - b.data());
+          const bool spliced = (e > i && b[e - 1] == '\\') || (e > i + 1 && b[e - 1] == '\r' && b[e - 2] == '\\');
+          if (!spliced && e > i) {
+            std::memset(m_mask.data() + i, static_cast<int>(ByteKind::LineComment), e - i);
+            i = e;
+            continue;
+          }
+        }
         if (c == '\n') {
           // The newline ends the comment (and a directive the comment sat in).
           state = State::Code;
