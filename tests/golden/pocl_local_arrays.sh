@@ -30,7 +30,7 @@ for so in "${binaries[@]}"; do
   # Data symbols `kernel.variable`: clang names a kernel's own static variables that way.
   while read -r _ kind name; do
     case "$kind" in [bBdD]) ;; *) continue ;; esac
-    [[ "$name" =~ ^[A-Za-z_][A-Za-z0-9_]*\.[A-Za-z_][A-Za-z0-9_]*$ ]] || continue
+    [[ "$name" =~ ^[A-Za-z_][A-Za-z0-9_]*\.[A-Za-z_][A-Za-z0-9_.]*$ ]] || continue
     echo "shared by all work-groups: $name (${so#"$cache"/})"
     bad=1
   done < <(nm "$so")
