@@ -47,10 +47,13 @@ foreach(case atomics_widths boolean_cast brace_init_array complex_math_constants
   gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
     ${golden}/${case}/input --include ${golden}/common)
 endforeach()
-# A float atomicAdd total: the order of the additions is the device's, so the last bits vary from
-# run to run (measured: equal in some runs, 7 ulp off on ~5e4 in another). A relative bound.
+# A float atomicAdd total of 10,000 values (~5e4): the order of the additions is the device's, and
+# every order is CUDA-correct, so the last bits vary from run to run (measured: equal, 7 ulp, and
+# 14 ulp = 1.1e-6 relative in a CI run under ASan). Rounding in a random order is a random walk of
+# about u * sqrt(n) * the partial sums' size, 3e-6 relative here: the bound is ten times that,
+# still under one lost or doubled addition of any value above 1.5.
 gc2cl_verify_test(golden:atomics_cas "1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/atomics_cas/input --include ${golden}/common --rtol 1e-6)
+  ${golden}/atomics_cas/input --include ${golden}/common --rtol 3e-5)
 # emxArray inputs and outputs, a *_data + *_size input, an internal function (its own header, not
 # the project's: not an entry point).
 gc2cl_verify_test(golden:variable_size_io
