@@ -14,6 +14,9 @@ bool is_ident_char(unsigned char c) {
 
 bool is_digit(unsigned char c) { return c >= '0' && c <= '9'; }
 
+// Whitespace that keeps a line's start (a directive's '#' may still follow).
+bool is_blank(unsigned char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
 // The bytes that can change the scanner's state from code: a newline, a backslash (splice), the
 // start of a comment, a quote, a directive's '#'.
 bool is_scanner_special(unsigned char c) {
@@ -102,7 +105,7 @@ SourceText::SourceText(std::string path, std::string bytes)
         if (!in_pp && !is_scanner_special(c)) {
           // Punctuation and blanks outside a directive: nothing opens or ends, the mask is
           // already Code.
-          if (c != ' ' && c != '\t' && c != '\r' && c != '\f' && c != '\v') at_line_start = false;
+          if (!is_blank(c)) at_line_start = false;
           in_run = false;
           ++i;
           continue;
@@ -190,7 +193,7 @@ SourceText::SourceText(std::string path, std::string bytes)
           continue;
         }
         if (c == '#' && at_line_start && !in_pp) in_pp = true;
-        if (c != ' ' && c != '\t' && c != '\r' && c != '\f' && c != '\v') at_line_start = false;
+        if (!is_blank(c)) at_line_start = false;
         if (is_ident_char(c)) {
           if (!in_run) {
             in_run = true;

@@ -5,6 +5,15 @@
 
 namespace gc2cl {
 
+void stop_on_stale_validated_ruleset(const char* what, const std::string& source, const std::string& error) {
+  std::fprintf(stderr,
+               "gc2cl: error: a %s of a validated ruleset does not compile: %s\n"
+               "  regex: %s\n  (delete the gc2cl cache folder to validate the ruleset again)\n",
+               what, error.c_str(), source.c_str());
+  std::fflush(stderr);
+  std::_Exit(2);
+}
+
 bool LazyRegex::build(std::string* error) const {
   RE2::Options options;
   options.set_log_errors(false);
@@ -31,14 +40,7 @@ std::unique_ptr<LazyRegex> LazyRegex::later(const std::string& source) {
 const RE2& LazyRegex::get() const {
   std::call_once(m_once, [this] {
     std::string error;
-    if (!build(&error)) {
-      std::fprintf(stderr,
-                   "gc2cl: error: a condition of a validated ruleset does not compile: %s\n"
-                   "  regex: %s\n  (delete the gc2cl cache folder to validate the ruleset again)\n",
-                   error.c_str(), m_source.c_str());
-      std::fflush(stderr);
-      std::_Exit(2);
-    }
+    if (!build(&error)) stop_on_stale_validated_ruleset("condition", m_source, error);
   });
   return *m_re;
 }

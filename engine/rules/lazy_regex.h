@@ -11,6 +11,11 @@
 
 namespace gc2cl {
 
+// A regex of a validated ruleset that RE2 rejects when first built (the marker was stale): says so
+// and stops the process with exit code 2. `what` is "pattern" or "condition".
+[[noreturn]] void stop_on_stale_validated_ruleset(const char* what, const std::string& source,
+                                                  const std::string& error);
+
 class LazyRegex {
  public:
   // Builds now; nullptr and `*error` (RE2's message) when RE2 rejects `source`.

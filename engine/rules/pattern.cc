@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "rules/lazy_regex.h"
 #include "rules/regex_text.h"
 
 namespace gc2cl {
@@ -391,12 +392,7 @@ void Pattern::ensure_regexes() const {
   std::call_once(m_built, [this] {
     std::string error;
     if (!const_cast<Pattern*>(this)->build_regexes(&error)) {
-      std::fprintf(stderr,
-                   "gc2cl: error: a pattern of a validated ruleset does not compile: %s\n"
-                   "  pattern: %s\n  (delete the gc2cl cache folder to validate the ruleset again)\n",
-                   error.c_str(), m_source.c_str());
-      std::fflush(stderr);
-      std::_Exit(2);
+      stop_on_stale_validated_ruleset("pattern", m_source, error);
     }
   });
 }
