@@ -63,9 +63,10 @@ std::vector<std::pair<Span, std::string>> HelperTables::scalar_symbol_edits(
     const std::string& code, const Structure& structure, Span within,
     const std::set<int>& symbols) const {
   std::vector<std::pair<Span, std::string>> out;
+  std::set<std::string> done;  // a name declared twice (invalid CUDA) is rewritten once
   for (int gi : symbols) {
     const GlobalVar& g = structure.globals[static_cast<std::size_t>(gi)];
-    if (g.is_array) continue;
+    if (g.is_array || !done.insert(g.name).second) continue;
     for (std::size_t hit : find_identifier(code, within, g.name)) {
       const std::size_t next = skip_space(code, hit + g.name.size());
       if (next < within.end && code[next] == '.' && (next + 1 >= code.size() || code[next + 1] != '.'))

@@ -43,11 +43,12 @@ std::vector<Piece> Splitter::helper_body_pieces(const Function& f,
   }
   for (const CallRename& r : renames)
     edits.push_back(TextEdit{Span{r.at, r.at + r.length}, r.name, "generator/address-space-clones"});
-  std::sort(edits.begin(), edits.end(),
-            [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
+  std::stable_sort(edits.begin(), edits.end(),
+                   [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
   std::vector<Piece> pieces;
   std::size_t pos = f.body.begin;
   for (const TextEdit& e : edits) {
+    if (e.span.begin < pos) continue;  // overlaps the edit before it: the first one wins
     pieces.push_back(Piece::copy(Span{pos, e.span.begin}));
     pieces.push_back(Piece::generated(e.span, e.text, e.rule));
     pos = e.span.end;

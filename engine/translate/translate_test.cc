@@ -372,6 +372,23 @@ void host(real_T (*gpu_y)[1])
         "launch of kernel 'k1', which is not translated: " + s.result.kernels[0].reason);
 }
 
+TEST_CASE("split: a __device__ symbol declared twice is rewritten once in a helper", "[split]") {
+  // Invalid CUDA (a redefinition), but the split must keep every copied piece inside the file:
+  // both declarations once gave the same use two overlapping edits.
+  const std::string cu = R"(__device__ int32_T counter;
+__device__ int32_T counter;
+static __device__ int32_T bump(int32_T v)
+{
+  return counter + v;
+}
+)";
+  const Split s = split(cu);
+  for (const Piece& p : s.result.device)
+    if (p.kind == Piece::Kind::Copy) CHECK((p.source.begin <= p.source.end && p.source.end <= cu.size()));
+  CHECK(s.device.find("return (*counter) + v;") != std::string::npos);
+  CHECK(s.device.find("(*counter)", s.device.find("(*counter)") + 1) == std::string::npos);
+}
+
 TEST_CASE("build isolation: only the kernels that break the build are cut", "[status]") {
   const std::string cl = "__kernel void good(__global int *y)\n{\n  y[0] = 1;\n}\n"
                          "__kernel void bad(__global float *y)\n{\n  atomic_add(&y[0], 1.0f);\n}\n";
