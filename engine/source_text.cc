@@ -23,6 +23,15 @@ bool is_scanner_special(unsigned char c) {
   return c == '\n' || c == '\\' || c == '/' || c == '"' || c == '\'' || c == '#';
 }
 
+// is_scanner_special as a table: the code state's skip loop tests one byte per load.
+struct SpecialTable {
+  bool special[256] = {};
+  SpecialTable() {
+    for (int c = 0; c < 256; ++c) special[c] = is_scanner_special(static_cast<unsigned char>(c));
+  }
+};
+const SpecialTable kSpecial;
+
 // A backslash that splices lines: `\` followed by "\n" or "\r\n". Returns the number of bytes
 // after the backslash that belong to the splice (1 or 2), 0 when it is not a splice.
 std::size_t splice_length(const std::string& b, std::size_t backslash) {
@@ -92,22 +101,24 @@ SourceText::SourceText(std::string path, std::string bytes)
     const unsigned char c = static_cast<unsigned char>(b[i]);
     switch (state) {
       case State::Code: {
-        if (is_ident_char(c) && !in_pp) {
-          // The common case: part of an identifier or number. The mask is already Code.
-          if (!in_run) {
+        if (!in_pp && !kSpecial.special[c]) {
+          // The common case, a run of identifiers, numbers, punctuation and blanks outside a
+          // directive: nothing opens or ends there and the mask is already Code. Skip to the next
+          // byte that can change the state; then only the line-start flag and the identifier run
+          // that ends the stretch (a literal's encoding prefix) matter.
+          std::size_t j = i + 1;
+          while (j < n && !kSpecial.special[static_cast<unsigned char>(b[j])]) ++j;
+          for (std::size_t q = i; at_line_start && q < j; ++q)
+            if (!is_blank(static_cast<unsigned char>(b[q]))) at_line_start = false;
+          if (is_ident_char(static_cast<unsigned char>(b[j - 1]))) {
+            std::size_t start = j - 1;
+            while (start > i && is_ident_char(static_cast<unsigned char>(b[start - 1]))) --start;
+            if (!(in_run && start == i)) run_start = start;  // else the run began before i
             in_run = true;
-            run_start = i;
+          } else {
+            in_run = false;
           }
-          at_line_start = false;
-          ++i;
-          continue;
-        }
-        if (!in_pp && !is_scanner_special(c)) {
-          // Punctuation and blanks outside a directive: nothing opens or ends, the mask is
-          // already Code.
-          if (!is_blank(c)) at_line_start = false;
-          in_run = false;
-          ++i;
+          i = j;
           continue;
         }
         if (c == '\n') {
@@ -304,15 +315,31 @@ SourceText::SourceText(std::string path, std::string bytes)
   // Views: literals keep their opening and closing quote characters (recorded in `keep` during
   // the pass) so a rule can still see that a literal is there; everything else that is not code,
   // encoding prefixes and raw-string delimiters included, becomes a space, newlines excepted.
+  // Run by run: code is skipped a word at a time (Code is 0), a run of one other kind is blanked
+  // with memset and its newlines put back.
   m_code_view = b;
   m_code_pp_view = b;
-  for (std::size_t j = 0; j < n; ++j) {
-    const ByteKind k = m_mask[j];
-    if (k == ByteKind::Code) continue;
-    const char ch = b[j];
-    if (ch == '\n') continue;
-    m_code_view[j] = ' ';
-    if (k != ByteKind::Preprocessor) m_code_pp_view[j] = ' ';
+  static_assert(static_cast<int>(ByteKind::Code) == 0, "the skip below reads Code as zero bytes");
+  const ByteKind* mask = m_mask.data();
+  std::size_t j = 0;
+  while (j < n) {
+    std::uint64_t word;
+    while (j + 8 <= n && (std::memcpy(&word, mask + j, 8), word == 0)) j += 8;
+    while (j < n && mask[j] == ByteKind::Code) ++j;
+    if (j >= n) break;
+    const ByteKind k = mask[j];
+    std::size_t e = j + 1;
+    while (e < n && mask[e] == k) ++e;
+    const bool pp_too = k != ByteKind::Preprocessor;
+    std::memset(&m_code_view[j], ' ', e - j);
+    if (pp_too) std::memset(&m_code_pp_view[j], ' ', e - j);
+    for (const char* nl = static_cast<const char*>(std::memchr(b.data() + j, '\n', e - j)); nl != nullptr;
+         nl = static_cast<const char*>(std::memchr(nl + 1, '\n', static_cast<std::size_t>(b.data() + e - nl - 1)))) {
+      const std::size_t at = static_cast<std::size_t>(nl - b.data());
+      m_code_view[at] = '\n';
+      if (pp_too) m_code_pp_view[at] = '\n';
+    }
+    j = e;
   }
   for (std::size_t j : keep) {
     if (m_mask[j] == ByteKind::String || m_mask[j] == ByteKind::Char) {
