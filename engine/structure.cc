@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
+#include <string_view>
+#include <unordered_set>
 
 namespace gc2cl {
 
@@ -312,9 +315,10 @@ class Scanner {
         "__host__", "__shared__", "__constant__", "__inline__", "__forceinline__", "default",
         "using", "namespace", "auto", "register", "defined", "asm", "__asm__", "_Pragma",
         "__pragma"};
-    for (const char* w : k_words)
-      if (s == w) return true;
-    return false;
+    // A hash set: this runs for every declaration the scan meets, and 70 string compares each
+    // were 2% of a small export's translation.
+    static const std::unordered_set<std::string_view> k_set(std::begin(k_words), std::end(k_words));
+    return k_set.count(s) != 0;
   }
   static bool is_attribute_name(const std::string& s) {
     return s == "__launch_bounds__" || s == "__attribute__" || s == "__declspec" ||
