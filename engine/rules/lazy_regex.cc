@@ -29,7 +29,7 @@ bool LazyRegex::build(std::string* error) const {
 std::unique_ptr<LazyRegex> LazyRegex::compile(const std::string& source, std::string* error) {
   std::unique_ptr<LazyRegex> re(new LazyRegex(source));
   bool ok = false;
-  std::call_once(re->m_once, [&] { ok = re->build(error); });
+  re->m_once.run([&] { ok = re->build(error); });
   return ok ? std::move(re) : nullptr;
 }
 
@@ -38,7 +38,7 @@ std::unique_ptr<LazyRegex> LazyRegex::later(const std::string& source) {
 }
 
 const RE2& LazyRegex::get() const {
-  std::call_once(m_once, [this] {
+  m_once.run([this] {
     std::string error;
     if (!build(&error)) stop_on_stale_validated_ruleset("condition", m_source, error);
   });

@@ -1,13 +1,14 @@
 // LazyRegex: an RE2 for a rule's `where:` condition, built when the ruleset loads (compile()) or,
 // for a ruleset already validated (pipeline/ruleset_validated.h), the first time a match needs it.
-// Building is thread-safe (std::call_once): `translate --jobs N` shares one Ruleset.
+// Building is thread-safe (BuildOnce): `translate --jobs N` shares one Ruleset.
 #pragma once
 #include <atomic>
 #include <memory>
-#include <mutex>
 #include <string>
 
 #include <re2/re2.h>
+
+#include "rules/build_once.h"
 
 namespace gc2cl {
 
@@ -31,8 +32,8 @@ class LazyRegex {
   bool build(std::string* error) const;
 
   std::string m_source;
-  mutable std::once_flag m_once;
-  mutable std::unique_ptr<RE2> m_re;  // written inside m_once's call_once only
+  BuildOnce m_once;
+  mutable std::unique_ptr<RE2> m_re;  // written inside m_once only
   mutable std::atomic<bool> m_built_ok{false};
 };
 

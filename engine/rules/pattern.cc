@@ -261,7 +261,7 @@ std::unique_ptr<Pattern> Pattern::read(const std::string& source, bool build, st
 const std::vector<std::string>& Pattern::any_of_literals() const {
   // Worked out on the first find() that gets past the required literal (few patterns do), not
   // when the ruleset loads.
-  std::call_once(m_any_of_once, [this] {
+  m_any_of_once.run([this] {
     std::vector<std::string> best;
     for (const Step& step : m_steps) {
       if (!step.is_regex || folds_case(step.source)) continue;
@@ -359,7 +359,7 @@ std::unique_ptr<Pattern> Pattern::compile(const std::string& source, std::string
   std::unique_ptr<Pattern> p = read(source, /*build=*/true, error);
   if (!p) return nullptr;
   bool ok = false;
-  std::call_once(p->m_built, [&] { ok = p->build_regexes(error); });  // the search regex
+  p->m_built.run([&] { ok = p->build_regexes(error); });  // the search regex
   if (!ok) return nullptr;
   // The hole names as RE2 reads the segments (what the engine always used), in order.
   std::vector<std::string> names;
@@ -387,9 +387,9 @@ std::unique_ptr<Pattern> Pattern::parse(const std::string& source, std::string* 
 bool Pattern::regexes_built() const { return m_built_ok; }
 
 void Pattern::ensure_regexes() const {
-  // call_once: the threads of `translate --jobs N` share one Ruleset; the first to need this
+  // Once: the threads of `translate --jobs N` share one Ruleset; the first to need this
   // pattern builds it, the others wait, and all then read the RE2s it built.
-  std::call_once(m_built, [this] {
+  m_built.run([this] {
     std::string error;
     if (!const_cast<Pattern*>(this)->build_regexes(&error)) {
       stop_on_stale_validated_ruleset("pattern", m_source, error);

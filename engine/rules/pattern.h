@@ -4,13 +4,13 @@
 #pragma once
 #include <atomic>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <re2/re2.h>
 
+#include "rules/build_once.h"
 #include "source_text.h"
 #include "span.h"
 
@@ -91,11 +91,11 @@ class Pattern {
   std::vector<Step> m_steps;
   std::vector<std::string> m_hole_names;  // from RE2 once compile()d; from the text when parse()d
   bool m_parse_agrees = true;
-  mutable std::once_flag m_built;
+  BuildOnce m_built;
   mutable std::atomic<bool> m_built_ok{false};
   std::string m_required_literal;
-  mutable std::once_flag m_any_of_once;
-  mutable std::vector<std::string> m_any_of_literals;  // written inside m_any_of_once's call_once
+  BuildOnce m_any_of_once;
+  mutable std::vector<std::string> m_any_of_literals;  // written inside m_any_of_once only
   std::string m_first_literal_prefix;  // literal the first segment's matches start with
   bool m_first_is_bracket = false;
 };
