@@ -2,6 +2,9 @@
 // library (pipeline/translate.h), prints what it returns and maps it to the documented exit codes;
 // it is also the one place an unexpected exception is caught.
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <cstdlib>
@@ -305,6 +308,13 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // Big blocks (a scan's token array, a document's text) come from the heap and are reused
+  // there, instead of a fresh mmap() each whose pages all fault in again: 60 of a small export's
+  // 520 page faults and ~8% of its translation time on a paravirtualised machine.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {
