@@ -324,14 +324,27 @@ class Scanner {
     return s == "__launch_bounds__" || s == "__attribute__" || s == "__declspec" ||
            s == "alignas" || s == "__align__" || s == "__noinline__";
   }
+  // These two run for every word of every parameter: by length first, so most names (real_T,
+  // emxArray_real_T) are answered by one comparison.
   static bool is_builtin_type(const std::string& s) {
-    return s == "void" || s == "char" || s == "short" || s == "int" || s == "long" ||
-           s == "float" || s == "double" || s == "signed" || s == "unsigned" || s == "bool" ||
-           s == "_Bool" || s == "wchar_t" || s == "char16_t" || s == "char32_t" || s == "auto";
+    switch (s.size()) {
+      case 3: return s == "int";
+      case 4: return s == "void" || s == "char" || s == "long" || s == "bool" || s == "auto";
+      case 5: return s == "short" || s == "float" || s == "_Bool";
+      case 6: return s == "double" || s == "signed";
+      case 7: return s == "wchar_t";
+      case 8: return s == "unsigned" || s == "char16_t" || s == "char32_t";
+      default: return false;
+    }
   }
   static bool is_cv_or_restrict(const std::string& s) {
-    return s == "const" || s == "volatile" || s == "restrict" || s == "__restrict__" ||
-           s == "__restrict" || s == "register";
+    switch (s.size()) {
+      case 5: return s == "const";
+      case 8: return s == "volatile" || s == "restrict" || s == "register";
+      case 10: return s == "__restrict";
+      case 12: return s == "__restrict__";
+      default: return false;
+    }
   }
 
   // Joins tokens [a, e) into whitespace-normalised text, skipping those `skip` says to skip.
