@@ -308,6 +308,14 @@ bool duplicate_hole(const std::vector<std::string>& names, std::string* error) {
   return false;
 }
 
+// The text RE2 is given for a segment: its named groups made plain (strip_group_names), the
+// names kept in *names; the source itself when that rewrite does not apply.
+std::string re2_text(const std::string& source, std::vector<std::string>* names, bool* stripped) {
+  std::string out;
+  *stripped = strip_group_names(source, &out, names);
+  return *stripped ? out : source;
+}
+
 RE2::Options quiet_options() {
   RE2::Options options;
   options.set_log_errors(false);
@@ -316,12 +324,26 @@ RE2::Options quiet_options() {
 }  // namespace
 
 bool Pattern::build_segment(Step* step, std::string* error) {
-  step->regex = std::make_unique<RE2>(step->source, quiet_options());
+  std::vector<std::string> names;
+  bool stripped = false;
+  step->regex = std::make_unique<RE2>(re2_text(step->source, &names, &stripped), quiet_options());
+  if (stripped && (!step->regex->ok() || step->regex->NumberOfCapturingGroups() !=
+                                             static_cast<int>(names.size()))) {
+    // RE2's own words about the source as written (or, should the counts disagree, its reading).
+    stripped = false;
+    step->regex = std::make_unique<RE2>(step->source, quiet_options());
+  }
   if (!step->regex->ok()) {
     *error = "invalid RE2 pattern: " + step->regex->error();
     return false;
   }
   step->group_count = step->regex->NumberOfCapturingGroups();
+  if (stripped) {
+    step->group_names = std::move(names);
+    step->re2_source = step->regex->pattern();
+    return true;
+  }
+  step->re2_source = step->source;
   step->group_names.assign(static_cast<std::size_t>(step->group_count), "");
   for (const auto& entry : step->regex->CapturingGroupNames()) {
     step->group_names[static_cast<std::size_t>(entry.first - 1)] = entry.second;
@@ -345,7 +367,7 @@ bool Pattern::build_regexes(std::string* error) {
                          : next == HoleKind::Angles   ? "<"
                                                       : nullptr;
     if (opener != nullptr) {
-      auto search = std::make_unique<RE2>("(?:" + first.source + ")\\s*" + opener, quiet_options());
+      auto search = std::make_unique<RE2>("(?:" + first.re2_source + ")\\s*" + opener, quiet_options());
       if (search->ok() && search->NumberOfCapturingGroups() == first.group_count) {
         first.search_regex = std::move(search);
       }

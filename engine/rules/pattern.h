@@ -68,6 +68,7 @@ class Pattern {
   struct Step {
     bool is_regex = false;
     std::string source;                     // is_regex: the segment's RE2 text
+    std::string re2_source;                 // what RE2 was given for it (group names stripped)
     // The RE2 parts below are built by build_regexes(), once, before any match reads them.
     std::unique_ptr<RE2> regex;             // is_regex
     // The regex followed by `\s*` and the opening bracket of the structural hole after it, used to

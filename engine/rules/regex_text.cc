@@ -247,4 +247,35 @@ std::vector<std::string> named_groups(std::string_view re) {
   return out;
 }
 
+bool strip_group_names(std::string_view re, std::string* out, std::vector<std::string>* names) {
+  out->clear();
+  names->clear();
+  for (std::size_t i = 0; i < re.size();) {
+    const std::size_t end = atom_end(re, i);
+    if (re[i] != '(') {
+      out->append(re.substr(i, end - i));
+      i = end;
+      continue;
+    }
+    if (re.compare(i, 4, "(?P<") == 0) {
+      const std::size_t close = re.find('>', i + 4);
+      if (close == std::string_view::npos || close == i + 4) return false;
+      const std::string_view name = re.substr(i + 4, close - (i + 4));
+      const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+      });
+      if (!plain || std::find(names->begin(), names->end(), name) != names->end()) return false;
+      names->emplace_back(name);
+      out->push_back('(');
+      i = close + 1;
+      continue;
+    }
+    if (re.compare(i, 3, "(?<") == 0) return false;
+    if (i + 1 >= re.size() || re[i + 1] != '?') names->emplace_back();  // an unnamed capture
+    out->push_back('(');
+    i = end;
+  }
+  return true;
+}
+
 }  // namespace gc2cl

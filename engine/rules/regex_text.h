@@ -22,5 +22,11 @@ std::size_t shortest(const std::vector<std::string>& set);
 bool folds_case(std::string_view re);
 // The names of the capturing groups `(?P<name>...)` / `(?<name>...)` of `re`, in order.
 std::vector<std::string> named_groups(std::string_view re);
+// `re` with each `(?P<name>` made a plain `(` in *out, and the name of every capturing group in
+// order in *names ("" for an unnamed one). RE2 numbers the groups the same either way, and a regex
+// without names spares RE2 the Unicode class it builds, once per process, to check them (2.1 M
+// instructions, a tenth of a small translation). false where the rewrite could change what RE2
+// says: a `(?<name>` group, a name other than [A-Za-z0-9_]+, a name used twice.
+bool strip_group_names(std::string_view re, std::string* out, std::vector<std::string>* names);
 
 }  // namespace gc2cl
