@@ -7,6 +7,7 @@
 #include <map>
 
 #include "file_bytes.h"
+#include "pipeline/binary_codec.h"
 #include "pipeline/cache_dir.h"
 #include "pipeline/ruleset_validated.h"
 #include "pipeline/translate.h"
@@ -26,95 +27,7 @@ namespace {
 
 constexpr const char* k_format = "gc2cl-ruleset-spec 1";
 
-class Writer {
- public:
-  void num(long long n) { m_out.append(reinterpret_cast<const char*>(&n), sizeof n); }
-  void str(const std::string& s) {
-    num(static_cast<long long>(s.size()));
-    m_out += s;
-  }
-  void strs(const std::vector<std::string>& v) {
-    num(static_cast<long long>(v.size()));
-    for (const std::string& s : v) str(s);
-  }
-  void loc(const SpecLocation& l) {
-    str(l.file);
-    num(l.line);
-    num(l.col);
-  }
-  void locs(const std::map<std::string, SpecLocation>& m) {
-    num(static_cast<long long>(m.size()));
-    for (const auto& [k, l] : m) {
-      str(k);
-      loc(l);
-    }
-  }
-  std::string take() { return std::move(m_out); }
-
- private:
-  std::string m_out;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::string& in) : m_in(in) {}
-  bool ok() const { return m_ok; }
-  bool at_end() const { return m_pos == m_in.size(); }
-  long long num() {
-    long long n = 0;
-    if (m_pos + sizeof n > m_in.size()) return fail();
-    std::memcpy(&n, m_in.data() + m_pos, sizeof n);
-    m_pos += sizeof n;
-    return n;
-  }
-  int small() {
-    const long long n = num();
-    return n >= -(1LL << 31) && n < (1LL << 31) ? static_cast<int>(n) : fail();
-  }
-  std::size_t count() {
-    const long long n = num();
-    return n >= 0 && static_cast<std::size_t>(n) <= m_in.size() - m_pos ? static_cast<std::size_t>(n) : fail();
-  }
-  std::string str() {
-    const std::size_t n = count();
-    if (!m_ok) return "";
-    std::string s = m_in.substr(m_pos, n);
-    m_pos += n;
-    return s;
-  }
-  std::vector<std::string> strs() {
-    std::vector<std::string> v(count());
-    for (std::string& s : v) s = str();
-    return v;
-  }
-  SpecLocation loc() {
-    SpecLocation l;
-    l.file = str();
-    l.line = small();
-    l.col = small();
-    return l;
-  }
-  std::map<std::string, SpecLocation> locs() {
-    std::map<std::string, SpecLocation> m;
-    for (std::size_t i = count(); m_ok && i > 0; --i) {
-      std::string k = str();
-      m[k] = loc();
-    }
-    return m;
-  }
-
- private:
-  int fail() {
-    m_ok = false;
-    m_pos = m_in.size();
-    return 0;
-  }
-  const std::string& m_in;
-  std::size_t m_pos = 0;
-  bool m_ok = true;
-};
-
-void encode_rule(Writer& w, const RuleSpec& r) {
+void encode_rule(BinaryWriter& w, const RuleSpec& r) {
   for (const std::string* s : {&r.id, &r.phase, &r.scope, &r.status, &r.description, &r.note, &r.pattern,
                                &r.replace, &r.inside, &r.message, &r.hint, &r.severity, &r.code}) {
     w.str(*s);
@@ -149,7 +62,7 @@ void encode_rule(Writer& w, const RuleSpec& r) {
   w.locs(r.key_locations);
 }
 
-void decode_rule(Reader& in, RuleSpec* r) {
+void decode_rule(BinaryReader& in, RuleSpec* r) {
   for (std::string* s : {&r->id, &r->phase, &r->scope, &r->status, &r->description, &r->note, &r->pattern,
                          &r->replace, &r->inside, &r->message, &r->hint, &r->severity, &r->code}) {
     *s = in.str();
@@ -230,7 +143,7 @@ bool rule_dirs_inside(const RulesetSpec& spec) {
 }  // namespace
 
 std::string encode_ruleset_spec(const RulesetSpec& spec) {
-  Writer w;
+  BinaryWriter w;
   w.str(k_format);
   for (const std::string* s : {&spec.dir, &spec.name, &spec.description, &spec.default_target}) w.str(*s);
   w.strs(spec.phases);
@@ -250,7 +163,7 @@ std::string encode_ruleset_spec(const RulesetSpec& spec) {
 }
 
 bool decode_ruleset_spec(const std::string& bytes, RulesetSpec* spec) {
-  Reader in(bytes);
+  BinaryReader in(bytes);
   if (in.str() != k_format) return false;
   for (std::string* s : {&spec->dir, &spec->name, &spec->description, &spec->default_target}) *s = in.str();
   spec->phases = in.strs();
