@@ -22,6 +22,7 @@
 #include "pipeline/compiler_chatter.h"
 #include "pipeline/report_json.h"
 #include "pipeline/ruleset_cache.h"
+#include "pipeline/target_cache.h"
 #include "pipeline/translate_unit.h"
 #include "pipeline/translate_verification.h"
 #include "pipeline/unified_diff.h"
@@ -140,7 +141,7 @@ void load_target(const std::string& target, Loaded* loaded) {
                                         "--target takes a NAME from rulesets/targets or a FILE"));
     return;
   }
-  TargetLoadResult t = load_target_profile(path);
+  TargetLoadResult t = load_target_profile_cached(path);
   if (!t.ok) {
     loaded->errors.insert(loaded->errors.end(), t.errors.begin(), t.errors.end());
     return;
