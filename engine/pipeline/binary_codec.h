@@ -83,7 +83,7 @@ class BinaryReader {
     std::map<std::string, SpecLocation> m;
     for (std::size_t i = count(); m_ok && i > 0; --i) {
       std::string k = str();
-      m[k] = loc();
+      m.emplace_hint(m.end(), std::move(k), loc());  // written in the map's order: no search
     }
     return m;
   }
