@@ -9,44 +9,13 @@
 #include <fstream>
 
 #include "pipeline/ruleset_cache.h"
+#include "pipeline/scoped_cache_dir_for_test.h"
 #include "pipeline/translate.h"
 
 namespace gc2cl {
 namespace {
 
 namespace fs = std::filesystem;
-
-// GC2CL_CACHE_DIR pointed at a fresh folder for one test.
-class ScopedCacheDir {
- public:
-  ScopedCacheDir() : m_dir(fs::temp_directory_path() / ("gc2cl-cache-test-" + std::to_string(getpid()))) {
-    fs::remove_all(m_dir);
-    const char* old = std::getenv("GC2CL_CACHE_DIR");
-    m_had = old != nullptr;
-    if (m_had) m_old = old;
-    setenv("GC2CL_CACHE_DIR", m_dir.c_str(), 1);
-  }
-  ~ScopedCacheDir() {
-    if (m_had) setenv("GC2CL_CACHE_DIR", m_old.c_str(), 1);
-    else unsetenv("GC2CL_CACHE_DIR");
-    fs::remove_all(m_dir);
-  }
-  // Parsed-ruleset entries (ruleset-*.bin); the validated-ruleset markers beside them not counted.
-  std::size_t entries() const {
-    std::size_t n = 0;
-    std::error_code ec;
-    for (auto it = fs::directory_iterator(m_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
-      n += it->path().extension() == ".bin";
-    }
-    return n;
-  }
-  const fs::path& dir() const { return m_dir; }
-
- private:
-  fs::path m_dir;
-  bool m_had = false;
-  std::string m_old;
-};
 
 // What a ruleset's rules are, in a comparable form.
 std::string listing(const Ruleset& rs) {

@@ -2,12 +2,10 @@
 // fresh one, an edited profile is read again, a profile with errors is never cached.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "pipeline/scoped_cache_dir_for_test.h"
 #include "pipeline/target_cache.h"
 
 namespace gc2cl {
@@ -25,34 +23,6 @@ std::string fields(const TargetProfile& p) {
   return out;
 }
 
-// GC2CL_CACHE_DIR pointed at a fresh folder for one test; the profiles cached there.
-class CacheDir {
- public:
-  CacheDir() : m_dir(fs::temp_directory_path() / ("gc2cl-target-cache-test-" + std::to_string(getpid()))) {
-    fs::remove_all(m_dir);
-    if (const char* old = std::getenv("GC2CL_CACHE_DIR")) m_old = old, m_had = true;
-    setenv("GC2CL_CACHE_DIR", m_dir.c_str(), 1);
-  }
-  ~CacheDir() {
-    if (m_had) setenv("GC2CL_CACHE_DIR", m_old.c_str(), 1);
-    else unsetenv("GC2CL_CACHE_DIR");
-    fs::remove_all(m_dir);
-  }
-  std::size_t profiles() const {
-    std::size_t n = 0;
-    std::error_code ec;
-    for (auto it = fs::directory_iterator(m_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-      n += it->path().extension() == ".profile";
-    return n;
-  }
-  const fs::path& dir() const { return m_dir; }
-
- private:
-  fs::path m_dir;
-  bool m_had = false;
-  std::string m_old;
-};
-
 const char* const k_targets[] = {"pocl-cpu", "kalray-mppa-coolidge2", "opencl-1.2-embedded"};
 
 std::string shipped(const char* name) {
@@ -60,7 +30,7 @@ std::string shipped(const char* name) {
 }
 
 TEST_CASE("target cache: the shipped profiles read back from the cache as from their YAML", "[target][cache]") {
-  CacheDir cache;
+  ScopedCacheDir cache;
   for (const char* name : k_targets) {
     INFO(name);
     const TargetLoadResult yaml = load_target_profile(shipped(name));
@@ -75,7 +45,7 @@ TEST_CASE("target cache: the shipped profiles read back from the cache as from t
     CHECK(fields(first.profile) == fields(yaml.profile));
     CHECK(fields(second.profile) == fields(yaml.profile));
   }
-  CHECK(cache.profiles() == 3);
+  CHECK(cache.entries(".profile") == 3);
   std::string truncated = encode_target_profile(load_target_profile(shipped("pocl-cpu")).profile);
   truncated.pop_back();
   TargetProfile p;
@@ -83,7 +53,7 @@ TEST_CASE("target cache: the shipped profiles read back from the cache as from t
 }
 
 TEST_CASE("target cache: an edited profile is read again; one with errors is not cached", "[target][cache]") {
-  CacheDir cache;
+  ScopedCacheDir cache;
   fs::create_directories(cache.dir());
   const fs::path file = cache.dir() / "mine.yaml";
   std::ofstream(file) << "name: mine\nmax_kernel_args: 8\n";
@@ -92,7 +62,7 @@ TEST_CASE("target cache: an edited profile is read again; one with errors is not
   const TargetLoadResult edited = load_target_profile_cached(file.string());
   REQUIRE(edited.ok);
   CHECK(edited.profile.max_kernel_args == 12);
-  CHECK(cache.profiles() == 2);
+  CHECK(cache.entries(".profile") == 2);
 
   std::ofstream(file) << "name: mine\nmax_kernel_args: lots\n";
   const TargetLoadResult bad = load_target_profile_cached(file.string());
@@ -100,7 +70,7 @@ TEST_CASE("target cache: an edited profile is read again; one with errors is not
   REQUIRE_FALSE(bad.errors.empty());
   CHECK(bad.errors[0].line == 2);
   CHECK(load_target_profile_cached(file.string()).errors.size() == bad.errors.size());  // still from the YAML
-  CHECK(cache.profiles() == 2);
+  CHECK(cache.entries(".profile") == 2);
 }
 
 }  // namespace
