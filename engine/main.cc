@@ -309,11 +309,12 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
 #ifdef __GLIBC__
-  // Big blocks (a scan's token array, a document's text) come from the heap and are reused
-  // there, instead of a fresh mmap() each whose pages all fault in again: 60 of a small export's
-  // 520 page faults and ~8% of its translation time on a paravirtualised machine.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  // Big blocks (a scan's token array, each phase's document text) come from the heap and are
+  // reused there, instead of a fresh mmap() each whose pages all fault in again: 60 of a small
+  // export's 520 page faults (~8% of its time on a paravirtualised machine), and 13% of a 1 M-line
+  // export's time. glibc still maps memory should the heap be unable to grow.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
   try {
     return run(argc, argv);
