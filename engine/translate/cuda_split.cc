@@ -29,6 +29,18 @@ std::string strip_token(std::string text, const std::string& token) {
   return text;
 }
 
+void append_edited(std::size_t from, std::size_t to, const std::vector<TextEdit>& edits,
+                   std::vector<Piece>* out) {
+  std::size_t pos = from;
+  for (const TextEdit& e : edits) {
+    if (e.span.begin < pos) continue;
+    if (e.span.begin > pos) out->push_back(Piece::copy(Span{pos, e.span.begin}));
+    out->push_back(Piece::generated(e.span, e.text, e.rule));
+    pos = e.span.end;
+  }
+  if (pos < to) out->push_back(Piece::copy(Span{pos, to}));
+}
+
 void Splitter::diag(const char* code, Severity severity, std::size_t offset,
                     const std::string& rule, const std::string& message, const std::string& hint) {
   Diagnostic d;

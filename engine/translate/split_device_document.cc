@@ -46,14 +46,7 @@ std::vector<Piece> Splitter::helper_body_pieces(const Function& f,
   std::stable_sort(edits.begin(), edits.end(),
                    [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
   std::vector<Piece> pieces;
-  std::size_t pos = f.body.begin;
-  for (const TextEdit& e : edits) {
-    if (e.span.begin < pos) continue;  // overlaps the edit before it: the first one wins
-    pieces.push_back(Piece::copy(Span{pos, e.span.begin}));
-    pieces.push_back(Piece::generated(e.span, e.text, e.rule));
-    pos = e.span.end;
-  }
-  pieces.push_back(Piece::copy(Span{pos, f.body.end}));
+  append_edited(f.body.begin, f.body.end, edits, &pieces);
   return pieces;
 }
 
@@ -66,14 +59,7 @@ std::vector<Piece> Splitter::kernel_body_pieces(std::size_t k) {
     pieces.push_back(Piece::generated(Span{f.body.begin + 1, f.body.begin + 1}, inserted,
                                       m_plans[k].packed ? "generator/arg-packing"
                                                         : "generator/shared-hoist"));
-  std::size_t pos = f.body.begin + 1;
-  for (const TextEdit& e : m_body_edits[k]) {
-    if (e.span.begin < pos) continue;
-    if (e.span.begin > pos) pieces.push_back(Piece::copy(Span{pos, e.span.begin}));
-    pieces.push_back(Piece::generated(e.span, e.text, e.rule));
-    pos = e.span.end;
-  }
-  pieces.push_back(Piece::copy(Span{pos, f.body.end}));
+  append_edited(f.body.begin + 1, f.body.end, m_body_edits[k], &pieces);
   return pieces;
 }
 

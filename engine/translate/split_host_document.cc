@@ -119,14 +119,7 @@ void Splitter::emit_host() {
   }
   std::stable_sort(edits.begin(), edits.end(),
                    [](const TextEdit& a, const TextEdit& b) { return a.span.begin < b.span.begin; });
-  std::size_t pos = 0;
-  for (const TextEdit& e : edits) {
-    if (e.span.begin < pos) continue;  // nested in an edit already made (launch inside a kernel)
-    if (e.span.begin > pos) m_result.host.push_back(Piece::copy(Span{pos, e.span.begin}));
-    m_result.host.push_back(Piece::generated(e.span, e.text, e.rule));
-    pos = e.span.end;
-  }
-  if (pos < m_bytes.size()) m_result.host.push_back(Piece::copy(Span{pos, m_bytes.size()}));
+  append_edited(0, m_bytes.size(), edits, &m_result.host);
 }
 
 }  // namespace split_detail

@@ -31,6 +31,12 @@ inline bool is_device_function(const Function& f) {
 // `text` without the whole-word `token` (and the blanks after it).
 std::string strip_token(std::string text, const std::string& token);
 
+// The bytes [from, to) as pieces with `edits` (sorted by start) made: copies between them, the
+// edits' text in their place. An edit that starts inside one already made is dropped (a launch
+// inside a kernel, a __device__ symbol declared twice); empty copies are left out.
+void append_edited(std::size_t from, std::size_t to, const std::vector<TextEdit>& edits,
+                   std::vector<Piece>* out);
+
 class Splitter {
  public:
   Splitter(const SourceText& source, const Structure& structure, const SplitOptions& options)
