@@ -18,6 +18,8 @@ class BuildOnce {
     build();
     m_done.store(true, std::memory_order_release);
   }
+  // Whether a build has finished (what it wrote is then visible to the caller).
+  bool done() const { return m_done.load(std::memory_order_acquire); }
 
  private:
   mutable std::atomic<bool> m_done{false};

@@ -22,7 +22,6 @@ bool LazyRegex::build(std::string* error) const {
     *error = m_re->error();
     return false;
   }
-  m_built_ok = true;
   return true;
 }
 

@@ -2,7 +2,6 @@
 // for a ruleset already validated (pipeline/ruleset_validated.h), the first time a match needs it.
 // Building is thread-safe (BuildOnce): `translate --jobs N` shares one Ruleset.
 #pragma once
-#include <atomic>
 #include <memory>
 #include <string>
 
@@ -25,7 +24,7 @@ class LazyRegex {
   static std::unique_ptr<LazyRegex> later(const std::string& source);
 
   const RE2& get() const;
-  bool built() const { return m_built_ok; }
+  bool built() const { return m_once.done(); }
 
  private:
   explicit LazyRegex(std::string source) : m_source(std::move(source)) {}
@@ -34,7 +33,6 @@ class LazyRegex {
   std::string m_source;
   BuildOnce m_once;
   mutable std::unique_ptr<RE2> m_re;  // written inside m_once only
-  mutable std::atomic<bool> m_built_ok{false};
 };
 
 }  // namespace gc2cl

@@ -308,14 +308,6 @@ bool duplicate_hole(const std::vector<std::string>& names, std::string* error) {
   return false;
 }
 
-// The text RE2 is given for a segment: its named groups made plain (strip_group_names), the
-// names kept in *names; the source itself when that rewrite does not apply.
-std::string re2_text(const std::string& source, std::vector<std::string>* names, bool* stripped) {
-  std::string out;
-  *stripped = strip_group_names(source, &out, names);
-  return *stripped ? out : source;
-}
-
 RE2::Options quiet_options() {
   RE2::Options options;
   options.set_log_errors(false);
@@ -324,12 +316,15 @@ RE2::Options quiet_options() {
 }  // namespace
 
 bool Pattern::build_segment(Step* step, std::string* error) {
+  // RE2 gets the segment with its group names made plain (strip_group_names); the source as
+  // written where that rewrite does not apply, RE2 rejects it, or the group counts disagree, so
+  // RE2's own words and reading hold there.
+  std::string plain;
   std::vector<std::string> names;
-  bool stripped = false;
-  step->regex = std::make_unique<RE2>(re2_text(step->source, &names, &stripped), quiet_options());
-  if (stripped && (!step->regex->ok() || step->regex->NumberOfCapturingGroups() !=
-                                             static_cast<int>(names.size()))) {
-    // RE2's own words about the source as written (or, should the counts disagree, its reading).
+  bool stripped = strip_group_names(step->source, &plain, &names);
+  step->regex = std::make_unique<RE2>(stripped ? plain : step->source, quiet_options());
+  if (stripped && (!step->regex->ok() ||
+                   step->regex->NumberOfCapturingGroups() != static_cast<int>(names.size()))) {
     stripped = false;
     step->regex = std::make_unique<RE2>(step->source, quiet_options());
   }
@@ -340,10 +335,8 @@ bool Pattern::build_segment(Step* step, std::string* error) {
   step->group_count = step->regex->NumberOfCapturingGroups();
   if (stripped) {
     step->group_names = std::move(names);
-    step->re2_source = step->regex->pattern();
     return true;
   }
-  step->re2_source = step->source;
   step->group_names.assign(static_cast<std::size_t>(step->group_count), "");
   for (const auto& entry : step->regex->CapturingGroupNames()) {
     step->group_names[static_cast<std::size_t>(entry.first - 1)] = entry.second;
@@ -367,13 +360,12 @@ bool Pattern::build_regexes(std::string* error) {
                          : next == HoleKind::Angles   ? "<"
                                                       : nullptr;
     if (opener != nullptr) {
-      auto search = std::make_unique<RE2>("(?:" + first.re2_source + ")\\s*" + opener, quiet_options());
+      auto search = std::make_unique<RE2>("(?:" + first.regex->pattern() + ")\\s*" + opener, quiet_options());
       if (search->ok() && search->NumberOfCapturingGroups() == first.group_count) {
         first.search_regex = std::move(search);
       }
     }
   }
-  m_built_ok = true;
   return true;
 }
 
@@ -406,7 +398,7 @@ std::unique_ptr<Pattern> Pattern::parse(const std::string& source, std::string* 
   return p;
 }
 
-bool Pattern::regexes_built() const { return m_built_ok; }
+bool Pattern::regexes_built() const { return m_built.done(); }
 
 void Pattern::ensure_regexes() const {
   // Once: the threads of `translate --jobs N` share one Ruleset; the first to need this
@@ -474,7 +466,7 @@ bool Pattern::find(const MatchSubject& subject, std::size_t from, PatternMatch* 
   // Before this pattern's RE2s are built, a text holding none of its any-of literals is answered
   // without building them (an alternation's words: "(" alone says little); once built, RE2 is
   // quicker at saying no than several memmem.
-  if (!m_built_ok.load(std::memory_order_acquire) && !any_of_literals().empty()) {
+  if (!m_built.done() && !any_of_literals().empty()) {
     bool any = false;
     for (const std::string& lit : m_any_of_literals) {
       if (find_literal(v, lit, from) != std::string_view::npos) {

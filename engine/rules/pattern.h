@@ -2,7 +2,6 @@
 // segments and structural holes (balanced groups, arguments) that the engine matches itself,
 // because RE2 cannot balance brackets. See rulesets/README.md, "Patterns and holes".
 #pragma once
-#include <atomic>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -68,7 +67,6 @@ class Pattern {
   struct Step {
     bool is_regex = false;
     std::string source;                     // is_regex: the segment's RE2 text
-    std::string re2_source;                 // what RE2 was given for it (group names stripped)
     // The RE2 parts below are built by build_regexes(), once, before any match reads them.
     std::unique_ptr<RE2> regex;             // is_regex
     // The regex followed by `\s*` and the opening bracket of the structural hole after it, used to
@@ -93,7 +91,6 @@ class Pattern {
   std::vector<std::string> m_hole_names;  // from RE2 once compile()d; from the text when parse()d
   bool m_parse_agrees = true;
   BuildOnce m_built;
-  mutable std::atomic<bool> m_built_ok{false};
   std::string m_required_literal;
   BuildOnce m_any_of_once;
   mutable std::vector<std::string> m_any_of_literals;  // written inside m_any_of_once only
