@@ -9,6 +9,9 @@ namespace gc2cl {
 
 std::string gc2cl_cache_dir();
 
+// The cache folder's entry `<kind>-<key as 16 hex digits><suffix>`; "" when nothing is cached.
+std::string cache_entry_path(const char* kind, std::uint64_t key, const char* suffix = "");
+
 // FNV-1a over `bytes`, continuing from `h`, then a separator (so that ("ab","c") != ("a","bc")).
 std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes);
 inline constexpr std::uint64_t k_fnv_offset = 14695981039346656037ull;

@@ -1,7 +1,6 @@
 #include "pipeline/ruleset_cache.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -123,13 +122,7 @@ bool ruleset_key(const std::string& ruleset_dir, std::uint64_t* key) {
 }
 
 // The cache file for the ruleset whose bytes have key `key`; "" when nothing is cached.
-std::string cache_path(std::uint64_t key) {
-  const std::string dir = gc2cl_cache_dir();
-  if (dir.empty()) return "";
-  char name[48];
-  std::snprintf(name, sizeof name, "ruleset-%016llx.bin", static_cast<unsigned long long>(key));
-  return (fs::path(dir) / name).string();
-}
+std::string cache_path(std::uint64_t key) { return cache_entry_path("ruleset", key, ".bin"); }
 
 // The key covers the files below the ruleset folder only: rule folders outside it are not cached.
 bool rule_dirs_inside(const RulesetSpec& spec) {

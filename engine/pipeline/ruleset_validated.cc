@@ -3,7 +3,6 @@
 #include <dlfcn.h>
 #include <sys/stat.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -50,12 +49,8 @@ std::uint64_t binary_identity(std::uint64_t h) {
 std::string validated_marker_path(std::uint64_t ruleset_key) {
   const char* lazy = std::getenv("GC2CL_LAZY_RULES");
   if (lazy != nullptr && std::strcmp(lazy, "0") == 0) return "";
-  const std::string dir = gc2cl_cache_dir();
-  if (dir.empty()) return "";
   const std::uint64_t h = binary_identity(fnv1a(fnv1a(k_fnv_offset, k_marker_format), std::to_string(ruleset_key)));
-  char name[48];
-  std::snprintf(name, sizeof name, "ruleset-valid-%016llx", static_cast<unsigned long long>(h));
-  return (fs::path(dir) / name).string();
+  return cache_entry_path("ruleset-valid", h);
 }
 
 bool validated_marker_present(const std::string& path) {

@@ -1,8 +1,5 @@
 #include "pipeline/target_cache.h"
 
-#include <cstdio>
-#include <filesystem>
-
 #include "file_bytes.h"
 #include "pipeline/binary_codec.h"
 #include "pipeline/cache_dir.h"
@@ -20,13 +17,8 @@ namespace {
 constexpr const char* k_format = "gc2cl-target-profile 1";
 
 std::string cache_path(const std::string& path, const std::string& bytes) {
-  const std::string dir = gc2cl_cache_dir();
-  if (dir.empty()) return "";
-  std::uint64_t h = fnv1a(k_fnv_offset, k_format);
-  h = fnv1a(fnv1a(fnv1a(h, gc2cl_version()), path), bytes);
-  char name[48];
-  std::snprintf(name, sizeof name, "target-%016llx.profile", static_cast<unsigned long long>(h));
-  return (std::filesystem::path(dir) / name).string();
+  const std::uint64_t h = fnv1a(fnv1a(fnv1a(fnv1a(k_fnv_offset, k_format), gc2cl_version()), path), bytes);
+  return cache_entry_path("target", h, ".profile");
 }
 
 }  // namespace
