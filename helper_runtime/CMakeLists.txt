@@ -16,6 +16,7 @@ add_library(gc2cl_runtime_core STATIC
   src/pointer_table.cc
   src/profile_stats.cc
   src/runtime_config.cc
+  src/worker_pinning.cc
 )
 target_include_directories(gc2cl_runtime_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -279,6 +279,19 @@ struct Accum {
   std::vector<double> cycle_ms, kernel_ms, host_ms, first_ms, cpu_ms, run_median_ms;
 };
 
+// Whether the OpenCL children run PoCL's workers pinned (decided by the runtime's rule, here in
+// the parent before it makes any OpenCL call of its own; children inherit POCL_AFFINITY).
+std::string pinning_note()
+{
+#if FRENET_HAVE_TRANSLATED
+  std::string why;
+  const bool pinned = gc2cl::prepare_pocl_workers(&why);
+  return std::string(", PoCL workers ") + (pinned ? "pinned" : "not pinned") + " (" + why + ")";
+#else
+  return "";
+#endif
+}
+
 std::string machine_line()
 {
   double load[3] = {0, 0, 0};
@@ -286,7 +299,7 @@ std::string machine_line()
   char text[128];
   std::snprintf(text, sizeof text, "%ld cores, load %.2f %.2f %.2f", sysconf(_SC_NPROCESSORS_ONLN),
                 load[0], load[1], load[2]);
-  return text;
+  return text + pinning_note();
 }
 
 // baseline_median_ms: the baseline's median at the same candidate count in the same run (0: none).

@@ -4,6 +4,12 @@
 #include "frenet_baseline.h"
 #include "handwritten_planner.h"
 
+// Linked with a gc2cl translation (not the CUDA export's emulation): the runtime is there.
+#if __has_include("opencl_helper.h")
+#include "opencl_helper.h"
+#define FRENET_HAVE_GC2CL_RUNTIME 1
+#endif
+
 namespace frenet {
 
 #if FRENET_HAVE_TRANSLATED
@@ -17,6 +23,12 @@ std::unique_ptr<Planner> make_variant(const std::string& name, std::string& erro
   unavailable = false;
   if (name == "baseline") return make_entry_point_planner(&frenet_baseline);
   if (name == "handwritten") {
+#ifdef FRENET_HAVE_GC2CL_RUNTIME
+    // The hand port runs with the PoCL settings the runtime gives translated code (its CPU
+    // workers pinned, unless GC2CL_PIN_WORKERS=0), so the comparison is of the code, not of
+    // where Linux puts PoCL's threads.
+    gc2cl::prepare_pocl_workers();
+#endif
     auto planner = make_handwritten_planner(error);
     unavailable = planner == nullptr && error.rfind("no OpenCL", 0) == 0;
     return planner;

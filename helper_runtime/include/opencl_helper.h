@@ -214,9 +214,18 @@ struct RuntimeInfo {
   // The device's memory is the host's (CL_DEVICE_HOST_UNIFIED_MEMORY, GC2CL_HOST_MAPPED not 0): a
   // copy while nothing is queued is a memcpy through a mapping of the buffer, not a command.
   bool host_mapped = false;
+  // PoCL's CPU workers run pinned, worker i on CPU i (POCL_AFFINITY=1, set by the runtime unless
+  // GC2CL_PIN_WORKERS=0, the user set POCL_AFFINITY, or the affinity mask lacks one of those CPUs).
+  bool workers_pinned = false;
+  std::string pinning;  // why, in a few words
   std::string build_options;
 };
 cudaError_t runtime_info(RuntimeInfo* info);
+
+// What the runtime does before its first OpenCL call, for a program that makes OpenCL calls of its
+// own before or beside it: sets POCL_AFFINITY=1 where the runtime would pin PoCL's workers.
+// Returns whether they will be pinned; `reason` (optional) says why. Decided once per process.
+bool prepare_pocl_workers(std::string* reason = nullptr);
 
 // Builds (if needed) and writes the program's device binary to `path` (the NAME.pocl/NAME.clbin
 // that GC2CL_PROGRAM_BINARY=1 loads). GC2CL_SAVE_BINARY=1 does this automatically after each

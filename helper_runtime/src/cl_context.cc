@@ -5,6 +5,7 @@
 
 #include "cl_errors.h"
 #include "error_state.h"
+#include "worker_pinning.h"
 
 namespace gc2cl {
 namespace {
@@ -45,6 +46,7 @@ std::vector<cl_device_id> platform_devices(cl_platform_id p) {
 }
 
 cudaError_t select_platform(const RuntimeConfig& config, cl_platform_id* out) {
+  apply_worker_pinning(config.pin_workers);  // PoCL starts its workers in the first OpenCL call
   cl_uint n = 0;
   cl_int err = clGetPlatformIDs(0, nullptr, &n);
   if (err != CL_SUCCESS || n == 0) {

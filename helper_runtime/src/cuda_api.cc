@@ -7,6 +7,7 @@
 #include "opencl_helper.h"
 #include "profile_stats.h"
 #include "runtime.h"
+#include "worker_pinning.h"
 
 using gc2cl::Runtime;
 
@@ -163,9 +164,26 @@ cudaError_t runtime_info(RuntimeInfo* info) {
   info->wait = rt.config().wait;
   info->profiling = rt.setup().profiling;
   info->host_mapped = rt.config().host_mapped && rt.setup().host_unified_memory;
+  const WorkerPinning& pinning = apply_worker_pinning(rt.config().pin_workers);
+  info->workers_pinned = pinning.pinned;
+  info->pinning = pinning.reason;
   info->build_options = rt.programs().base_options();
   if (!rt.config().extra_build_options.empty()) info->build_options += " " + rt.config().extra_build_options;
   return cudaSuccess;
+}
+
+bool prepare_pocl_workers(std::string* reason) {
+  RuntimeConfig config;
+  std::string error;
+  const bool valid = read_runtime_config([](const char* n) -> const char* { return std::getenv(n); }, &config, &error);
+  // An invalid GC2CL_* value is the runtime's error to report at initialisation; pin nothing here.
+  if (!valid) {
+    if (reason) *reason = error;
+    return false;
+  }
+  const WorkerPinning& pinning = apply_worker_pinning(config.pin_workers);
+  if (reason) *reason = pinning.reason;
+  return pinning.pinned;
 }
 
 cudaError_t save_program_binary(const ProgramRef& program, const char* path) {

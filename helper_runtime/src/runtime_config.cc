@@ -69,7 +69,8 @@ bool read_runtime_config(EnvLookup lookup, RuntimeConfig* config, std::string* e
   } flags[] = {{"GC2CL_PROFILE", &c.profile},
                {"GC2CL_PROGRAM_BINARY", &c.program_binary},
                {"GC2CL_SAVE_BINARY", &c.save_binary},
-               {"GC2CL_HOST_MAPPED", &c.host_mapped}};
+               {"GC2CL_HOST_MAPPED", &c.host_mapped},
+               {"GC2CL_PIN_WORKERS", &c.pin_workers}};
   for (const auto& f : flags) {
     if (const char* v = lookup(f.name)) {
       if (!parse_flag(v, f.field)) {

@@ -23,6 +23,8 @@ struct RuntimeConfig {
   // GC2CL_HOST_MAPPED=0 keeps every copy on the queue even where the device's memory is the
   // host's (CL_DEVICE_HOST_UNIFIED_MEMORY), where idle-queue copies are otherwise a memcpy.
   bool host_mapped = true;
+  // GC2CL_PIN_WORKERS=0 leaves PoCL's CPU worker threads unpinned (worker_pinning.h).
+  bool pin_workers = true;
   size_t buffer_pool_mb = 256;  // GC2CL_BUFFER_POOL_MB: freed device memory kept for reuse (0 = none)
 };
 

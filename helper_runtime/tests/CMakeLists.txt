@@ -16,6 +16,7 @@ add_executable(gc2cl_runtime_unit_tests
   pointer_table_test.cc
   profile_stats_test.cc
   runtime_config_test.cc
+  worker_pinning_test.cc
 )
 target_include_directories(gc2cl_runtime_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src
                            $<TARGET_PROPERTY:OpenCL::OpenCL,INTERFACE_INCLUDE_DIRECTORIES>)

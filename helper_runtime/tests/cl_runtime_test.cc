@@ -2,7 +2,14 @@
 // error paths, device selection calls, reset.
 #include <catch2/catch.hpp>
 
+#include <dirent.h>
+#include <sched.h>
+
+#include <CL/cl.h>
+
+#include <cstdlib>
 #include <cstring>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,6 +36,60 @@ TEST_CASE("runtime initialises lazily and reports what it chose", "[cl][runtime]
   CHECK(cudaSetDevice(count) == cudaErrorNotSupported);  // already initialised on device 0
   CHECK(cudaGetLastError() == cudaErrorNotSupported);
   CHECK(cudaGetLastError() == cudaSuccess);
+}
+
+namespace {
+// The CPUs each thread of this process may run on, for the threads bound to exactly one CPU.
+std::set<int> single_cpu_threads() {
+  std::set<int> cpus;
+  DIR* dir = opendir("/proc/self/task");
+  if (!dir) return cpus;
+  while (dirent* entry = readdir(dir)) {
+    const int tid = std::atoi(entry->d_name);
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (tid <= 0 || sched_getaffinity(tid, sizeof set, &set) != 0 || CPU_COUNT(&set) != 1) continue;
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+      if (CPU_ISSET(cpu, &set)) cpus.insert(cpu);
+  }
+  closedir(dir);
+  return cpus;
+}
+
+cl_uint first_device_compute_units() {
+  cl_platform_id platform = nullptr;
+  cl_device_id device = nullptr;
+  cl_uint units = 0;
+  if (clGetPlatformIDs(1, &platform, nullptr) == CL_SUCCESS &&
+      clGetDeviceIDs(platform, CL_DEVICE_TYPE_ALL, 1, &device, nullptr) == CL_SUCCESS)
+    clGetDeviceInfo(device, CL_DEVICE_MAX_COMPUTE_UNITS, sizeof units, &units, nullptr);
+  return units;
+}
+}  // namespace
+
+TEST_CASE("PoCL's CPU workers run pinned, worker i on CPU i", "[cl][runtime][pinning]") {
+  ScopedEnv env({});
+  gc2cl::RuntimeInfo info;
+  REQUIRE(gc2cl::runtime_info(&info) == cudaSuccess);
+  INFO("platform " << info.platform_name << ", pinning: " << info.pinning);
+  if (info.platform_name.find("Portable Computing Language") == std::string::npos) {
+    CHECK_FALSE(info.pinning.empty());
+    return;  // POCL_AFFINITY means nothing to another implementation
+  }
+  cpu_set_t mask;
+  CPU_ZERO(&mask);
+  REQUIRE(sched_getaffinity(0, sizeof mask, &mask) == 0);
+  const cl_uint workers = first_device_compute_units();
+  REQUIRE(workers >= 1);
+  bool mask_has_workers_cpus = true;
+  for (cl_uint cpu = 0; cpu < workers; ++cpu) mask_has_workers_cpus = mask_has_workers_cpus && CPU_ISSET(cpu, &mask);
+  if (info.pinning.rfind("POCL_AFFINITY=", 0) == 0) return;  // the user's choice, passed through
+  // Otherwise the runtime decided: pinned exactly where PoCL can pin every worker.
+  REQUIRE(info.workers_pinned == mask_has_workers_cpus);
+  if (!info.workers_pinned) return;
+  // PoCL honoured it: each worker's thread is bound to its own CPU.
+  const std::set<int> bound = single_cpu_threads();
+  for (cl_uint cpu = 0; cpu < workers; ++cpu) CHECK(bound.count(static_cast<int>(cpu)) == 1);
 }
 
 TEST_CASE("cudaMalloc of pointer-to-array types, all copy kinds, offsets", "[cl][memory]") {

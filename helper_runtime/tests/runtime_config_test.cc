@@ -27,13 +27,14 @@ TEST_CASE("defaults with an empty environment", "[config]") {
   CHECK_FALSE(c.program_binary);
   CHECK_FALSE(c.save_binary);
   CHECK(c.buffer_pool_mb == 256);
+  CHECK(c.pin_workers);
 }
 
 TEST_CASE("every switch is read", "[config]") {
   g_env = {{"GC2CL_PLATFORM", "Portable"}, {"GC2CL_DEVICE", "1"},        {"GC2CL_CLUSTERS", "4"},
            {"GC2CL_WAIT", "poll"},         {"GC2CL_PROFILE", "1"},       {"GC2CL_KERNEL_DIR", "/k"},
            {"GC2CL_PROGRAM_BINARY", "1"},  {"GC2CL_SAVE_BINARY", "yes"}, {"GC2CL_BUILD_OPTIONS", "-cl-fast-relaxed-math"},
-           {"GC2CL_BUFFER_POOL_MB", "0"}};
+           {"GC2CL_BUFFER_POOL_MB", "0"},  {"GC2CL_PIN_WORKERS", "0"}};
   gc2cl::RuntimeConfig c;
   std::string error;
   REQUIRE(gc2cl::read_runtime_config(fake_getenv, &c, &error));
@@ -47,6 +48,7 @@ TEST_CASE("every switch is read", "[config]") {
   CHECK(c.save_binary);
   CHECK(c.extra_build_options == "-cl-fast-relaxed-math");
   CHECK(c.buffer_pool_mb == 0);
+  CHECK_FALSE(c.pin_workers);
 }
 
 TEST_CASE("invalid values are errors naming the variable", "[config]") {
@@ -61,6 +63,7 @@ TEST_CASE("invalid values are errors naming the variable", "[config]") {
       {"GC2CL_WAIT", "sleep", "GC2CL_WAIT='sleep' is invalid (expected block or poll)"},
       {"GC2CL_DEVICE", "x", "GC2CL_DEVICE='x' is invalid (expected a device index)"},
       {"GC2CL_PROFILE", "maybe", "GC2CL_PROFILE='maybe' is invalid (expected 1 or 0)"},
+      {"GC2CL_PIN_WORKERS", "auto", "GC2CL_PIN_WORKERS='auto' is invalid (expected 1 or 0)"},
       {"GC2CL_BUFFER_POOL_MB", "lots", "GC2CL_BUFFER_POOL_MB='lots' is invalid (expected a size in MiB from 0 to 1048576)"},
   };
   for (const Case& c : cases) {
