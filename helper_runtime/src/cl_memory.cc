@@ -233,6 +233,14 @@ cudaError_t ClStream::write_args(cl_mem dst, const void* src, size_t bytes) {
 }
 
 cudaError_t ClStream::read(BufferHandle src, size_t offset, void* dst, size_t bytes) {
+  // Where device memory is the host's, a read after commands waits for the queue and copies from
+  // the mapping: CUDA's cudaMemcpy waits for the whole stream anyway, and the read command it saves
+  // costs a round trip through the implementation's workers (PoCL wakes every worker for each
+  // command). Frenet's host part per cycle: 0.086-0.089 -> 0.062-0.076 ms (docs/performance.md).
+  if (m_host_mapped && !queue_idle()) {
+    const cudaError_t e = drain("cudaMemcpy DeviceToHost");
+    if (e != cudaSuccess) return e;
+  }
   if (unsigned char* host = idle_mapping(static_cast<cl_mem>(src))) {
     const auto t0 = std::chrono::steady_clock::now();
     std::memcpy(dst, host + offset, bytes);
