@@ -37,15 +37,29 @@ WorkerPinning decide_worker_pinning(EnvLookup lookup, bool enabled, const std::v
     p.reason = "GC2CL_PIN_WORKERS=0";
     return p;
   }
-  // PoCL starts max(POCL_MAX_PTHREAD_COUNT or its core count, POCL_PTHREAD_MIN_THREADS) workers;
-  // its core count never exceeds the online CPUs.
-  const long max_threads = pocl_int(lookup, "POCL_MAX_PTHREAD_COUNT", static_cast<long>(online_cpus));
+  long usable = 0;  // CPUs in the affinity mask
+  for (bool a : allowed) usable += a ? 1 : 0;
+  if (usable == 0) {
+    p.reason = "the process's affinity mask could not be read";
+    return p;
+  }
+  // PoCL starts max(POCL_MAX_PTHREAD_COUNT or its CPU count, POCL_PTHREAD_MIN_THREADS) workers. Its
+  // CPU count is hwloc's, which holds the CPUs the process may use (at most the online ones).
+  const long cpus = usable < static_cast<long>(online_cpus) ? usable : static_cast<long>(online_cpus);
+  const long max_threads = pocl_int(lookup, "POCL_MAX_PTHREAD_COUNT", cpus);
   const long min_threads = pocl_int(lookup, "POCL_PTHREAD_MIN_THREADS", 1);
   if (max_threads < 0 || min_threads < 0) {
     p.reason = "POCL_MAX_PTHREAD_COUNT or POCL_PTHREAD_MIN_THREADS is not a number";
     return p;
   }
   const long workers = max_threads > min_threads ? max_threads : min_threads;
+  if (workers < usable) {
+    // Worker i goes to CPU i: fewer workers than usable CPUs would confine the process to the first
+    // ones, and every process run that way (one PoCL thread per job, say) to the same CPUs.
+    p.reason = std::to_string(workers) + (workers == 1 ? " worker" : " workers") + " for " + std::to_string(usable) +
+               " CPUs: pinning would confine the process to CPUs 0-" + std::to_string(workers - 1);
+    return p;
+  }
   for (long cpu = 0; cpu < workers; ++cpu) {
     if (static_cast<size_t>(cpu) >= allowed.size() || !allowed[static_cast<size_t>(cpu)]) {
       p.reason = "CPU " + std::to_string(cpu) + " is outside the process's affinity mask, and PoCL would pin worker " +

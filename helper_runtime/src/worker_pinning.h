@@ -21,9 +21,10 @@ struct WorkerPinning {
 };
 
 // Pure: from GC2CL_PIN_WORKERS (`enabled`), PoCL's own variables, the CPUs the process may run on
-// (`allowed[i]`: CPU i is in its affinity mask) and the number of online CPUs. Pins only where each
-// CPU PoCL would pin a worker to is one the process may use (pthread_setaffinity_np failing inside
-// PoCL aborts the process).
+// (`allowed[i]`: CPU i is in its affinity mask) and the number of online CPUs. Pins only where the
+// process may use exactly CPUs 0 to N-1 for PoCL's N workers: a CPU outside the mask would make
+// pthread_setaffinity_np fail inside PoCL, which aborts the process, and fewer workers than usable
+// CPUs would confine the process to the first ones.
 WorkerPinning decide_worker_pinning(EnvLookup lookup, bool enabled, const std::vector<bool>& allowed,
                                     unsigned online_cpus);
 

@@ -81,11 +81,13 @@ TEST_CASE("PoCL's CPU workers run pinned, worker i on CPU i", "[cl][runtime][pin
   REQUIRE(sched_getaffinity(0, sizeof mask, &mask) == 0);
   const cl_uint workers = first_device_compute_units();
   REQUIRE(workers >= 1);
-  bool mask_has_workers_cpus = true;
-  for (cl_uint cpu = 0; cpu < workers; ++cpu) mask_has_workers_cpus = mask_has_workers_cpus && CPU_ISSET(cpu, &mask);
-  if (info.pinning.rfind("POCL_AFFINITY=", 0) == 0) return;  // the user's choice, passed through
-  // Otherwise the runtime decided: pinned exactly where PoCL can pin every worker.
-  REQUIRE(info.workers_pinned == mask_has_workers_cpus);
+  // The process may use exactly CPUs 0 .. workers-1.
+  bool mask_is_workers_cpus = CPU_COUNT(&mask) == static_cast<int>(workers);
+  for (cl_uint cpu = 0; cpu < workers; ++cpu) mask_is_workers_cpus = mask_is_workers_cpus && CPU_ISSET(cpu, &mask);
+  // The user's choice, passed through.
+  if (info.pinning.rfind("POCL_AFFINITY=", 0) == 0 || info.pinning == "GC2CL_PIN_WORKERS=0") return;
+  // Otherwise the runtime decided: pinned exactly where pinning confines no worker further.
+  REQUIRE(info.workers_pinned == mask_is_workers_cpus);
   if (!info.workers_pinned) return;
   // PoCL honoured it: each worker's thread is bound to its own CPU.
   const std::set<int> bound = single_cpu_threads();

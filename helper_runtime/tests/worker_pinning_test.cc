@@ -69,12 +69,27 @@ TEST_CASE("not pinned where PoCL would pin a worker outside the affinity mask", 
   g_env.clear();
   p = gc2cl::decide_worker_pinning(fake_getenv, true, {}, 2);
   CHECK_FALSE(p.pinned);
+  CHECK(p.reason == "the process's affinity mask could not be read");
 }
 
-TEST_CASE("fewer workers than CPUs need only the CPUs they are pinned to", "[pinning]") {
-  // As frenet_bench --cores-per-cluster 1 --clusters 1 runs PoCL: one worker, on CPU 0.
+TEST_CASE("fewer workers than usable CPUs are not pinned", "[pinning]") {
+  // One PoCL thread per process (as frenet_bench --cores-per-cluster 1 --clusters 1 runs it):
+  // pinned, every such process would share CPU 0.
   g_env = {{"POCL_MAX_PTHREAD_COUNT", "1"}};
-  const gc2cl::WorkerPinning p = gc2cl::decide_worker_pinning(fake_getenv, true, {true, false}, 2);
+  gc2cl::WorkerPinning p = gc2cl::decide_worker_pinning(fake_getenv, true, k_cpus_0_1, 2);
+  CHECK_FALSE(p.pinned);
+  CHECK(p.reason == "1 worker for 2 CPUs: pinning would confine the process to CPUs 0-0");
+  // A mask of exactly the workers' CPUs is pinned: nothing is confined further.
+  p = gc2cl::decide_worker_pinning(fake_getenv, true, {true, false}, 2);
   CHECK(p.pinned);
   CHECK(p.reason == "worker i on CPU i, for 1 worker");
+  g_env.clear();
+  // taskset -c 0,1 on 4 CPUs: PoCL (hwloc) counts the 2 usable ones, which pinning keeps.
+  p = gc2cl::decide_worker_pinning(fake_getenv, true, {true, true, false, false}, 4);
+  CHECK(p.pinned);
+  CHECK(p.reason == "worker i on CPU i, for 2 workers");
+  g_env = {{"POCL_MAX_PTHREAD_COUNT", "2"}};
+  p = gc2cl::decide_worker_pinning(fake_getenv, true, {true, true, true, true}, 4);
+  CHECK_FALSE(p.pinned);
+  CHECK(p.reason == "2 workers for 4 CPUs: pinning would confine the process to CPUs 0-1");
 }
