@@ -7,6 +7,7 @@ set(GC2CL_DEVICE_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/device CACHE INTERNAL
 
 add_library(gc2cl_runtime_core STATIC
   src/address_space.cc
+  src/block_structure_scan.cc
   src/cl_errors.cc
   src/cuda_error_names.cc
   src/device_memory.cc

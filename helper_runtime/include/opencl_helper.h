@@ -227,6 +227,17 @@ cudaError_t runtime_info(RuntimeInfo* info);
 // Returns whether they will be pinned; `reason` (optional) says why. Decided once per process.
 bool prepare_pocl_workers(std::string* reason = nullptr);
 
+// The NDRange the newest gc2cl::launch was enqueued with, as the runtime chose it: over
+// sub-devices, a kernel that observes nothing but its global index may run narrower work-groups
+// than its CUDA block (helper_runtime/README.md, "Narrower work-groups over sub-devices").
+// All sizes 1 before the first launch.
+struct LaunchGeometry {
+  unsigned work_dim = 1;
+  size_t global[3] = {1, 1, 1};
+  size_t local[3] = {1, 1, 1};
+};
+LaunchGeometry last_launch_geometry();
+
 // Builds (if needed) and writes the program's device binary to `path` (the NAME.pocl/NAME.clbin
 // that GC2CL_PROGRAM_BINARY=1 loads). GC2CL_SAVE_BINARY=1 does this automatically after each
 // source build, beside the .cl file (or in GC2CL_KERNEL_DIR).

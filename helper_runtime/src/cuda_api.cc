@@ -172,6 +172,19 @@ cudaError_t runtime_info(RuntimeInfo* info) {
   return cudaSuccess;
 }
 
+LaunchGeometry last_launch_geometry() {
+  Runtime& rt = Runtime::instance();
+  Lock lock(rt.mutex());
+  const NdRange& r = rt.last_launch();
+  LaunchGeometry g;
+  g.work_dim = r.work_dim;
+  for (int d = 0; d < 3; ++d) {
+    g.global[d] = r.global[d];
+    g.local[d] = r.local[d];
+  }
+  return g;
+}
+
 bool prepare_pocl_workers(std::string* reason) {
   RuntimeConfig config;
   std::string error;

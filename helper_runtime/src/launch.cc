@@ -165,6 +165,9 @@ void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block
   static std::vector<cl_mem> uses;
   uses.clear();
   if (set_args(rt, *k, args, &staged, &uses) != cudaSuccess) return;
+  const unsigned queues = static_cast<unsigned>(rt.setup().queues.size());
+  if (k->may_narrow) narrow_for_clusters(&range, queues);
+  rt.note_launch(range);
   if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str(), uses) != cudaSuccess) return;
   for (const StagedArg& st : staged) {
     if (rt.stream().copy(st.copy, 0, st.parent, st.offset, st.bytes) != cudaSuccess) return;

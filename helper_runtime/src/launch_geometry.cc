@@ -29,6 +29,17 @@ void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks) {
   }
 }
 
+bool narrow_for_clusters(NdRange* range, unsigned parts) {
+  if (parts < 2 || range->local[1] != 1 || range->local[2] != 1) return false;
+  bool narrowed = false;
+  while (range->global[0] / range->local[0] < size_t(16) * parts && range->local[0] % 2 == 0 &&
+         range->local[0] / 2 >= 32) {
+    range->local[0] /= 2;
+    narrowed = true;
+  }
+  return narrowed;
+}
+
 bool chunks_fit_size_t(const Chunk* chunks, unsigned parts, unsigned address_bits) {
   if (address_bits >= 64) return true;
   const uint64_t limit = (uint64_t(1) << address_bits) - 1;

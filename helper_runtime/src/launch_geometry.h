@@ -35,6 +35,15 @@ struct Chunk {
 // Writes `parts` chunks to `chunks` (capacity >= parts).
 void split_dim0(const NdRange& range, unsigned parts, Chunk* chunks);
 
+// For a kernel that observes only its global index (block_structure_scan.h): halves local[0] while
+// the launch has fewer than 16 work-groups per sub-device and the halved size stays a whole number
+// of at least 32 (global[0] is unchanged, so is every global index and the grid stride). Few wide
+// work-groups share out unevenly over the sub-devices: GPU Coder's 512-wide blocks give the Frenet
+// case 8 at 4,000 candidates, 4 a sub-device. Only blocks of one dimension (local[1] = local[2] = 1)
+// are narrowed: mwGetGlobalThreadIndex linearises the block, which narrowing x would reorder.
+// Returns whether it narrowed.
+bool narrow_for_clusters(NdRange* range, unsigned parts);
+
 // Whether every enqueued chunk's offset + size stays within a device size_t of `address_bits` (32 or
 // 64): the encoded offsets grow with (sub-devices x work-groups x block size).
 bool chunks_fit_size_t(const Chunk* chunks, unsigned parts, unsigned address_bits);

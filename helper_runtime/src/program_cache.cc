@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "block_structure_scan.h"
 #include "cl_errors.h"
 #include "error_state.h"
 
@@ -211,6 +212,7 @@ cudaError_t ProgramCache::load(const ProgramRef& ref, Program* out) {
     out->label = found;
     out->origin = "source " + found;
   }
+  out->only_global_index = observes_only_global_index(source);
   const char* text = source.c_str();
   const size_t length = source.size();
   cl_program p = clCreateProgramWithSource(m_context, 1, &text, &length, &err);
@@ -288,6 +290,17 @@ cudaError_t ProgramCache::kernel(const ProgramRef& ref, const char* name, Kernel
     clGetKernelInfo(kernel, CL_KERNEL_NUM_ARGS, sizeof entry->num_args, &entry->num_args, nullptr);
     entry->packed.assign(entry->num_args, nullptr);
     entry->packed_size.assign(entry->num_args, 0);
+    if (p->only_global_index) {
+      cl_ulong local_bytes = 0;
+      size_t required[3] = {0, 0, 0};
+      entry->may_narrow =
+          clGetKernelWorkGroupInfo(kernel, m_devices[0], CL_KERNEL_LOCAL_MEM_SIZE, sizeof local_bytes, &local_bytes,
+                                   nullptr) == CL_SUCCESS &&
+          local_bytes == 0 &&
+          clGetKernelWorkGroupInfo(kernel, m_devices[0], CL_KERNEL_COMPILE_WORK_GROUP_SIZE, sizeof required, required,
+                                   nullptr) == CL_SUCCESS &&
+          required[0] == 0;
+    }
     k = p->kernels.emplace(name, std::move(entry)).first;
   }
   m_fast.emplace(fast, k->second.get());

@@ -24,6 +24,9 @@ struct KernelEntry {
   // a packed struct's bytes, or the staged copy of a sub-array at a misaligned offset (launch.cc).
   std::vector<cl_mem> packed;
   std::vector<size_t> packed_size;
+  // The kernel observes only its global index (its program's source says so, block_structure_scan.h;
+  // no __local arguments, no required work-group size): a launch over sub-devices may narrow it.
+  bool may_narrow = false;
 };
 
 // The folders searched for .cl and binary files, in order (for diagnostics and tests).
@@ -51,6 +54,7 @@ class ProgramCache {
     cl_program program = nullptr;
     std::string label;   // path or "embedded source"
     std::string origin;  // source / binary / embedded
+    bool only_global_index = false;  // from the source; a binary's cannot be read
     std::unordered_map<std::string, std::unique_ptr<KernelEntry>> kernels;
   };
   struct FastKey {

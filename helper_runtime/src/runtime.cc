@@ -58,6 +58,7 @@ cudaError_t Runtime::initialize() {
 }
 
 void Runtime::shutdown() {
+  m_last_launch = NdRange();
   if (m_ready) {
     m_stream->synchronize();
     m_managed.clear();

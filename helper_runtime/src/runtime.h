@@ -11,6 +11,7 @@
 #include "cl_context.h"
 #include "cl_memory.h"
 #include "device_memory.h"
+#include "launch_geometry.h"
 #include "managed_memory.h"
 #include "program_cache.h"
 #include "runtime_config.h"
@@ -42,6 +43,9 @@ class Runtime {
   int device_override = -1;
   // Printed at exit when profiling.
   void at_exit();
+  // The NDRange of the newest launch, as enqueued (for gc2cl::last_launch_geometry).
+  void note_launch(const NdRange& range) { m_last_launch = range; }
+  const NdRange& last_launch() const { return m_last_launch; }
 
  private:
   Runtime() = default;
@@ -60,6 +64,7 @@ class Runtime {
   std::unique_ptr<DeviceMemory> m_memory;
   std::unique_ptr<ProgramCache> m_programs;
   ManagedMemory m_managed;
+  NdRange m_last_launch;
 };
 
 }  // namespace gc2cl

@@ -9,6 +9,7 @@ if(NOT TARGET Catch2::Catch2)
 endif()
 
 add_executable(gc2cl_runtime_unit_tests
+  block_structure_scan_test.cc
   cl_errors_test.cc
   device_memory_test.cc
   fp16_host_test.cc

@@ -109,6 +109,40 @@ std::string scratch_dir() {
 
 }  // namespace
 
+TEST_CASE("over sub-devices a kernel that observes only its global index runs in narrower work-groups",
+          "[cl][clusters][narrow]") {
+  const gc2cl::ProgramRef program{"global_index_only.cl", nullptr};
+  const int n = 2000;
+  for (const char* clusters : {"1", "2"}) {
+    ScopedEnv env({{"GC2CL_CLUSTERS", clusters}});
+    double* d = nullptr;
+    REQUIRE(cudaMalloc(&d, n * sizeof(double)) == cudaSuccess);
+    REQUIRE(cudaMemset(d, 0, n * sizeof(double)) == cudaSuccess);
+    // 4 GPU-Coder-wide blocks of 512 (2,048 work-items for 2,000 elements).
+    gc2cl::launch(program, "square_index", dim3(4U), dim3(512U),
+                  {gc2cl::global_arg(d), gc2cl::scalar_arg<int>(n)});
+    REQUIRE(cudaGetLastError() == cudaSuccess);
+    std::vector<double> out(n, -1.0);
+    REQUIRE(cudaMemcpy(out.data(), d, n * sizeof(double), cudaMemcpyDeviceToHost) == cudaSuccess);
+    for (int i = 0; i < n; ++i) REQUIRE(out[i] == static_cast<double>(i) * i);
+    const gc2cl::LaunchGeometry g = gc2cl::last_launch_geometry();
+    CHECK(g.global[0] == 2048);
+    // Whole device: the CUDA block. Two sub-devices: halved until 16 work-groups each (64 wide).
+    CHECK(g.local[0] == (std::string(clusters) == "1" ? 512U : 64U));
+    REQUIRE(cudaFree(d) == cudaSuccess);
+  }
+  // A program that can see its block structure keeps the CUDA block (test_kernels.cl has
+  // mwGetThreadIndexWithinBlock, and includes a header of its own).
+  ScopedEnv env({{"GC2CL_CLUSTERS", "2"}});
+  double* x = nullptr;
+  REQUIRE(cudaMalloc(&x, 1024 * sizeof(double)) == cudaSuccess);
+  gc2cl::launch(k_test_program, "scale", dim3(2U), dim3(512U),
+                {gc2cl::global_arg(x), gc2cl::scalar_arg<double>(2.0), gc2cl::scalar_arg<int>(1024)});
+  REQUIRE(cudaDeviceSynchronize() == cudaSuccess);
+  CHECK(gc2cl::last_launch_geometry().local[0] == 512U);
+  REQUIRE(cudaFree(x) == cudaSuccess);
+}
+
 TEST_CASE("GC2CL_CLUSTERS=2 spreads launches over two sub-devices with identical results", "[cl][clusters]") {
   std::vector<double> one, two;
   {
