@@ -88,6 +88,7 @@ struct WorkerResult {
   double cpu_ms = 0.0;         // process CPU time per timed cycle
   std::vector<double> cycle_ms;
   std::vector<double> kernel_ms;  // empty for the baseline
+  std::string pinning;            // "pinned (why)" / "unpinned (why)"; empty for the baseline
   std::string error;
 };
 
@@ -166,6 +167,15 @@ int run_worker(const std::string& variant, long long candidates, int cycles)
     state = out.next;
   }
   r.cpu_ms = (process_cpu_seconds() - cpu0 - cpu_profile) * 1e3 / cycles;
+#if FRENET_HAVE_TRANSLATED
+  // Each child decides for itself (its POCL_MAX_PTHREAD_COUNT differs from configuration to
+  // configuration); the decision was made before the variant's first OpenCL call.
+  if (variant != "baseline") {
+    std::string why;
+    const bool pinned = gc2cl::prepare_pocl_workers(&why);
+    std::printf("pinning %s (%s)\n", pinned ? "pinned" : "unpinned", why.c_str());
+  }
+#endif
   std::printf("first_call_ms %.6f\ncpu_ms %.6f\ncycle_ms", r.first_call_ms, r.cpu_ms);
   for (double v : r.cycle_ms) std::printf(" %.6f", v);
   std::printf("\nkernel_ms");
@@ -253,6 +263,8 @@ bool run_child(const Config& c, int cycles, WorkerResult& r)
       while (ls >> v) r.cycle_ms.push_back(v);
     } else if (key == "kernel_ms") {
       while (ls >> v) r.kernel_ms.push_back(v);
+    } else if (key == "pinning") {
+      r.pinning = line.substr(8);
     } else if (key == "error") {
       r.error = line.substr(6);
     }
@@ -277,20 +289,8 @@ double quantile(std::vector<double> v, double q)
 
 struct Accum {
   std::vector<double> cycle_ms, kernel_ms, host_ms, first_ms, cpu_ms, run_median_ms;
+  std::string pinning;  // the children's PoCL worker pinning, as they reported it ("" for none)
 };
-
-// Whether the OpenCL children run PoCL's workers pinned (decided by the runtime's rule, here in
-// the parent before it makes any OpenCL call of its own; children inherit POCL_AFFINITY).
-std::string pinning_note()
-{
-#if FRENET_HAVE_TRANSLATED
-  std::string why;
-  const bool pinned = gc2cl::prepare_pocl_workers(&why);
-  return std::string(", PoCL workers ") + (pinned ? "pinned" : "not pinned") + " (" + why + ")";
-#else
-  return "";
-#endif
-}
 
 std::string machine_line()
 {
@@ -299,7 +299,7 @@ std::string machine_line()
   char text[128];
   std::snprintf(text, sizeof text, "%ld cores, load %.2f %.2f %.2f", sysconf(_SC_NPROCESSORS_ONLN),
                 load[0], load[1], load[2]);
-  return text + pinning_note();
+  return text;
 }
 
 // baseline_median_ms: the baseline's median at the same candidate count in the same run (0: none).
@@ -320,6 +320,14 @@ void print_result(const Options& opt, const Config& c, const Accum& a, double ba
       std::printf(",\"kernel_ms\":%.4f,\"host_overhead_ms\":%.4f", quantile(a.kernel_ms, 0.5),
                   quantile(a.host_ms, 0.5));
     }
+    if (!a.pinning.empty()) {
+      std::string text;
+      for (char ch : a.pinning) {
+        if (ch == '"' || ch == '\\') text += '\\';
+        text += ch;
+      }
+      std::printf(",\"pinning\":\"%s\"", text.c_str());
+    }
     std::printf(",\"run_medians_ms\":[");
     for (size_t i = 0; i < a.run_median_ms.size(); ++i) {
       std::printf("%s%.4f", i ? "," : "", a.run_median_ms[i]);
@@ -335,6 +343,7 @@ void print_result(const Options& opt, const Config& c, const Accum& a, double ba
                   quantile(a.host_ms, 0.5));
     }
     if (baseline_median_ms > 0.0) std::printf("  speed-up %.2fx", baseline_median_ms / med);
+    if (!a.pinning.empty()) std::printf("  workers %s", a.pinning.substr(0, a.pinning.find(' ')).c_str());
     std::printf("\n");
   }
   std::fflush(stdout);
@@ -346,6 +355,7 @@ bool accumulate(const WorkerResult& r, Accum& a)
   a.run_median_ms.push_back(quantile(r.cycle_ms, 0.5));
   a.first_ms.push_back(r.first_call_ms);
   a.cpu_ms.push_back(r.cpu_ms);
+  a.pinning = r.pinning;
   if (r.kernel_ms.size() == r.cycle_ms.size()) {
     for (size_t i = 0; i < r.cycle_ms.size(); ++i) {
       a.kernel_ms.push_back(r.kernel_ms[i]);

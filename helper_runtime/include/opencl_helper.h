@@ -215,7 +215,8 @@ struct RuntimeInfo {
   // copy while nothing is queued is a memcpy through a mapping of the buffer, not a command.
   bool host_mapped = false;
   // PoCL's CPU workers run pinned, worker i on CPU i (POCL_AFFINITY=1, set by the runtime unless
-  // GC2CL_PIN_WORKERS=0, the user set POCL_AFFINITY, or the affinity mask lacks one of those CPUs).
+  // GC2CL_PIN_WORKERS=0, the user set POCL_AFFINITY, or the process may use other CPUs than exactly
+  // 0..N-1 for PoCL's N workers).
   bool workers_pinned = false;
   std::string pinning;  // why, in a few words
   std::string build_options;

@@ -16,11 +16,12 @@ bool exposes_block_structure(const std::string& name) {
       "barrier", "mem_fence", "read_mem_fence", "write_mem_fence", "local", "__local", "get_num_groups",
       "gc2cl_group_id", "gc2cl_num_groups", "gc2cl_chunk_index", "gc2cl_chunk_code", "gc2cl_linear_block_index",
       "mwGetThreadIndexWithinBlock", "mwGetBlockIndex", "mwGetThreadsPerBlock", "mwGetBlocksPerGrid",
-      "mwIsLastBlock", "gc2cl_ballot", "gc2cl_activemask", "gc2cl_any", "gc2cl_all", "async_work_group_copy", "async_work_group_strided_copy", "wait_group_events"};
+      "mwIsLastBlock", "gc2cl_ballot", "gc2cl_activemask", "gc2cl_any", "gc2cl_all", "async_work_group_copy",
+      "async_work_group_strided_copy", "wait_group_events"};
   for (const char* e : exact)
     if (name == e) return true;
   static const char* const prefixes[] = {"get_local_", "get_group_", "get_enqueued_", "work_group_", "sub_group_",
-                                         "gc2cl_shfl", "__shfl", "gc2cl_warp", "gc2cl_block", "gc2cl_shared"};
+                                         "gc2cl_shfl"};
   for (const char* p : prefixes)
     if (starts_with(name, p)) return true;
   return false;

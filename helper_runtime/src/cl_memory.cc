@@ -236,7 +236,7 @@ cudaError_t ClStream::read(BufferHandle src, size_t offset, void* dst, size_t by
   // Where device memory is the host's, a read after commands waits for the queue and copies from
   // the mapping: CUDA's cudaMemcpy waits for the whole stream anyway, and the read command it saves
   // costs a round trip through the implementation's workers (PoCL wakes every worker for each
-  // command). Frenet's host part per cycle: 0.086-0.089 -> 0.062-0.076 ms (docs/performance.md).
+  // command). Frenet's host part per cycle on the whole device: 0.086-0.089 -> 0.062-0.076 ms.
   if (m_host_mapped && !queue_idle()) {
     const cudaError_t e = drain("cudaMemcpy DeviceToHost");
     if (e != cudaSuccess) return e;

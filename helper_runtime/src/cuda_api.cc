@@ -1,6 +1,7 @@
 // The CUDA runtime entry points and gc2cl queries of opencl_helper.h: lock, make sure the runtime
 // is up, delegate. Errors are recorded for cudaGetLastError by the layers below.
 #include <cstdio>
+#include <cstdlib>
 
 #include "cl_context.h"
 #include "error_state.h"
@@ -13,6 +14,7 @@ using gc2cl::Runtime;
 
 namespace {
 using Lock = std::lock_guard<std::mutex>;
+const char* process_env(const char* name) { return std::getenv(name); }
 }  // namespace
 
 cudaError_t cudaMalloc(void** devPtr, size_t size) {
@@ -109,7 +111,7 @@ cudaError_t cudaGetDeviceCount(int* count) {
   *count = 0;
   gc2cl::RuntimeConfig config;
   std::string error;
-  if (!gc2cl::read_runtime_config([](const char* n) -> const char* { return std::getenv(n); }, &config, &error))
+  if (!gc2cl::read_runtime_config(process_env, &config, &error))
     return gc2cl::fail(cudaErrorInitializationError, error);
   return gc2cl::count_cl_devices(config, count);
 }
@@ -188,7 +190,7 @@ LaunchGeometry last_launch_geometry() {
 bool prepare_pocl_workers(std::string* reason) {
   RuntimeConfig config;
   std::string error;
-  const bool valid = read_runtime_config([](const char* n) -> const char* { return std::getenv(n); }, &config, &error);
+  const bool valid = read_runtime_config(process_env, &config, &error);
   // An invalid GC2CL_* value is the runtime's error to report at initialisation; pin nothing here.
   if (!valid) {
     if (reason) *reason = error;
