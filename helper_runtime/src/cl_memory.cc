@@ -111,6 +111,12 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 cudaError_t ClStream::synchronize() { return drain("cudaDeviceSynchronize"); }
 
+cudaError_t ClStream::finish_queued(const char* what) {
+  // Commands are counted only on host-mapped devices; elsewhere the queue is asked.
+  if (m_host_mapped && queue_idle()) return cudaSuccess;
+  return drain(what);
+}
+
 cudaError_t ClStream::drain(const char* what) {
   cudaError_t e = cudaSuccess;
   if (m_multi) {

@@ -66,6 +66,8 @@ class ClStream : public MemoryBackend {
 
   // Waits for everything enqueued so far.
   cudaError_t synchronize();
+  // The same, without an OpenCL call where the stream knows its queue is already drained.
+  cudaError_t finish_queued(const char* what) override;
   // Commands were enqueued on the stream's queue by someone else (a library call).
   void external_commands() { m_external = ++m_seq; }
   // Profiling: completed command times so far (synchronises first).

@@ -48,12 +48,16 @@ cudaError_t DeviceMemory::release(void* device_address) {
     return fail(cudaErrorInvalidDevicePointer,
                 "cudaFree(" + hex(device_address) + "): unknown or already freed device pointer");
   }
+  // CUDA's cudaFree may synchronize, and GPU Coder's entry points free every device array at
+  // their end: waiting here leaves no command queued when the process exits (a command run
+  // while exit() destroys the OpenCL compiler's statics crashed PoCL).
+  const cudaError_t settled = m_backend.finish_queued("cudaFree");
   if (removed.buffer) {
     std::vector<BufferHandle> evicted;
     m_idle.put(removed.size, removed.buffer, &evicted);
     for (BufferHandle b : evicted) m_backend.release_buffer(b);
   }
-  return cudaSuccess;
+  return settled;
 }
 
 cudaError_t DeviceMemory::new_buffer(size_t bytes, BufferHandle* out) {

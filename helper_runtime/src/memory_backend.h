@@ -25,6 +25,8 @@ class MemoryBackend {
   virtual cudaError_t copy(BufferHandle src, size_t src_offset, BufferHandle dst, size_t dst_offset,
                            size_t bytes) = 0;
   virtual cudaError_t fill(BufferHandle dst, size_t offset, unsigned char value, size_t bytes) = 0;
+  // Returns once every command queued so far is complete (cudaFree's implicit synchronization).
+  virtual cudaError_t finish_queued(const char* what) = 0;
 };
 
 }  // namespace gc2cl

@@ -56,6 +56,20 @@ set_tests_properties(runtime.cl.profile_summary_at_exit PROPERTIES
   SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE}
   PASS_REGULAR_EXPRESSION "kernel +scale +3 .*transfer +DtoH +1 .*total: 3 kernels")
 
+# Exit with a launch still queued when the buffers are freed: cudaFree waits for it (PoCL's
+# compiler crashed when that launch ran during exit). The summary must list both kernels.
+add_executable(gc2cl_runtime_exit_after_free exit_after_free_main.cc)
+target_compile_definitions(gc2cl_runtime_exit_after_free PRIVATE
+                           GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
+                           GC2CL_TEST_POCL_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/exit_after_free_pocl_cache")
+target_link_libraries(gc2cl_runtime_exit_after_free PRIVATE gc2cl_runtime)
+gc2cl_warnings(gc2cl_runtime_exit_after_free)
+add_test(NAME runtime.cl.exit_after_free_with_launch_queued COMMAND gc2cl_runtime_exit_after_free)
+set_tests_properties(runtime.cl.exit_after_free_with_launch_queued PROPERTIES
+  ENVIRONMENT "GC2CL_PROFILE=1"
+  SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE}
+  PASS_REGULAR_EXPRESSION "kernel +busy +1 .*kernel +scale +1 .*total: 2 kernels")
+
 # The library emulations on a real device (PoCL), each against a CPU reference; skipped (77)
 # without an OpenCL platform, like gc2cl_runtime_cl_tests.
 if(TARGET gc2cl_blas)

@@ -46,7 +46,13 @@ class FakeBackend : public gc2cl::MemoryBackend {
     std::memset(at(dst, offset, bytes), value, bytes);
     return cudaSuccess;
   }
+  cudaError_t finish_queued(const char*) override {
+    ++m_finishes;
+    return m_finish_error;
+  }
   size_t live() const { return m_live.size(); }
+  int m_finishes = 0;                     // finish_queued calls
+  cudaError_t m_finish_error = cudaSuccess;  // what finish_queued returns
   size_t m_limit = size_t(1) << 30;       // largest single buffer
   size_t m_live_limit = size_t(1) << 40;  // largest total of live buffers
 
@@ -165,6 +171,27 @@ TEST_CASE("zero-byte allocations and copies", "[device_memory]") {
   CHECK(gc2cl::take_last_error() == cudaSuccess);
   CHECK(f.memory.release(z) == cudaSuccess);
   CHECK(f.backend.live() == 0);
+}
+
+TEST_CASE("cudaFree waits for the queued work, and still frees when that work failed", "[device_memory]") {
+  Fixture f;
+  void* a = nullptr;
+  void* b = nullptr;
+  REQUIRE(f.memory.allocate(64, &a) == cudaSuccess);
+  REQUIRE(f.memory.allocate(64, &b) == cudaSuccess);
+  CHECK(f.backend.m_finishes == 0);
+  CHECK(f.memory.release(a) == cudaSuccess);
+  CHECK(f.backend.m_finishes == 1);
+  // Null and unknown pointers free nothing, so they wait for nothing.
+  CHECK(f.memory.release(nullptr) == cudaSuccess);
+  CHECK(f.memory.release(a) == cudaErrorInvalidDevicePointer);
+  CHECK(f.backend.m_finishes == 1);
+  // An earlier command's failure is cudaFree's result; the allocation is gone all the same.
+  f.backend.m_finish_error = cudaErrorLaunchFailure;
+  CHECK(f.memory.release(b) == cudaErrorLaunchFailure);
+  CHECK(f.backend.m_finishes == 2);
+  f.backend.m_finish_error = cudaSuccess;
+  CHECK(f.memory.release(b) == cudaErrorInvalidDevicePointer);
 }
 
 TEST_CASE("named symbols", "[device_memory]") {
