@@ -8,23 +8,17 @@
 #include <cstdlib>
 #include <string>
 
-#include "opencl_helper.h"
+#include "exit_test_program.h"
 
 int main() {
   const std::string cache = GC2CL_TEST_POCL_CACHE_DIR;
   if (std::system(("rm -rf '" + cache + "' && mkdir -p '" + cache + "'").c_str()) != 0) return 1;
   setenv("POCL_CACHE_DIR", cache.c_str(), 1);
-  gc2cl::add_kernel_search_dir(GC2CL_TEST_KERNEL_DIR);
-  if (gc2cl::initialize() == cudaErrorNoDevice) {
-    std::fprintf(stderr, "no OpenCL platform: skipping\n");
-    return 77;
-  }
+  if (const int started = exit_test::start_runtime()) return started;
   static const gc2cl::ProgramRef program{"test_kernels.cl", nullptr};
-  double host[256];
-  for (int i = 0; i < 256; ++i) host[i] = i;
-  double* gpu = nullptr;
-  if (cudaMalloc(&gpu, sizeof host) != cudaSuccess) return 1;
-  cudaMemcpy(gpu, host, sizeof host, cudaMemcpyHostToDevice);
+  double host[exit_test::k_count];
+  double* gpu = exit_test::device_ramp(host);
+  if (!gpu) return 1;
   // A first launch, waited for: the compiler has run once in this process.
   gc2cl::launch(program, "scale", dim3(2U), dim3(128U),
                 {gc2cl::global_arg(gpu), gc2cl::scalar_arg<double>(2.0), gc2cl::scalar_arg<int>(256)});

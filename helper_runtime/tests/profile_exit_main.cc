@@ -2,20 +2,14 @@
 // exit must list them (matched by the test's PASS_REGULAR_EXPRESSION). Exits 77 without OpenCL.
 #include <cstdio>
 
-#include "opencl_helper.h"
+#include "exit_test_program.h"
 
 int main() {
-  gc2cl::add_kernel_search_dir(GC2CL_TEST_KERNEL_DIR);
-  if (gc2cl::initialize() == cudaErrorNoDevice) {
-    std::fprintf(stderr, "no OpenCL platform: skipping\n");
-    return 77;
-  }
+  if (const int started = exit_test::start_runtime()) return started;
   static const gc2cl::ProgramRef program{"test_kernels.cl", nullptr};
-  double host[256];
-  for (int i = 0; i < 256; ++i) host[i] = i;
-  double* gpu = nullptr;
-  if (cudaMalloc(&gpu, sizeof host) != cudaSuccess) return 1;
-  cudaMemcpy(gpu, host, sizeof host, cudaMemcpyHostToDevice);
+  double host[exit_test::k_count];
+  double* gpu = exit_test::device_ramp(host);
+  if (!gpu) return 1;
   for (int k = 0; k < 3; ++k) {
     gc2cl::launch(program, "scale", dim3(2U), dim3(128U),
                   {gc2cl::global_arg(gpu), gc2cl::scalar_arg<double>(2.0), gc2cl::scalar_arg<int>(256)});
