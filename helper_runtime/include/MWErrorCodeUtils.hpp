@@ -1,30 +1,32 @@
-// MWErrorCodeUtils.hpp (gc2cl host emulation): GPU Coder's error checks. On failure they print the
-// error name, its text, the location and gc2cl's OpenCL detail to stderr, then exit(EXIT_FAILURE).
+// MWErrorCodeUtils.hpp (gc2cl host emulation): what GPU Coder's own header declares and nothing
+// more, the library status names its generated checks print (int codes, as generated code passes
+// them). The checks themselves (checkCudaError, raiseCudaError, gpuThrowError, cublasCheck, ...)
+// are generated into the export's .cu files (static, or in its *_mexutil.cu): defining them here
+// would clash with those ("declared 'extern' and later 'static'", redefinitions).
 #ifndef GC2CL_MW_ERROR_CODE_UTILS_HPP
 #define GC2CL_MW_ERROR_CODE_UTILS_HPP
 
-#include <cstdio>
-#include <cstdlib>
+#include "cublas_v2.h"
+#include "cufft.h"
+#include "cusolverDn.h"
 
-#include "opencl_helper.h"
-
-inline void raiseCudaError(int errCode, const char* file, unsigned int line, const char* errName,
-                           const char* errString) {
-  const char* detail = gc2cl::last_error_detail();
-  std::fprintf(stderr, "%s:%u: CUDA error %d (%s): %s%s%s\n", file ? file : "?", line, errCode,
-               errName ? errName : "?", errString ? errString : "?", (detail && *detail) ? "\n  " : "",
-               (detail && *detail) ? detail : "");
-  std::fflush(stderr);
-  std::exit(EXIT_FAILURE);
+inline void cublasGetErrorName(int errCode, const char** errName) {
+  cublasGetErrorName(static_cast<cublasStatus_t>(errCode), errName);
 }
-
-inline void raiseCudaError(cudaError_t errCode, const char* file, unsigned int line) {
-  raiseCudaError(static_cast<int>(errCode), file, line, cudaGetErrorName(errCode),
-                 cudaGetErrorString(errCode));
+inline void cublasGetErrorString(int errCode, const char** errString) {
+  cublasGetErrorString(static_cast<cublasStatus_t>(errCode), errString);
 }
-
-inline void checkCudaError(cudaError_t errCode, const char* file, unsigned int line) {
-  if (errCode != cudaSuccess) raiseCudaError(errCode, file, line);
+inline void cusolverGetErrorName(int errCode, const char** errName) {
+  cusolverGetErrorName(static_cast<cusolverStatus_t>(errCode), errName);
+}
+inline void cusolverGetErrorString(int errCode, const char** errString) {
+  cusolverGetErrorString(static_cast<cusolverStatus_t>(errCode), errString);
+}
+inline void cufftGetErrorName(int errCode, const char** errName) {
+  cufftGetErrorName(static_cast<cufftResult>(errCode), errName);
+}
+inline void cufftGetErrorString(int errCode, const char** errString) {
+  cufftGetErrorString(static_cast<cufftResult>(errCode), errString);
 }
 
 #endif  // GC2CL_MW_ERROR_CODE_UTILS_HPP

@@ -9,6 +9,22 @@
 #include "opencl_helper.h"
 #include "test_env.h"
 
+#include <cstdio>
+#include <cstdlib>
+
+// As GPU Coder generates them into the .cu (static, beside MWErrorCodeUtils.hpp): the header must
+// leave these names to the export, or this TU does not compile.
+static void raiseCudaError(int errCode, const char* file, unsigned int line, const char* errName,
+                           const char* errString) {
+  std::fprintf(stderr, "%s:%u: CUDA error %d (%s): %s\n", file, line, errCode, errName, errString);
+  std::exit(EXIT_FAILURE);
+}
+static void checkCudaError(cudaError_t errCode, const char* file, unsigned int line) {
+  if (errCode != cudaSuccess) {
+    raiseCudaError(errCode, file, line, cudaGetErrorName(errCode), cudaGetErrorString(errCode));
+  }
+}
+
 TEST_CASE("memory manager and error-check helpers", "[cl][mathworks]") {
   ScopedEnv env({});
   REQUIRE(mwMemoryManagerInit(256U, 0U, 8U, 2048U) == cudaSuccess);
@@ -41,3 +57,4 @@ TEST_CASE("a generated-style guarded launch", "[cl][mathworks]") {
                 {gc2cl::global_arg(gpu), gc2cl::scalar_arg<double>(2.0), gc2cl::scalar_arg<int>(700)});
   checkCudaError(cudaGetLastError(), __FILE__, __LINE__);
 }
+

@@ -8,6 +8,7 @@
 #include "opencl_helper.h"
 #include "MWCudaDimUtility.hpp"
 #include "MWCudaMemoryFunctions.hpp"
+#include "MWErrorCodeUtils.hpp"
 #include "rtwtypes.h"
 #include <cstdio>
 #include <cstdlib>

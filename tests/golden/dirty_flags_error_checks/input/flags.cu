@@ -7,6 +7,7 @@
 // Include Files
 #include "MWCudaDimUtility.hpp"
 #include "MWCudaMemoryFunctions.hpp"
+#include "MWErrorCodeUtils.hpp"
 #include "rtwtypes.h"
 #include <cstdio>
 #include <cstdlib>

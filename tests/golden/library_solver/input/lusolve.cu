@@ -10,10 +10,15 @@
 #include "MWCUSOLVERUtils.hpp"
 #include "MWErrorCodeUtils.hpp"
 #include "cusolverDn.h"
+#include <cstdio>
+#include <cstdlib>
 
 // Function Declarations
 static void cusolverCheck(cusolverStatus_t errCode, const char_T *file,
                           uint32_T b_line);
+
+static void raiseCudaError(int32_T errCode, const char_T *file, uint32_T b_line,
+  const char_T *errorName, const char_T *errorString);
 
 // Function Definitions
 //
@@ -32,6 +37,22 @@ static void cusolverCheck(cusolverStatus_t errCode, const char_T *file,
     cusolverGetErrorString(errCode, &errString);
     raiseCudaError(errCode, file, b_line, errName, errString);
   }
+}
+
+//
+// Arguments    : int32_T errCode
+//                const char_T *file
+//                uint32_T b_line
+//                const char_T *errorName
+//                const char_T *errorString
+// Return Type  : void
+//
+static void raiseCudaError(int32_T errCode, const char_T *file, uint32_T b_line,
+  const char_T *errorName, const char_T *errorString)
+{
+  printf("ERR[%d] %s:%s in file %s at line %d\nExiting program execution ...\n",
+         errCode, errorName, errorString, file, b_line);
+  exit(errCode);
 }
 
 //
