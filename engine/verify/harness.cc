@@ -74,17 +74,15 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   std::string s;
   s += "// gc2cl verify harness for '" + entry.name + "' (generated; compiled against the reference\n"
        "// and against the translation alike).\n"
-       "#include <cstdint>\n#include <cstdio>\n#include <cstdlib>\n\n";
+       "#include <chrono>\n#include <cstdint>\n#include <cstdio>\n#include <cstdlib>\n#include <string>\n\n";
   if (entry.header.empty()) {
     s += "#include \"rtwtypes.h\"\n\n" + entry.prototype + "\n\n";
   } else {
     s += "#include \"" + entry.header + "\"\n";
   }
-  // Device copies: the reference's CUDA is cuda_reference.h (always included), the translation's
-  // the runtime's opencl_helper.h.
-  if (std::any_of(entry.params.begin(), entry.params.end(), [](const EntryParam& p) { return p.on_device; })) {
-    s += "#ifndef GC2CL_CUDA_REFERENCE_H\n#include \"opencl_helper.h\"\n#endif\n";
-  }
+  // The CUDA API: the reference's is cuda_reference.h (always included), the translation's the
+  // runtime's opencl_helper.h.
+  s += "#ifndef GC2CL_CUDA_REFERENCE_H\n#include \"opencl_helper.h\"\n#endif\n";
   if (!project.empty()) {
     if (call_initialize) s += "#include \"" + project + "_initialize.h\"\n";
     s += "#include \"" + project + "_terminate.h\"\n";
@@ -177,7 +175,10 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
     s += "  if (cudaMalloc(reinterpret_cast<void**>(&" + v + "_dev), sizeof " + v + ") != cudaSuccess ||\n"
          "      cudaMemcpy(" + v + "_dev, " + v + ", sizeof " + v + ", cudaMemcpyHostToDevice) != cudaSuccess) return 71;\n";
   }
-  s += "  ";
+  // The call's wall time, for the report: OUT.time, in nanoseconds.
+  // The OpenCL context is set up before the timed call (programs still load at first launch).
+  s += "  (void)cudaDeviceSynchronize();\n";
+  s += "  const auto call_start = std::chrono::steady_clock::now();\n  ";
   if (entry.return_type != "void") s += "const " + entry.return_type + " result = ";
   s += entry.name + "(";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
@@ -186,6 +187,10 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
     s += p.on_device ? var(i) + "_dev" : (p.pointer_depth == 1 ? "&" : "") + var(i);
   }
   s += ");\n";
+  s += "  {\n    const long long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(\n"
+       "        std::chrono::steady_clock::now() - call_start).count();\n"
+       "    if (std::FILE* t = std::fopen((std::string(argv[2]) + \".time\").c_str(), \"w\")) {\n"
+       "      std::fprintf(t, \"%lld\\n\", ns);\n      std::fclose(t);\n    }\n  }\n";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
     if (!p.on_device || p.role != Role::InOut) continue;

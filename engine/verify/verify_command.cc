@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 
@@ -19,6 +20,7 @@
 #include "verify/executables.h"
 #include "verify/harness.h"
 #include "verify/inputs.h"
+#include "verify/kernel_coverage.h"
 #include "verify/output_writers.h"
 #include "verify/reference_sources.h"
 #include "verify/verify_report.h"
@@ -145,95 +147,160 @@ std::string write_missing_gateway_headers(const std::string& export_dir, const s
   return dir;
 }
 
+// Why an executable did not give an answer: which one, how it ended, and the kernel it launched
+// last (so a crash inside a kernel names it).
+std::string exit_failure(const std::string& side, const std::string& exe, const RunResult& r,
+                         const LaunchLog& launches) {
+  std::string s = side + " (" + fs::path(exe).filename().string() + ")";
+  if (r.exit_code == 124) {
+    s += " timed out";
+  } else if (r.exit_code > 128) {
+    const int sig = r.exit_code - 128;
+    const char* name = strsignal(sig);
+    s += " crashed (signal " + std::to_string(sig) + (name != nullptr ? std::string(", ") + name : "") + ")";
+  } else {
+    s += " exited with " + std::to_string(r.exit_code);
+  }
+  s += launches.last.empty() ? "; it had launched no kernel" : "; last kernel launched: " + launches.last;
+  return s + (r.log.empty() ? "" : ": " + r.log);
+}
+
+// The harness's OUT.time (nanoseconds), in seconds; -1 when it is missing.
+double call_seconds(const std::string& path) {
+  std::string text;
+  if (!read_file(path, &text)) return -1;
+  char* end = nullptr;
+  const double ns = std::strtod(text.c_str(), &end);
+  return end == text.c_str() ? -1 : ns * 1e-9;
+}
+
+struct EntryContext {
+  const VerifyOptions* options;
+  std::string work, ref_exe, cl_exe;
+  std::vector<HarnessOutput> outs;
+  std::vector<ElemType> types;
+  const std::map<std::string, std::vector<KernelRef>>* writers;
+  const std::map<std::string, std::string>* statuses;
+  const KernelCatalog* catalog;
+};
+
+// One run: both executables on the same input file, then every output compared, and the kernels
+// each launched.
+RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run) {
+  const VerifyOptions& o = *x.options;
+  RunRecord rr;
+  rr.run = run;
+  rr.kind = o.inputs_file.empty() ? run_kind(run) : "user";
+  const std::string base = (fs::path(x.work) / (e.name + "-" + std::to_string(run))).string();
+  if (o.inputs_file.empty()) {
+    write_file_atomically(base + ".in", make_inputs(e, o.seed, run));
+  } else {
+    fs::copy_file(o.inputs_file, base + ".in", fs::copy_options::overwrite_existing);
+  }
+  const std::string ref_log = base + ".reference.launches", cl_log = base + ".translated.launches";
+  std::error_code ec;
+  fs::remove(ref_log, ec);
+  fs::remove(cl_log, ec);
+  const RunResult a = run_executable(x.ref_exe, base + ".in", base + ".reference.out",
+                                     {"GC2CL_LAUNCH_LOG=" + ref_log}, o.timeout_s);
+  // Again with device memory poisoned with 0xff: what differs was never written on the device.
+  const RunResult a2 = run_executable(x.ref_exe, base + ".in", base + ".reference-poisoned.out",
+                                      {"GC2CL_REF_POISON=255"}, o.timeout_s);
+  const RunResult c = run_executable(
+      x.cl_exe, base + ".in", base + ".translated.out",
+      {"GC2CL_KERNEL_DIR=" + (fs::path(x.work) / "translated").string(), "GC2CL_LAUNCH_LOG=" + cl_log},
+      o.timeout_s);
+  rr.reference_launches = read_launch_log(ref_log, *x.catalog);
+  rr.translated_launches = read_launch_log(cl_log, *x.catalog);
+  std::string ref_bytes, cl_bytes, alt_bytes;
+  std::vector<std::pair<std::uint64_t, std::string>> ref_out, cl_out, alt_out;
+  const bool have_alt = a2.exit_code == 0 && read_file(base + ".reference-poisoned.out", &alt_bytes) &&
+                        read_outputs(alt_bytes, x.types, &alt_out);
+  // 76: the reference has no defined answer to compare (an integer division trap, or a call
+  // into MATLAB, which the MEX stand-in cannot make).
+  if (a.exit_code == 76) {
+    rr.not_comparable = true;
+    rr.error = a.log;
+  } else if (a.exit_code != 0) {
+    rr.error = exit_failure("the reference", x.ref_exe, a, rr.reference_launches);
+  } else if (c.exit_code != 0) {
+    rr.error = exit_failure("the translation", x.cl_exe, c, rr.translated_launches);
+  } else if (!read_file(base + ".reference.out", &ref_bytes) || !read_outputs(ref_bytes, x.types, &ref_out)) {
+    rr.error = "the reference's output file is malformed";
+  } else if (!read_file(base + ".translated.out", &cl_bytes) || !read_outputs(cl_bytes, x.types, &cl_out)) {
+    rr.error = "the translation's output file is malformed";
+  }
+  rr.pass = rr.error.empty();
+  if (!rr.pass) return rr;
+  rr.reference_seconds = call_seconds(base + ".reference.out.time");
+  rr.translated_seconds = call_seconds(base + ".translated.out.time");
+  for (std::size_t i = 0; i < x.outs.size(); ++i) {
+    OutputResult r;
+    const std::string* alt = have_alt && alt_out[i].first == ref_out[i].first ? &alt_out[i].second : nullptr;
+    r.comparison = compare_output(x.outs[i].name, x.outs[i].elem, ref_out[i].first, ref_out[i].second,
+                                  cl_out[i].first, cl_out[i].second, o.tolerance, alt);
+    r.kernels = writers_of(*x.writers, x.outs[i].name);
+    for (const KernelRef& k : r.kernels) {
+      const auto st = x.statuses->find(k.name);
+      r.kernel_status.push_back(st == x.statuses->end() ? "unknown" : st->second);
+    }
+    rr.pass = rr.pass && r.comparison.pass;
+    rr.outputs.push_back(std::move(r));
+  }
+  // Other kernels on the two sides: they did not compute the same thing, whatever the outputs say.
+  rr.coverage_error = launch_difference(rr.reference_launches, rr.translated_launches);
+  if (!rr.coverage_error.empty()) rr.pass = false;
+  // A run that checked no value, or ran none of the export's kernels, verified nothing of the
+  // translation. (An export without kernels, all library calls, is judged by its values alone.)
+  const bool no_kernel = rr.reference_launches.kernels.empty() && !x.catalog->cuda_names.empty();
+  if (rr.pass && (rr.values_compared() == 0 || no_kernel)) {
+    rr.pass = false;
+    rr.not_comparable = true;
+    rr.error = rr.values_compared() == 0 ? "compared no value" : "launched no kernel of the export";
+  }
+  return rr;
+}
+
 void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string& work,
                   const std::string& project, bool call_initialize,
                   const std::vector<std::string>& ref_includes, const std::vector<std::string>& ref_libs,
                   const std::vector<std::string>& cl_includes, const std::vector<std::string>& cl_libs,
                   const std::map<std::string, std::vector<KernelRef>>& writers,
-                  const std::map<std::string, std::string>& statuses, EntryRecord* rec) {
+                  const std::map<std::string, std::string>& statuses, const KernelCatalog& catalog,
+                  EntryRecord* rec) {
   const std::string harness = (fs::path(work) / ("harness_" + e.name + ".cpp")).string();
   write_file_atomically(harness, make_harness(e, project, call_initialize));
-  const std::string ref_exe = (fs::path(work) / (e.name + ".reference")).string();
-  const std::string cl_exe = (fs::path(work) / (e.name + ".translated")).string();
+  EntryContext x{&o, work, (fs::path(work) / (e.name + ".reference")).string(),
+                 (fs::path(work) / (e.name + ".translated")).string(), harness_outputs(e), {}, &writers,
+                 &statuses, &catalog};
   BuildResult b = link_executable(Flavor::Reference, harness, (fs::path(work) / "obj-reference").string(),
-                                  ref_includes, ref_exe, ref_libs);
+                                  ref_includes, x.ref_exe, ref_libs);
   if (!b.ok) {
     rec->status = "error";
     rec->reason = "the reference harness does not build:\n" + b.log;
     return;
   }
   b = link_executable(Flavor::Translated, harness, (fs::path(work) / "obj-translated").string(),
-                      cl_includes, cl_exe, cl_libs);
+                      cl_includes, x.cl_exe, cl_libs);
   if (!b.ok) {
     rec->status = "error";
     rec->reason = "the translated harness does not build:\n" + b.log;
     return;
   }
-  const std::vector<HarnessOutput> outs = harness_outputs(e);
-  std::vector<ElemType> types;
-  for (const HarnessOutput& h : outs) types.push_back(h.elem);
-  const std::vector<std::string> cl_env = {"GC2CL_KERNEL_DIR=" + (fs::path(work) / "translated").string()};
+  for (const HarnessOutput& h : x.outs) x.types.push_back(h.elem);
   bool all = true;
   int compared = 0;
   const int runs = o.inputs_file.empty() ? o.runs : 1;
   for (int run = 0; run < runs; ++run) {
-    RunRecord rr;
-    rr.run = run;
-    rr.kind = o.inputs_file.empty() ? run_kind(run) : "user";
-    const std::string base = (fs::path(work) / (e.name + "-" + std::to_string(run))).string();
-    if (o.inputs_file.empty()) {
-      write_file_atomically(base + ".in", make_inputs(e, o.seed, run));
-    } else {
-      fs::copy_file(o.inputs_file, base + ".in", fs::copy_options::overwrite_existing);
-    }
-    const RunResult a = run_executable(ref_exe, base + ".in", base + ".reference.out", {}, o.timeout_s);
-    // Again with device memory poisoned with 0xff: what differs was never written on the device.
-    const RunResult a2 = run_executable(ref_exe, base + ".in", base + ".reference-poisoned.out",
-                                        {"GC2CL_REF_POISON=255"}, o.timeout_s);
-    const RunResult c = run_executable(cl_exe, base + ".in", base + ".translated.out", cl_env, o.timeout_s);
-    std::string ref_bytes, cl_bytes;
-    std::vector<std::pair<std::uint64_t, std::string>> ref_out, cl_out, alt_out;
-    std::string alt_bytes;
-    const bool have_alt = a2.exit_code == 0 && read_file(base + ".reference-poisoned.out", &alt_bytes) &&
-                          read_outputs(alt_bytes, types, &alt_out);
-    // 76: the reference has no defined answer to compare (an integer division trap, or a call
-    // into MATLAB, which the MEX stand-in cannot make).
-    if (a.exit_code == 76) {
-      rr.not_comparable = true;
-      rr.error = a.log;
-    } else if (a.exit_code != 0) {
-      rr.error = "the reference exited with " + std::to_string(a.exit_code) +
-                 (a.exit_code == 124 ? " (timed out)" : "") + (a.log.empty() ? "" : ": " + a.log);
-    } else if (c.exit_code != 0) {
-      rr.error = "the translation exited with " + std::to_string(c.exit_code) +
-                 (c.exit_code == 124 ? " (timed out)" : "") + (c.log.empty() ? "" : ": " + c.log);
-    } else if (!read_file(base + ".reference.out", &ref_bytes) || !read_outputs(ref_bytes, types, &ref_out)) {
-      rr.error = "the reference's output file is malformed";
-    } else if (!read_file(base + ".translated.out", &cl_bytes) || !read_outputs(cl_bytes, types, &cl_out)) {
-      rr.error = "the translation's output file is malformed";
-    }
-    rr.pass = rr.error.empty();
-    if (rr.pass) {
-      for (std::size_t i = 0; i < outs.size(); ++i) {
-        OutputResult r;
-        const std::string* alt =
-            have_alt && alt_out[i].first == ref_out[i].first ? &alt_out[i].second : nullptr;
-        r.comparison = compare_output(outs[i].name, outs[i].elem, ref_out[i].first, ref_out[i].second,
-                                      cl_out[i].first, cl_out[i].second, o.tolerance, alt);
-        r.kernels = writers_of(writers, outs[i].name);
-        for (const KernelRef& k : r.kernels) {
-          const auto s = statuses.find(k.name);
-          r.kernel_status.push_back(s == statuses.end() ? "unknown" : s->second);
-        }
-        rr.pass = rr.pass && r.comparison.pass;
-        rr.outputs.push_back(std::move(r));
-      }
-    }
+    RunRecord rr = run_once(x, e, run);
     all = all && (rr.pass || rr.not_comparable);
     compared += rr.not_comparable ? 0 : 1;
     rec->runs.push_back(std::move(rr));
   }
-  rec->status = all && compared > 0 ? "pass" : "fail";
+  // No run that could be compared: nothing verified, which is neither a pass nor a mismatch.
+  const bool none = compared == 0 && !rec->runs.empty() &&
+                    std::all_of(rec->runs.begin(), rec->runs.end(), [](const RunRecord& r) { return r.not_comparable; });
+  rec->status = none ? "not_compared" : all && compared > 0 ? "pass" : "fail";
 }
 
 }  // namespace
@@ -385,6 +452,8 @@ CommandResult run_verify(const VerifyOptions& o) {
   const bool call_initialize = !project.empty() && main_calls_initialize(o.export_dir, project);
   const auto writers = output_writers(o.export_dir);
   const auto statuses = kernel_statuses((w / "translated" / "gc2cl-report.json").string());
+  const KernelCatalog catalog = read_kernel_catalog((w / "translated" / "gc2cl-report.json").string());
+  record.kernels = catalog.cuda_names;
   const std::vector<std::string> cl_libs =
       translated_libraries((w / "translated").string(), cl_sources);
   for (const EntryPoint& e : entries) {
@@ -402,7 +471,7 @@ CommandResult run_verify(const VerifyOptions& o) {
       rec.reason = build_error;
     } else {
       verify_entry(o, e, work, project, call_initialize, ref_includes, ref.libraries, cl_includes, cl_libs,
-                   writers, statuses, &rec);
+                   writers, statuses, catalog, &rec);
       if (rec.status == "error") {
         result.diagnostics.push_back(error(codes::k_verify_run, e.header, rec.reason));
       }

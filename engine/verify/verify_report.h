@@ -3,10 +3,12 @@
 // differing index, both values, the largest errors and the kernels that wrote it.
 #pragma once
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "verify/compare.h"
+#include "verify/kernel_coverage.h"
 #include "verify/output_writers.h"
 
 namespace gc2cl {
@@ -24,16 +26,25 @@ struct RunRecord {
   std::string error;          // an executable failed ("" = both ran)
   // The reference met undefined behaviour (an integer division by zero traps on the CPU, not on
   // a GPU): no defined answer, so the run is neither a pass nor a failure.
+  // Also set when the run compared no value, or the reference launched no kernel: nothing of
+  // the translation's kernels was checked, which is not a pass.
   bool not_comparable = false;
   std::vector<OutputResult> outputs;
+  // The export's kernels each side launched (GC2CL_LAUNCH_LOG); a difference fails the run.
+  LaunchLog reference_launches, translated_launches;
+  std::string coverage_error;   // "" = both launched the same kernels
+  // The entry-point call's wall time on each side (the harness's OUT.time); < 0: not measured.
+  double reference_seconds = -1, translated_seconds = -1;
+  std::uint64_t values_compared() const;
 };
 
 struct EntryRecord {
   std::string name;
   std::string header;
   int line = 0;
-  std::string status;         // pass | fail | unsupported | error (pass: every run that could be
-                              // compared passed, and at least one could)
+  std::string status;         // pass | fail | not_compared | unsupported | error (pass: every run
+                              // that could be compared passed, and at least one could;
+                              // not_compared: none could)
   std::string reason;         // unsupported / error: why
   std::vector<RunRecord> runs;
 };
@@ -46,7 +57,10 @@ struct VerifyRecord {
   int runs = 4;                 // one of each input kind (inputs.h)
   Tolerance tolerance;
   std::vector<EntryRecord> entries;
+  std::set<std::string> kernels;   // the export's kernels (CUDA names, from the translation report)
   bool all_pass() const;
+  // The export's kernels the reference launched in some run of some entry point.
+  std::set<std::string> kernels_exercised() const;
 };
 
 std::string verify_report_json(const VerifyRecord& record);

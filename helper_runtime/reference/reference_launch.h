@@ -223,6 +223,21 @@ void run_block_loop(F& thread_body) {
       }
 }
 
+// GC2CL_LAUNCH_LOG=FILE: each launch appends its kernel's name to FILE, one line, written before
+// the kernel runs and flushed, when it differs from the previous launch's: verify reads which
+// kernels ran and, after a crash, the one launched last. The translation's runtime writes the same.
+inline void log_launch(const char* kernel) {
+  static std::FILE* const log = [] {
+    const char* path = std::getenv("GC2CL_LAUNCH_LOG");
+    return path != nullptr && *path != '\0' ? std::fopen(path, "a") : nullptr;
+  }();
+  static std::string last;
+  if (log == nullptr || last == kernel) return;
+  last = kernel;
+  std::fprintf(log, "%s\n", kernel);
+  std::fflush(log);
+}
+
 bool record_launch_error(dim3 grid, dim3 block);  // cuda_reference.h: CUDA's launch checks
 bool is_device(const void* p);                    // cuda_reference.h: inside a device allocation
 
@@ -258,6 +273,7 @@ struct KernelCall {
       std::size_t index = 0;
       (check_device_argument(name, index++, v), ...);
     }, values);
+    log_launch(name);
     auto thread_body = [&] { std::apply(call, values); };
     const bool cooperative = cooperative_kernels().count(name) != 0;
     const Builtins saved = g_now;

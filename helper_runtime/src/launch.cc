@@ -2,6 +2,7 @@
 // keyed hash lookup of the cached kernel, clSetKernelArg per argument (device addresses resolved
 // through the pointer table, sub-buffers for offsets, packed structs staged into a cached buffer)
 // and one non-blocking enqueue: no synchronisation.
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -139,6 +140,17 @@ cudaError_t set_args(Runtime& rt, KernelEntry& k, std::initializer_list<KernelAr
   return cudaSuccess;
 }
 
+// GC2CL_LAUNCH_LOG: the kernel's name, before it is enqueued (called under the runtime's lock).
+void log_launch(const RuntimeConfig& config, const std::string& kernel) {
+  static std::FILE* const log =
+      config.launch_log.empty() ? nullptr : std::fopen(config.launch_log.c_str(), "a");
+  static std::string last;
+  if (log == nullptr || last == kernel) return;
+  last = kernel;
+  std::fprintf(log, "%s\n", kernel.c_str());
+  std::fflush(log);
+}
+
 }  // namespace
 
 void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block,
@@ -168,6 +180,7 @@ void launch(const ProgramRef& program, const char* kernel, dim3 grid, dim3 block
   const unsigned queues = static_cast<unsigned>(rt.setup().queues.size());
   if (k->may_narrow) narrow_for_clusters(&range, queues);
   rt.note_launch(range);
+  log_launch(rt.config(), k->name);
   if (rt.stream().enqueue_kernel(k->kernel, range, k->name.c_str(), uses) != cudaSuccess) return;
   for (const StagedArg& st : staged) {
     if (rt.stream().copy(st.copy, 0, st.parent, st.offset, st.bytes) != cudaSuccess) return;

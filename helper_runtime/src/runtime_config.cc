@@ -88,6 +88,7 @@ bool read_runtime_config(EnvLookup lookup, RuntimeConfig* config, std::string* e
     c.buffer_pool_mb = n;
   }
   if (const char* v = lookup("GC2CL_KERNEL_DIR")) c.kernel_dir = v;
+  if (const char* v = lookup("GC2CL_LAUNCH_LOG")) c.launch_log = v;
   if (const char* v = lookup("GC2CL_BUILD_OPTIONS")) c.extra_build_options = v;
   *config = c;
   return true;

@@ -17,6 +17,9 @@ struct RuntimeConfig {
   WaitStrategy wait = WaitStrategy::block;  // GC2CL_WAIT=block|poll
   bool profile = false;      // GC2CL_PROFILE=1
   std::string kernel_dir;    // GC2CL_KERNEL_DIR
+  // GC2CL_LAUNCH_LOG: a file each launch appends its kernel's name to (when it differs from the
+  // previous launch's), flushed: gc2cl verify's kernel coverage, and the last launch after a crash.
+  std::string launch_log;
   bool program_binary = false;  // GC2CL_PROGRAM_BINARY=1
   bool save_binary = false;     // GC2CL_SAVE_BINARY=1
   std::string extra_build_options;  // GC2CL_BUILD_OPTIONS, appended after the defaults

@@ -28,13 +28,14 @@ TEST_CASE("defaults with an empty environment", "[config]") {
   CHECK_FALSE(c.save_binary);
   CHECK(c.buffer_pool_mb == 256);
   CHECK(c.pin_workers);
+  CHECK(c.launch_log.empty());
 }
 
 TEST_CASE("every switch is read", "[config]") {
   g_env = {{"GC2CL_PLATFORM", "Portable"}, {"GC2CL_DEVICE", "1"},        {"GC2CL_CLUSTERS", "4"},
            {"GC2CL_WAIT", "poll"},         {"GC2CL_PROFILE", "1"},       {"GC2CL_KERNEL_DIR", "/k"},
            {"GC2CL_PROGRAM_BINARY", "1"},  {"GC2CL_SAVE_BINARY", "yes"}, {"GC2CL_BUILD_OPTIONS", "-cl-fast-relaxed-math"},
-           {"GC2CL_BUFFER_POOL_MB", "0"},  {"GC2CL_PIN_WORKERS", "0"}};
+           {"GC2CL_BUFFER_POOL_MB", "0"},  {"GC2CL_PIN_WORKERS", "0"},   {"GC2CL_LAUNCH_LOG", "/tmp/launches"}};
   gc2cl::RuntimeConfig c;
   std::string error;
   REQUIRE(gc2cl::read_runtime_config(fake_getenv, &c, &error));
@@ -44,6 +45,7 @@ TEST_CASE("every switch is read", "[config]") {
   CHECK(c.wait == gc2cl::WaitStrategy::poll);
   CHECK(c.profile);
   CHECK(c.kernel_dir == "/k");
+  CHECK(c.launch_log == "/tmp/launches");
   CHECK(c.program_binary);
   CHECK(c.save_binary);
   CHECK(c.extra_build_options == "-cl-fast-relaxed-math");

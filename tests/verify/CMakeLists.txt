@@ -25,7 +25,7 @@ endfunction()
 # 4-ulp bound (bit for bit, measured): the targets forbid FMA contraction (fp_contract: false).
 foreach(target pocl-cpu kalray-mppa-coolidge2)
   gc2cl_verify_test(frenet:${target}
-    "run 0 \\(uniform, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*run 3 \\(signed, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*1/1 entry points pass, 4/4 runs.*exit=0"
+    "run 0 \\(uniform, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*run 3 \\(signed, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*1/1 entry points pass, 4/4 runs; kernels exercised 2/2 \\(100%\\); [1-9][0-9][0-9][0-9]+ values compared.*exit=0"
     ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export --target ${target})
 endforeach()
 # With contraction allowed (as nvcc --fmad=true) the costs' sums round otherwise and the bound
@@ -35,53 +35,85 @@ gc2cl_verify_test(frenet:fp-contract-outside-bound
   ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export
   --target ${CMAKE_CURRENT_SOURCE_DIR}/targets/pocl-cpu-fp-contract.yaml)
 
+# A golden case's summary: every entry point passes, RUNS runs compared and passed, every kernel
+# of the export launched (KERNELS = K/K), and at least 10^(DIGITS-1) values compared: a pass that
+# compared nothing, or ran no kernel, cannot satisfy it.
+function(gc2cl_verify_golden case runs kernels digits)
+  set(values "[1-9]")
+  foreach(i RANGE 2 ${digits})
+    string(APPEND values "[0-9]")
+  endforeach()
+  if(kernels STREQUAL "0/0")
+    set(coverage "kernels exercised 0/0 \\(0%\\)")
+  else()
+    set(coverage "kernels exercised ${kernels} \\(100%\\)")
+  endif()
+  gc2cl_verify_test(golden:${case}
+    "1/1 entry points pass, ${runs} runs; ${coverage}; ${values}[0-9]* values compared.*exit=0"
+    ${golden}/${case}/input --include ${golden}/common ${ARGN})
+endfunction()
+
 # Golden cases: their kernels run on PoCL against the CPU reference of their own CUDA, default
 # bound. shared_barrier and nested_casts are also the controls of the mutations below. The cases
-# not listed cannot be verified yet (docs/verify.md says why for each).
-foreach(case atomics_widths boolean_cast brace_init_array complex_math_constants
-             constant_helpers constant_memory device_helpers dirty_flags_error_checks
-             external_helpers grid_stride_loop half_storage launch_2d mw_device_helpers
-             namespaced_helpers nested_casts nested_launch_args opencl_reserved_names overloads
-             packing_kalray resident_emx runtime_launch_params shared_barrier unified_memory
-             wrapped_launch)
-  gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
-    ${golden}/${case}/input --include ${golden}/common)
-endforeach()
+# not listed cannot be verified yet (docs/verify.md says why for each). A run that compares no
+# value or launches no kernel (the zeros run of an export sized by its inputs, a signed run with a
+# negative count) is "not compared", so such cases pass fewer than 4 runs; docs/verify.md lists why.
+#                     case                     runs  kernels  value digits
+gc2cl_verify_golden(atomics_widths           2/4   1/1      5)
+gc2cl_verify_golden(boolean_cast             4/4   1/1      4)
+gc2cl_verify_golden(brace_init_array         3/4   1/1      3)
+gc2cl_verify_golden(complex_math_constants   4/4   1/1      4)
+gc2cl_verify_golden(constant_helpers         1/4   2/2      5)
+gc2cl_verify_golden(constant_memory          4/4   1/1      4)
+gc2cl_verify_golden(device_helpers           4/4   1/1      4)
+gc2cl_verify_golden(dirty_flags_error_checks 4/4   1/1      4)
+gc2cl_verify_golden(external_helpers         2/4   1/1      5)
+gc2cl_verify_golden(grid_stride_loop         1/4   1/1      1)
+gc2cl_verify_golden(half_storage             3/4   5/5      5)
+gc2cl_verify_golden(launch_2d                4/4   1/1      7)
+gc2cl_verify_golden(mw_device_helpers        4/4   1/1      3)
+gc2cl_verify_golden(namespaced_helpers       4/4   1/1      3)
+gc2cl_verify_golden(nested_casts             4/4   1/1      3)
+gc2cl_verify_golden(nested_launch_args       4/4   1/1      4)
+gc2cl_verify_golden(opencl_reserved_names    4/4   2/2      5)
+gc2cl_verify_golden(overloads                4/4   1/1      5)
+gc2cl_verify_golden(packing_kalray           4/4   1/1      4 --target kalray-mppa-coolidge2)
+gc2cl_verify_golden(resident_emx             3/4   1/1      4)
+gc2cl_verify_golden(runtime_launch_params    4/4   2/2      5)
+gc2cl_verify_golden(shared_barrier           4/4   1/1      5)
+gc2cl_verify_golden(unified_memory           4/4   2/2      4)
+gc2cl_verify_golden(wrapped_launch           4/4   2/2      4)
 # A float atomicAdd total of 10,000 values (~5e4): the order of the additions is the device's, and
 # every order is CUDA-correct, so the last bits vary from run to run (measured: equal, 7 ulp, and
 # 14 ulp = 1.1e-6 relative in a CI run under ASan). Rounding in a random order is a random walk of
 # about u * sqrt(n) * the partial sums' size, 3e-6 relative here: the bound is ten times that,
 # still under one lost or doubled addition of any value above 1.5.
-gc2cl_verify_test(golden:atomics_cas "1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/atomics_cas/input --include ${golden}/common --rtol 3e-5)
+gc2cl_verify_golden(atomics_cas              4/4   1/1      2 --rtol 3e-5)
 # emxArray inputs and outputs, a *_data + *_size input, an internal function (its own header, not
-# the project's: not an entry point).
+# the project's: not an entry point). The zeros run hands in empty arrays: nothing to compare.
 gc2cl_verify_test(golden:variable_size_io
-  "weigh run 0 \\(uniform, seed 1\\): pass \\(2 outputs, [0-9][0-9]+ values\\).*weigh run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 4/4 runs.*exit=0"
+  "weigh run 0 \\(uniform, seed 1\\): pass \\(2 outputs, [0-9][0-9]+ values\\).*weigh run 1 \\(zeros, seed 1\\): not compared: compared no value.*weigh run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 3/4 runs; kernels exercised 1/1 \\(100%\\); [1-9][0-9][0-9][0-9]+ values compared.*exit=0"
   ${golden}/variable_size_io/input --include ${golden}/common)
 # An entry point built for gpuArray I/O: its arrays go to the kernel as they are (device pointers).
-gc2cl_verify_test(golden:device_pointer_params "1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/device_pointer_params/input --include ${golden}/common)
+gc2cl_verify_golden(device_pointer_params    4/4   1/1      4)
 # The zeros run divides by an input of 0 in the host code: undefined, so that run is "not
-# compared" (never a pass) and the other three must pass.
-foreach(case warp_primitives warp_reduction)
-  gc2cl_verify_test(golden:${case}
-    "run 1 \\(zeros, seed 1\\): not compared: gc2cl reference: integer division by zero in the export's host code.*run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 3/4 runs.*exit=0"
-    ${golden}/${case}/input --include ${golden}/common)
-endforeach()
+# compared" (never a pass); in warp_primitives' signed run the count is negative and no kernel runs.
+gc2cl_verify_test(golden:warp_reduction
+  "run 1 \\(zeros, seed 1\\): not compared: gc2cl reference: integer division by zero in the export's host code.*run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 3/4 runs; kernels exercised 2/2 \\(100%\\); [1-9][0-9][0-9][0-9][0-9]+ values compared.*exit=0"
+  ${golden}/warp_reduction/input --include ${golden}/common)
+gc2cl_verify_test(golden:warp_primitives
+  "run 1 \\(zeros, seed 1\\): not compared: gc2cl reference: integer division by zero in the export's host code.*run 3 \\(signed, seed 1\\): not compared: launched no kernel of the export.*1/1 entry points pass, 2/4 runs; kernels exercised 1/1 \\(100%\\); [1-9][0-9][0-9][0-9][0-9]+ values compared.*exit=0"
+  ${golden}/warp_primitives/input --include ${golden}/common)
 # With n < 0 (the signed run) the host allocates nothing and launches (2^32 + n + 63) / 64 blocks
 # on those pointers: undefined on CUDA, and hours of fibers in the reference. The first three runs.
-gc2cl_verify_test(golden:helper_address_spaces "1/1 entry points pass, 3/3 runs.*exit=0"
-  ${golden}/helper_address_spaces/input --include ${golden}/common --runs 3)
+gc2cl_verify_golden(helper_address_spaces    2/3   1/1      5 --runs 3)
 # cuBLAS, cuSOLVER and cuFFT calls: the reference runs loops, LAPACKE and FFTW on the host, the
 # translation CLBlast, LAPACKE and clFFT on the device. FFTW and clFFT sum in different orders:
 # measured up to 128 ulp, 5.3e-15 in --rtol's measure, so --rtol 1e-12 (about 190 times that).
-foreach(case library_calls library_solver)
-  gc2cl_verify_test(golden:${case} "1/1 entry points pass, 4/4 runs.*exit=0"
-    ${golden}/${case}/input --include ${golden}/common)
-endforeach()
-gc2cl_verify_test(golden:library_fft "1/1 entry points pass, 4/4 runs.*exit=0"
-  ${golden}/library_fft/input --include ${golden}/common --rtol 1e-12)
+# These exports have no kernel of their own: every value they compare comes from a library call.
+gc2cl_verify_golden(library_calls            4/4   0/0      2)
+gc2cl_verify_golden(library_solver           4/4   0/0      2)
+gc2cl_verify_golden(library_fft              4/4   0/0      3 --rtol 1e-12)
 # Mutations: each wrong rule is caught, at the output it corrupts and the kernel that wrote it.
 gc2cl_verify_test(mutation:thread-idx-axis
   "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
@@ -95,6 +127,15 @@ gc2cl_verify_test(mutation:dropped-cast
   "run 0 \\(uniform, seed 1\\): FAIL.*b\\[[0-9]+\\]: reference 0, translated 1;.*written by nested_kernel1.*exit=3"
   ${golden}/nested_casts/input --include ${golden}/common
   --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/dropped-cast)
+
+# Kernel coverage: every output agrees, but only the reference launches cov_kernel2, so every run
+# fails, naming it. A crash names the executable and the kernel launched last.
+gc2cl_verify_test(coverage-mismatch
+  "cov run 0 \\(uniform, seed 1\\): FAIL: kernel coverage differs: the reference launched cov_kernel2, the translation did not.*0/1 entry points pass, 0/2 runs; kernels exercised 2/2 \\(100%\\); 64 values compared.*exit=3"
+  ${CMAKE_CURRENT_SOURCE_DIR}/coverage_mismatch --include ${golden}/common --runs 2)
+gc2cl_verify_test(crash-report
+  "crash run 0 \\(uniform, seed 1\\): FAIL: the reference \\(crash.reference\\) crashed \\(signal 11, Segmentation fault\\); last kernel launched: crash_kernel1.*0/1 entry points pass, 0/1 runs.*exit=3"
+  ${CMAKE_CURRENT_SOURCE_DIR}/crash_report --include ${golden}/common --runs 1)
 
 # The reference is deterministic: two verify runs with one seed give the same inputs and the
 # same reference output bytes.
