@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "gc2cl_cuda_std_headers.h"  // what nvcc brings into every .cu, which generated code relies on
+
 // ---------------------------------------------------------------------------------------------
 // CUDA types
 // ---------------------------------------------------------------------------------------------

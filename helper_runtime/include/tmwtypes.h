@@ -1,8 +1,7 @@
 /* tmwtypes.h (gc2cl host emulation): MATLAB's fixed-width type names, which many exports'
    rtwtypes.h takes from MATLAB's own tmwtypes.h instead of defining them. Written from the type
    names MathWorks documents (int8_T ... uint64_T, real32_T, real_T, boolean_T, char_T, the
-   complex structs, the MAX_/MIN_ limits up to 32 bits: an rtwtypes.h that includes this file
-   defines the 64-bit ones itself); only what generated code and rtwtypes.h use. */
+   complex structs, the MAX_/MIN_ limits); only what generated code and rtwtypes.h use. */
 #ifndef GC2CL_TMWTYPES_H
 #define GC2CL_TMWTYPES_H
 #ifndef __TMWTYPES__
@@ -102,5 +101,18 @@ TMW_CPLX_STRUCT(cuint64_T, uint64_T);
 #define MIN_int32_T ((int32_T)(-2147483647 - 1))
 #define MAX_uint32_T ((uint32_T)(0xFFFFFFFFU))
 #define MIN_uint32_T ((uint32_T)(0U))
+/* MATLAB's tmwtypes.h defines the 64-bit limits too; an rtwtypes.h may define them again. */
+#ifndef MAX_int64_T
+#define MAX_int64_T ((int64_T)(9223372036854775807LL))
+#endif
+#ifndef MIN_int64_T
+#define MIN_int64_T ((int64_T)(-9223372036854775807LL - 1LL))
+#endif
+#ifndef MAX_uint64_T
+#define MAX_uint64_T ((uint64_T)(0xFFFFFFFFFFFFFFFFULL))
+#endif
+#ifndef MIN_uint64_T
+#define MIN_uint64_T ((uint64_T)(0ULL))
+#endif
 
 #endif /* GC2CL_TMWTYPES_H */

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <map>
 
+#include "gc2cl_cuda_std_headers.h"  // helper_runtime/include: what nvcc brings into every .cu
 #include "reference_launch.h"
 
 // ---- execution-space qualifiers and builtins --------------------------------------------------

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "matrix.h"
 
@@ -71,7 +72,6 @@ namespace gc2cl_verify {
   inline void name(A&&...) {}
 GC2CL_VERIFY_NOOP(emlrtEnterRtStackR2012b)
 GC2CL_VERIFY_NOOP(emlrtLeaveRtStackR2012b)
-GC2CL_VERIFY_NOOP(emlrtFirstTimeR2012b)
 GC2CL_VERIFY_NOOP(emlrtClearAllocCountR2012b)
 GC2CL_VERIFY_NOOP(emlrtLicenseCheckR2012b)
 GC2CL_VERIFY_NOOP(emlrtLicenseCheckR2022a)
@@ -92,6 +92,27 @@ GC2CL_VERIFY_NOOP(emlrtInitGPU)
 GC2CL_VERIFY_NOOP(emlrtCleanupOnException)
 #undef GC2CL_VERIFY_NOOP
 inline void emlrtDestroyRootTLS(emlrtCTX* tls) { *tls = nullptr; }
+// True on the first call in the process (the MEX file's first load): PROJECT_initialize runs its
+// one-time set-up (PROJECT_once) behind it.
+inline bool emlrtFirstTimeR2012b(emlrtCTX) {
+  static bool first = true;
+  const bool was = first;
+  first = false;
+  return was;
+}
+
+// tic/toc: a monotonic clock, seconds and nanoseconds as doubles; 0 = success.
+struct emlrtTimespec {
+  double tv_sec;
+  double tv_nsec;
+};
+inline int emlrtClockGettimeMonotonic(emlrtTimespec* t) {
+  timespec now;
+  if (clock_gettime(CLOCK_MONOTONIC, &now) != 0) return -1;
+  t->tv_sec = static_cast<double>(now.tv_sec);
+  t->tv_nsec = static_cast<double>(now.tv_nsec);
+  return 0;
+}
 
 // Calls back into MATLAB (feval of a MATLAB function, mxArray values): there is no MATLAB here, so
 // the run that reaches one stops with exit 76, which verify reports as "not compared" with this
