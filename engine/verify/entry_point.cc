@@ -11,6 +11,7 @@
 #include "rules/error_codes.h"
 #include "source_text.h"
 #include "structure.h"
+#include "verify/export_layout.h"
 
 namespace fs = std::filesystem;
 
@@ -61,10 +62,14 @@ ExportTexts read_export_texts(const std::string& export_dir) {
   ExportTexts t;
   t.dir = export_dir;
   std::error_code ec;
-  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (it->is_regular_file(ec) && it->path().extension() == ".h") t.headers.push_back({it->path(), ""});
+  for (const std::string& folder : source_folder_paths(export_dir, export_dir)) {
+    std::vector<std::pair<fs::path, std::string>> here;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->is_regular_file(ec) && it->path().extension() == ".h") here.push_back({it->path(), ""});
+    }
+    std::sort(here.begin(), here.end());
+    t.headers.insert(t.headers.end(), here.begin(), here.end());
   }
-  std::sort(t.headers.begin(), t.headers.end());
   for (auto& h : t.headers) h.second = file_text(h.first);
   std::vector<fs::path> sources;
   for (fs::recursive_directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -254,8 +259,11 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
     e.unsupported = "returns '" + e.return_type + "', which verify cannot compare";
   }
   // The entry point's own TU, where the sizes of its parameters are read.
-  const std::string source =
-      file_text(fs::path(files.dir) / (fs::path(header).stem().string() + ".cu"));
+  std::string source;
+  for (const std::string& folder : source_folder_paths(files.dir, files.dir)) {
+    source = file_text(fs::path(folder) / (fs::path(header).stem().string() + ".cu"));
+    if (!source.empty()) break;
+  }
   const std::set<std::string> on_device = launched_directly(source, f.name);
   std::map<std::string, int> by_name;
   for (const Param& p : f.params) {
@@ -416,6 +424,42 @@ bool elem_type_of(const std::string& c_type, ElemType* out, int* lanes) {
   return false;
 }
 
+std::string project_name(const std::string& export_dir) {
+  std::error_code ec;
+  std::string project;
+  for (const std::string& folder : source_folder_paths(export_dir, export_dir)) {
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string stem = it->path().stem().string();
+      if (it->path().extension() == ".h" && ends_with(stem, "_initialize") && project.empty()) {
+        project = stem.substr(0, stem.size() - 11);
+      }
+    }
+  }
+  return project;
+}
+
+namespace {
+// The entry points an export names itself, for one generated with several: its example main calls
+// `main_NAME()` for each (lib/exe targets), its MEX gateway declares `NAME_api` for each.
+std::set<std::string> named_entry_points(const ExportTexts& files) {
+  std::set<std::string> names;
+  static const RE2 example_call("\\bmain_(\\w+)\\s*\\(\\s*\\)\\s*;");
+  static const RE2 api("\\bvoid\\s+(\\w+)_api\\s*\\(");
+  for (const std::string& text : files.sources) {
+    re2::StringPiece in(text);
+    std::string name;
+    while (RE2::FindAndConsume(&in, example_call, &name)) names.insert(name);
+  }
+  for (const auto& h : files.headers) {
+    if (h.first.filename().string().rfind("_coder_", 0) != 0) continue;
+    re2::StringPiece in(h.second);
+    std::string name;
+    while (RE2::FindAndConsume(&in, api, &name)) names.insert(name);
+  }
+  return names;
+}
+}  // namespace
+
 std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
                                           std::vector<Diagnostic>* diagnostics) {
   std::vector<EntryPoint> found;
@@ -434,8 +478,10 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
   if (found.empty()) {
     // No entry header: NAME.cu defining a non-static host function NAME.
     std::vector<fs::path> tus;
-    for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-      if (it->is_regular_file(ec) && it->path().extension() == ".cu") tus.push_back(it->path());
+    for (const std::string& folder : source_folder_paths(export_dir, export_dir)) {
+      for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        if (it->is_regular_file(ec) && it->path().extension() == ".cu") tus.push_back(it->path());
+      }
     }
     std::sort(tus.begin(), tus.end());
     for (const fs::path& cu : tus) {
@@ -457,16 +503,12 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
     }
   }
   // GPU Coder's project is named after its (first) entry point: PROJECT_initialize.h.
-  std::string project;
-  for (fs::directory_iterator it(export_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string stem = it->path().stem().string();
-    if (it->path().extension() == ".h" && ends_with(stem, "_initialize")) {
-      project = stem.substr(0, stem.size() - 11);
-    }
-  }
+  const std::string project = project_name(export_dir);
   const bool has_project = std::any_of(found.begin(), found.end(),
                                        [&](const EntryPoint& e) { return e.name == project; });
-  for (EntryPoint& e : found) e.internal = has_project && e.name != project;
+  // Other functions with headers are internal, unless the export names them entry points too.
+  const std::set<std::string> named = named_entry_points(files);
+  for (EntryPoint& e : found) e.internal = has_project && e.name != project && named.count(e.name) == 0;
   if (found.empty() && diagnostics != nullptr) {
     diagnostics->push_back({codes::k_verify_no_entry, Severity::Error, export_dir, 0, 0, "verify",
                             "no entry point found: no header NAME.h declaring a function NAME, nor a NAME.cu defining one", ""});

@@ -78,11 +78,16 @@ struct EntryPoint {
 
 // Every entry point of the export (sorted by name), with `unsupported` set where needed. An
 // export without entry headers (a hand-made case) falls back to each top-level NAME.cu's
-// non-static host function NAME. An export with a PROJECT_initialize.h has one entry point,
-// PROJECT; the other functions are marked `internal`. The capacity of a *_data parameter is the
+// non-static host function NAME. An export with a PROJECT_initialize.h has the entry point
+// PROJECT, plus every function its example main calls as `main_NAME()` or its MEX gateway declares
+// as `NAME_api`; the other functions are marked `internal`. Headers and sources are looked for in
+// the export folder and its src/ and include/ (export_layout.h). The capacity of a *_data parameter is the
 // largest `NAME[N]` the export declares for it (its example main, its kernels), else the size of
 // its `gpu_NAME` allocation, else 1 Mi elements.
 std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
                                           std::vector<Diagnostic>* diagnostics);
+
+// GPU Coder's project name, from its PROJECT_initialize.h (in any source folder); "" for none.
+std::string project_name(const std::string& export_dir);
 
 }  // namespace gc2cl

@@ -18,6 +18,7 @@
 #include "rules/error_codes.h"
 #include "verify/entry_point.h"
 #include "verify/executables.h"
+#include "verify/export_layout.h"
 #include "verify/harness.h"
 #include "verify/inputs.h"
 #include "verify/kernel_coverage.h"
@@ -73,18 +74,6 @@ bool prepare_work_dir(const VerifyOptions& o, std::string* dir, bool* temporary,
   return true;
 }
 
-std::string project_stem(const std::string& export_dir) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(export_dir, ec)) {
-    const std::string name = e.path().filename().string();
-    const std::string tail = "_initialize.h";
-    if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0) {
-      return name.substr(0, name.size() - tail.size());
-    }
-  }
-  return "";
-}
-
 // GPU Coder's example main calls <project>_initialize() itself when the entry points do not.
 bool main_calls_initialize(const std::string& export_dir, const std::string& project) {
   for (const char* m : {"examples/main.cu", "examples/main.cpp", "examples/main.c"}) {
@@ -97,19 +86,37 @@ bool main_calls_initialize(const std::string& export_dir, const std::string& pro
   return false;
 }
 
-std::vector<std::string> top_level_sources(const std::string& dir) {
+// The translated sources to compile, relative to the out-dir: each source folder's (the export's
+// own layout, mirrored), examples and MEX gateways left out.
+std::vector<std::string> translated_sources(const std::string& export_dir, const std::string& dir) {
   std::vector<std::string> out;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string ext = e.path().extension().string();
-    std::string text;
-    if (e.is_regular_file(ec) && (ext == ".cpp" || ext == ".c") && read_file(e.path().string(), &text) &&
-        !left_out_of_build(e.path().filename().string(), text)) {
-      out.push_back(e.path().filename().string());
+  for (const std::string& folder : source_folders(export_dir)) {
+    std::vector<std::string> here;
+    for (const auto& e : fs::directory_iterator(fs::path(dir) / folder, ec)) {
+      const std::string ext = e.path().extension().string();
+      std::string text;
+      if (e.is_regular_file(ec) && (ext == ".cpp" || ext == ".c") && read_file(e.path().string(), &text) &&
+          !left_out_of_build(e.path().filename().string(), text)) {
+        here.push_back((fs::path(folder) / e.path().filename()).string());
+      }
+    }
+    std::sort(here.begin(), here.end());
+    out.insert(out.end(), here.begin(), here.end());
+  }
+  return out;
+}
+
+// The folder the translated .cl files are in (the runtime looks in one): the first source folder
+// that holds one.
+std::string kernel_dir(const std::string& export_dir, const std::string& dir) {
+  std::error_code ec;
+  for (const std::string& folder : source_folder_paths(export_dir, dir)) {
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+      if (e.path().extension() == ".cl") return folder;
     }
   }
-  std::sort(out.begin(), out.end());
-  return out;
+  return dir;
 }
 
 std::map<std::string, std::string> kernel_statuses(const std::string& report_path) {
@@ -132,17 +139,24 @@ std::string write_missing_gateway_headers(const std::string& export_dir, const s
   std::error_code ec;
   fs::create_directories(dir, ec);
   const RE2 include("#\\s*include\\s*\"(_coder_\\w+\\.h)\"");
-  for (const auto& e : fs::directory_iterator(export_dir, ec)) {
+  const std::vector<std::string> folders = source_folder_paths(export_dir, export_dir);
+  const auto exists_in_export = [&](const std::string& name) {
+    return std::any_of(folders.begin(), folders.end(),
+                       [&](const std::string& f) { std::error_code e; return fs::exists(fs::path(f) / name, e); });
+  };
+  for (const std::string& folder : folders) {
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
     std::string text;
     if (!e.is_regular_file() || !read_file(e.path().string(), &text)) continue;
     re2::StringPiece in(text);
     std::string name;
     while (RE2::FindAndConsume(&in, include, &name)) {
-      if (!fs::exists(fs::path(export_dir) / name, ec)) {
+      if (!exists_in_export(name)) {
         write_file_atomically((fs::path(dir) / name).string(),
                               "// Empty stand-in (gc2cl verify): the export does not contain " + name + ".\n");
       }
     }
+  }
   }
   return dir;
 }
@@ -176,7 +190,7 @@ double call_seconds(const std::string& path) {
 
 struct EntryContext {
   const VerifyOptions* options;
-  std::string work, ref_exe, cl_exe;
+  std::string work, ref_exe, cl_exe, kernel_dir;
   std::vector<HarnessOutput> outs;
   std::vector<ElemType> types;
   const std::map<std::string, std::vector<KernelRef>>* writers;
@@ -208,7 +222,7 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run) {
                                       {"GC2CL_REF_POISON=255"}, o.timeout_s);
   const RunResult c = run_executable(
       x.cl_exe, base + ".in", base + ".translated.out",
-      {"GC2CL_KERNEL_DIR=" + (fs::path(x.work) / "translated").string(), "GC2CL_LAUNCH_LOG=" + cl_log},
+      {"GC2CL_KERNEL_DIR=" + x.kernel_dir, "GC2CL_LAUNCH_LOG=" + cl_log},
       o.timeout_s);
   rr.reference_launches = read_launch_log(ref_log, *x.catalog);
   rr.translated_launches = read_launch_log(cl_log, *x.catalog);
@@ -271,8 +285,9 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
   const std::string harness = (fs::path(work) / ("harness_" + e.name + ".cpp")).string();
   write_file_atomically(harness, make_harness(e, project, call_initialize));
   EntryContext x{&o, work, (fs::path(work) / (e.name + ".reference")).string(),
-                 (fs::path(work) / (e.name + ".translated")).string(), harness_outputs(e), {}, &writers,
-                 &statuses, &catalog};
+                 (fs::path(work) / (e.name + ".translated")).string(),
+                 kernel_dir(o.export_dir, (fs::path(work) / "translated").string()), harness_outputs(e), {},
+                 &writers, &statuses, &catalog};
   BuildResult b = link_executable(Flavor::Reference, harness, (fs::path(work) / "obj-reference").string(),
                                   ref_includes, x.ref_exe, ref_libs);
   if (!b.ok) {
@@ -407,9 +422,11 @@ CommandResult run_verify(const VerifyOptions& o) {
     fs::create_directories((ref_dir / f.relative_path).parent_path(), ec);
     write_file_atomically((ref_dir / f.relative_path).string(), f.bytes);
   }
-  std::vector<std::string> ref_includes = {ref_dir.string(), reference_include_dir(),
-                                           helper_runtime_dir("include")};
-  std::vector<std::string> cl_includes = {(w / "translated").string(), helper_runtime_dir("include")};
+  // Each source folder of the export's layout (src/, include/) is on both include paths.
+  std::vector<std::string> ref_includes = source_folder_paths(o.export_dir, ref_dir.string());
+  std::vector<std::string> cl_includes = source_folder_paths(o.export_dir, (w / "translated").string());
+  ref_includes.insert(ref_includes.end(), {reference_include_dir(), helper_runtime_dir("include")});
+  cl_includes.push_back(helper_runtime_dir("include"));
   // Last: the MATLAB runtime stand-ins (emlrt.h, mex.h) MEX-target code includes, and empty
   // MEX gateway headers (_coder_NAME_mex.h/_api.h) where the export includes ones it lacks.
   std::vector<std::string> extra = o.include_dirs;
@@ -420,7 +437,7 @@ CommandResult run_verify(const VerifyOptions& o) {
     ref_includes.push_back(abs);
     cl_includes.push_back(abs);
   }
-  const std::vector<std::string> cl_sources = top_level_sources((w / "translated").string());
+  const std::vector<std::string> cl_sources = translated_sources(o.export_dir, (w / "translated").string());
 
   VerifyRecord record;
   record.export_dir = o.export_dir;
@@ -448,7 +465,7 @@ CommandResult run_verify(const VerifyOptions& o) {
       }
     }
   }
-  const std::string project = project_stem(o.export_dir);
+  const std::string project = project_name(o.export_dir);
   const bool call_initialize = !project.empty() && main_calls_initialize(o.export_dir, project);
   const auto writers = output_writers(o.export_dir);
   const auto statuses = kernel_statuses((w / "translated" / "gc2cl-report.json").string());

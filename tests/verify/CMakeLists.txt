@@ -137,6 +137,15 @@ gc2cl_verify_test(crash-report
   "crash run 0 \\(uniform, seed 1\\): FAIL: the reference \\(crash.reference\\) crashed \\(signal 11, Segmentation fault\\); last kernel launched: crash_kernel1.*0/1 entry points pass, 0/1 runs.*exit=3"
   ${CMAKE_CURRENT_SOURCE_DIR}/crash_report --include ${golden}/common --runs 1)
 
+# Layouts: sources in src/, headers in include/, two entry points (the example main calls both):
+# both are verified by default, --entry picks one.
+gc2cl_verify_test(layout-src-include
+  "verify lay run 1 \\(zeros, seed 1\\): pass.*verify lay_scale run 1 \\(zeros, seed 1\\): pass.*2/2 entry points pass, 4/4 runs; kernels exercised 2/2 \\(100%\\); 192 values compared.*exit=0"
+  ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --include ${golden}/common --runs 2)
+gc2cl_verify_test(layout-entry-option
+  "verify lay_scale run 0 \\(uniform, seed 1\\): pass.*1/1 entry points pass, 1/1 runs; kernels exercised 1/2 \\(50%\\); 32 values compared.*exit=0"
+  ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --include ${golden}/common --runs 1 --entry lay_scale)
+
 # The reference is deterministic: two verify runs with one seed give the same inputs and the
 # same reference output bytes.
 add_test(NAME verify:reference-deterministic

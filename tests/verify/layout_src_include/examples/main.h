@@ -1,0 +1,10 @@
+//
+// File: main.h
+//
+#ifndef MAIN_H
+#define MAIN_H
+
+// Include Files
+#include "rtwtypes.h"
+
+#endif
