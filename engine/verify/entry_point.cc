@@ -148,40 +148,105 @@ std::string emx_element(const ExportTexts& files, const std::string& type) {
   return "";
 }
 
-// The fields of `typedef struct { T a; U b; } NAME;` in the export's headers, when every field is
-// a scalar of a known type; empty otherwise.
-std::vector<std::pair<std::string, ElemType>> struct_fields(const ExportTexts& files, const std::string& name) {
-  const RE2 field("^\\s*(\\w+(?:\\s+\\w+)?)\\s+(\\w+)\\s*$");
+// The value of `#define NAME (N)` / `#define NAME N` in the export's headers, for array extents
+// written with a macro; false when there is none.
+bool macro_value(const ExportTexts& files, const std::string& name, std::uint64_t* value) {
+  const RE2 define("#\\s*define\\s+" + name + "\\s+\\(?\\s*(\\d+)U?\\s*\\)?\\s*(?:\\n|$)");
   for (const auto& h : files.headers) {
-    if (h.second.find(name) == std::string::npos) continue;
-    const SourceText text(h.first.filename().string(), std::string(h.second));
-    for (const TypeBlock& t : scan_structure(text).types) {
-      if (t.name != name) continue;
-      const std::string decl = text.code_view().substr(t.decl.begin, t.decl.end - t.decl.begin);
-      const std::size_t open = decl.find('{'), close = decl.rfind('}');
-      if (decl.find("struct") == std::string::npos || open == std::string::npos || close < open) return {};
-      std::vector<std::pair<std::string, ElemType>> fields;
-      const std::string body = decl.substr(open + 1, close - open - 1);
-      std::size_t pos = 0;
-      while (pos < body.size()) {
-        std::size_t semicolon = body.find(';', pos);
-        if (semicolon == std::string::npos) semicolon = body.size();
-        const std::string part = body.substr(pos, semicolon - pos);
-        pos = semicolon + 1;
-        if (part.find_first_not_of(" \t\r\n") == std::string::npos) continue;
-        std::string type, member;
-        ElemType elem;
-        int lanes = 1;
-        if (!RE2::FullMatch(part, field, &type, &member) || !elem_type_of(type, &elem, &lanes) ||
-            lanes != 1) {
-          return {};
-        }
-        fields.push_back({member, elem});
-      }
-      return fields;
+    std::string digits;
+    if (RE2::PartialMatch(h.second, define, &digits)) {
+      *value = std::stoull(digits);
+      return true;
     }
   }
-  return {};
+  return false;
+}
+
+// `[7][3]` (digits or macros) as an element count; false when a part is neither.
+bool field_extent(const ExportTexts& files, const std::string& brackets, std::uint64_t* count) {
+  static const RE2 part("\\[\\s*(\\w+)\\s*\\]");
+  re2::StringPiece in(brackets);
+  std::string v;
+  *count = 1;
+  while (RE2::Consume(&in, part, &v)) {
+    std::uint64_t n = 0;
+    if (v.find_first_not_of("0123456789") == std::string::npos) n = std::stoull(v);
+    else if (!macro_value(files, v, &n)) return false;
+    *count *= n;
+  }
+  return in.empty();
+}
+
+// The body of struct `name` (a struct tag, or a typedef of one) in the export's headers.
+bool struct_body(const ExportTexts& files, const std::string& name, std::string* body) {
+  const RE2 tagged("typedef\\s+struct\\s+(\\w+)\\s+" + name + "\\s*;");
+  std::string tag;
+  for (const auto& h : files.headers) {
+    if (RE2::PartialMatch(h.second, tagged, &tag)) break;
+  }
+  for (const auto& h : files.headers) {
+    if (h.second.find(name) == std::string::npos && (tag.empty() || h.second.find(tag) == std::string::npos)) continue;
+    const SourceText text(h.first.filename().string(), std::string(h.second));
+    for (const TypeBlock& t : scan_structure(text).types) {
+      if (t.name != name && (tag.empty() || t.name != tag)) continue;
+      const std::string decl = text.code_view().substr(t.decl.begin, t.decl.end - t.decl.begin);
+      const std::size_t open = decl.find('{'), close = decl.rfind('}');
+      if (decl.find("struct") == std::string::npos || open == std::string::npos || close < open) continue;
+      *body = decl.substr(open + 1, close - open - 1);
+      return true;
+    }
+  }
+  return false;
+}
+
+// Appends the leaves of struct `name` under `prefix` to *out; false (with *why) for a field verify
+// cannot read and write by value (a pointer, an emxArray, an extent it cannot evaluate).
+bool flatten_struct(const ExportTexts& files, const std::string& name, const std::string& prefix, int depth,
+                    std::vector<EntryParam::Leaf>* out, std::string* why) {
+  std::string body;
+  if (depth > 8 || !struct_body(files, name, &body)) {
+    *why = "no definition of struct '" + name + "' in the export's headers";
+    return false;
+  }
+  static const RE2 field("^\\s*(\\w+(?:\\s+\\w+)?)\\s+(\\w+)\\s*((?:\\[[^\\]]*\\]\\s*)*)$");
+  std::size_t pos = 0;
+  bool any = false;
+  while (pos < body.size()) {
+    std::size_t semicolon = body.find(';', pos);
+    if (semicolon == std::string::npos) semicolon = body.size();
+    const std::string part = body.substr(pos, semicolon - pos);
+    pos = semicolon + 1;
+    if (part.find_first_not_of(" \t\r\n") == std::string::npos) continue;
+    std::string type, member, brackets;
+    if (!RE2::FullMatch(part, field, &type, &member, &brackets)) {
+      *why = "field '" + part.substr(part.find_first_not_of(" \t\r\n")) + "' of '" + name +
+             "' is not a value or a fixed array";
+      return false;
+    }
+    std::uint64_t count = 1;
+    if (!field_extent(files, brackets, &count)) {
+      *why = "field '" + member + "' of '" + name + "' has extent " + brackets;
+      return false;
+    }
+    ElemType elem;
+    int lanes = 1;
+    const std::string path = prefix + "." + member;
+    if (elem_type_of(type, &elem, &lanes)) {
+      out->push_back({path, elem, count * static_cast<std::uint64_t>(lanes)});
+    } else if (count == 1 || count <= 64) {
+      // A nested struct (or a small array of them): its leaves, element by element.
+      for (std::uint64_t k = 0; k < count; ++k) {
+        const std::string at = brackets.empty() ? path : path + "[" + std::to_string(k) + "]";
+        if (!flatten_struct(files, type, at, depth + 1, out, why)) return false;
+      }
+    } else {
+      *why = "field '" + member + "' of '" + name + "' is an array of " + std::to_string(count) + " structs";
+      return false;
+    }
+    any = true;
+  }
+  if (!any) *why = "struct '" + name + "' has no fields";
+  return any;
 }
 
 std::uint64_t extent_count(const std::string& extent, bool* ok) {
@@ -313,10 +378,9 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
                p.type.find("Stack") != std::string::npos) {
       q.role = EntryParam::Role::Workspace;  // GPU Coder's large-stack struct, passed as SD
       q.count = 0;
-    } else if (!elem_type_of(p.type, &q.elem, &lanes) &&
-               (q.fields = struct_fields(files, p.type)).empty()) {
-      e.unsupported = "parameter '" + p.name + "' has type '" + p.type +
-                      "' (only structs of scalars are driven by verify)";
+    } else if (std::string why; !elem_type_of(p.type, &q.elem, &lanes) &&
+               !flatten_struct(files, p.type, "", 0, &q.fields, &why)) {
+      e.unsupported = "parameter '" + p.name + "' has type '" + p.type + "': " + why;
     } else if (p.is_reference || p.pointer_depth > 1 || (p.pointer_depth == 1 && p.is_array)) {
       e.unsupported = "parameter '" + p.name + "' is neither a value, an array nor a pointer to one value";
     } else if (p.is_array && p.array_extent.empty() && !ends_with(p.name, "_data")) {
@@ -336,8 +400,11 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
       if (!ok) e.unsupported = "parameter '" + p.name + "' has extent [" + p.array_extent + "]";
       q.role = p.is_const ? EntryParam::Role::ArrayIn : EntryParam::Role::InOut;
     } else if (p.pointer_depth == 1) {
-      if (p.is_const) e.unsupported = "parameter '" + p.name + "' is a const pointer of unknown extent";
-      q.role = EntryParam::Role::InOut;
+      // `const struct0_T *x`: GPU Coder passes a struct input by pointer, one record.
+      if (p.is_const && q.fields.empty()) {
+        e.unsupported = "parameter '" + p.name + "' is a const pointer of unknown extent";
+      }
+      q.role = p.is_const ? EntryParam::Role::ArrayIn : EntryParam::Role::InOut;
       q.count = static_cast<std::uint64_t>(lanes);
     } else {
       q.role = EntryParam::Role::ScalarIn;
@@ -497,6 +564,9 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
         EntryPoint e = classify(f, cu.filename().string(), text, files);
         e.prototype = std::string(text.bytes().substr(f.signature.begin, f.signature.end - f.signature.begin)) + ";";
         e.header.clear();
+        for (const auto& h : files.headers) {
+          if (ends_with(h.first.stem().string(), "_types")) e.type_headers.push_back(h.first.filename().string());
+        }
         found.push_back(std::move(e));
         break;
       }

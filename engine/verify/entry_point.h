@@ -1,9 +1,9 @@
 // Entry points of an export as `gc2cl verify` drives them: the prototype read from the export's
 // header (the function named like its header, GPU Coder's convention), each parameter classified
 // by what the harness must do with it (scalars, fixed-size arrays, *_data + *_size pairs,
-// pointers to scalar outputs, emxArrays, MEX stacks). Parameters verify cannot drive (structs with
-// array fields, cell arrays) leave the entry point `unsupported`, with the reason, rather than
-// being guessed at.
+// pointers to scalar outputs, emxArrays, structs of scalars, arrays and structs, MEX stacks).
+// Parameters verify cannot drive (structs holding pointers or emxArrays, cell array inputs) leave
+// the entry point `unsupported`, with the reason, rather than being guessed at.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -48,8 +48,15 @@ struct EntryParam {
   std::uint64_t count = 1;       // elements (complex: 2 per value); DataOut: capacity
   int pointer_depth = 0;
   int size_param = -1;           // DataOut: index of its SizeOut
-  // A struct of scalars (GPU Coder's structN_T): one record per element, compared field by field.
-  std::vector<std::pair<std::string, ElemType>> fields;
+  // A struct (GPU Coder's structN_T, a Simulink bus): one record per element, read and compared
+  // leaf by leaf. Its fields flattened, nested structs and fixed arrays included: `path` is the
+  // member access (".pose.Position"), `count` the elements of that leaf (complex: 2 per value).
+  struct Leaf {
+    std::string path;
+    ElemType elem;
+    std::uint64_t count;
+  };
+  std::vector<Leaf> fields;
   // VarIn, EmxIn, EmxOut: per dimension the fixed extent the code implies, or -1 where the code
   // reads the size (those take the run's length); EmxIn/EmxOut: the element's C spelling.
   std::vector<int> dims;
@@ -66,6 +73,7 @@ struct EntryPoint {
   std::string name;
   std::string header;       // relative to the export; "" for an entry point found in a .cu only
   std::string prototype;    // header == "": the declaration the harness writes itself
+  std::vector<std::string> type_headers;  // header == "": the export's *_types.h, for the prototype
   int line = 0;
   std::string return_type;  // "void" or a scalar type
   ElemType return_elem = ElemType::F64;

@@ -65,7 +65,7 @@ std::vector<HarnessOutput> harness_outputs(const EntryPoint& entry) {
     }
     if (p.role != Role::InOut && p.role != Role::DataOut && p.role != Role::SizeOut) continue;
     if (p.fields.empty()) out.push_back({p.name, p.elem, static_cast<int>(i)});
-    for (const auto& f : p.fields) out.push_back({p.name + "." + f.first, f.second, static_cast<int>(i)});
+    for (const auto& f : p.fields) out.push_back({p.name + f.path, f.elem, static_cast<int>(i)});
   }
   return out;
 }
@@ -76,7 +76,9 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
        "// and against the translation alike).\n"
        "#include <chrono>\n#include <cstdint>\n#include <cstdio>\n#include <cstdlib>\n#include <string>\n\n";
   if (entry.header.empty()) {
-    s += "#include \"rtwtypes.h\"\n\n" + entry.prototype + "\n\n";
+    s += "#include \"rtwtypes.h\"\n";
+    for (const std::string& h : entry.type_headers) s += "#include \"" + h + "\"\n";
+    s += "\n" + entry.prototype + "\n\n";
   } else {
     s += "#include \"" + entry.header + "\"\n";
   }
@@ -164,7 +166,7 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
     // Records field by field, so the file does not depend on the struct's padding.
     s += "  for (std::uint64_t k = 0; k < " + std::to_string(p.count) + "; ++k) {\n";
     for (const auto& f : p.fields) {
-      s += "    take(&" + record(p, i) + "[k]." + f.first + ", sizeof " + record(p, i) + "[k]." + f.first + ");\n";
+      s += "    take(&" + record(p, i) + "[k]" + f.path + ", sizeof(" + record(p, i) + "[k]" + f.path + "));\n";
     }
     s += "  }\n";
   }
@@ -231,11 +233,13 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
     } else if (!p.fields.empty() && (p.role == Role::InOut || p.role == Role::DataOut)) {
       std::string n = std::to_string(p.count);
       if (p.role == Role::DataOut) n = clamped_count(entry, p);
+      // Each leaf over every record: its element count, then each record's elements of it.
       for (const auto& f : p.fields) {
         s += "  {\n    const std::uint64_t n = " + n + ";\n";
-        s += "    std::fwrite(&n, sizeof n, 1, out_file);\n";
-        s += "    for (std::uint64_t k = 0; k < n; ++k) std::fwrite(&" + record(p, i) + "[k]." + f.first +
-             ", sizeof " + record(p, i) + "[k]." + f.first + ", 1, out_file);\n  }\n";
+        s += "    const std::uint64_t elements = n * " + std::to_string(f.count) + "ULL;\n";
+        s += "    std::fwrite(&elements, sizeof elements, 1, out_file);\n";
+        s += "    for (std::uint64_t k = 0; k < n; ++k) std::fwrite(&" + record(p, i) + "[k]" + f.path +
+             ", sizeof(" + record(p, i) + "[k]" + f.path + "), 1, out_file);\n  }\n";
       }
     } else if (p.role == Role::InOut || p.role == Role::SizeOut) {
       s += "  give(&" + var(i) + ", " + std::to_string(p.count) + ", " + elem + ");\n";

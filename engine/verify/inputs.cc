@@ -134,7 +134,7 @@ std::uint64_t elements_of(const std::vector<std::int32_t>& sizes) {
 
 std::uint64_t record_bytes(const EntryParam& p) {
   std::uint64_t record = p.fields.empty() ? elem_info(p.elem).bytes : 0;
-  for (const auto& f : p.fields) record += elem_info(f.second).bytes;
+  for (const auto& f : p.fields) record += elem_info(f.elem).bytes * f.count;
   return record;
 }
 
@@ -163,7 +163,9 @@ std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run) {
     }
     for (std::uint64_t i = 0; i < count; ++i) {
       if (p.fields.empty()) append_value(&out, p.elem, r, kind);
-      for (const auto& f : p.fields) append_value(&out, f.second, r, kind);
+      for (const auto& f : p.fields) {
+        for (std::uint64_t c = 0; c < f.count; ++c) append_value(&out, f.elem, r, kind);
+      }
     }
   }
   return out;

@@ -307,3 +307,50 @@ TEST_CASE("verify: arrays the entry point hands to a kernel as they are go to th
   const EntryPoint f = find_entry_points(GC2CL_SOURCE_ROOT "/frenet_case/gpucoder_export", &d)[0];
   for (const EntryParam& p : f.params) CHECK_FALSE(p.on_device);
 }
+
+namespace fs = std::filesystem;
+
+TEST_CASE("verify: struct parameters are flattened into leaves, nested structs and fixed arrays included",
+          "[verify]") {
+  const fs::path dir = fs::temp_directory_path() / "gc2cl_verify_struct_leaves";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream t(dir / "bus_types.h");
+    t << "#include \"rtwtypes.h\"\n#define BUS_N (3)\n"
+         "struct inner_T { real32_T gain; creal_T z; };\n"
+         "struct bus_tag { real_T pos[BUS_N]; inner_T in[2]; int32_T grid[2][4]; boolean_T ok; };\n"
+         "typedef struct bus_tag bus_T;\n"
+         "struct bad_T { real_T *p; };\n";
+    std::ofstream h(dir / "bus.h");
+    h << "#include \"bus_types.h\"\nextern void bus(const bus_T *u, bus_T *y);\n";
+    std::ofstream h2(dir / "badbus.h");
+    h2 << "#include \"bus_types.h\"\nextern void badbus(const bad_T *u);\n";
+  }
+  std::vector<Diagnostic> d;
+  const std::vector<EntryPoint> e = find_entry_points(dir.string(), &d);
+  REQUIRE(e.size() == 2);
+  const EntryPoint& bad = e[0];
+  CHECK(bad.name == "badbus");
+  CHECK(bad.unsupported.find("field 'real_T *p' of 'bad_T' is not a value or a fixed array") != std::string::npos);
+  const EntryPoint& bus = e[1];
+  REQUIRE(bus.unsupported.empty());
+  REQUIRE(bus.params.size() == 2);
+  CHECK(bus.params[0].role == EntryParam::Role::ArrayIn);  // const bus_T *: one record in
+  CHECK(bus.params[1].role == EntryParam::Role::InOut);
+  std::vector<std::string> paths;
+  std::uint64_t elements = 0;
+  for (const EntryParam::Leaf& l : bus.params[1].fields) {
+    paths.push_back(l.path);
+    elements += l.count;
+  }
+  CHECK(paths == std::vector<std::string>{".pos", ".in[0].gain", ".in[0].z", ".in[1].gain", ".in[1].z", ".grid", ".ok"});
+  CHECK(elements == 3 + 1 + 2 + 1 + 2 + 8 + 1);  // creal_T: 2 per value; grid: 2 x 4
+  const std::vector<HarnessOutput> outs = harness_outputs(bus);
+  REQUIRE(outs.size() == 7);
+  CHECK(outs[2].name == "y.in[0].z");
+  CHECK(outs[2].elem == ElemType::F64);
+  // The input file holds every leaf of every input record: 3*8 + 4 + 2*8 + 4 + 2*8 + 8*4 + 1 bytes.
+  CHECK(make_inputs(bus, 1, 0).size() == 2 * (24 + 4 + 16 + 4 + 16 + 32 + 1));
+  fs::remove_all(dir);
+}

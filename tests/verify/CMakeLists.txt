@@ -83,6 +83,11 @@ gc2cl_verify_golden(runtime_launch_params    4/4   2/2      5)
 gc2cl_verify_golden(shared_barrier           4/4   1/1      5)
 gc2cl_verify_golden(unified_memory           4/4   2/2      4)
 gc2cl_verify_golden(wrapped_launch           4/4   2/2      4)
+# Struct parameters: a Simulink bus by const pointer whose array field's extent is a macro
+# (type_closure), a struct output with scalar and array fields beside device symbols
+# (device_symbols: its zeros and signed runs launch nothing, n <= 0).
+gc2cl_verify_golden(type_closure             4/4   2/2      3)
+gc2cl_verify_golden(device_symbols           2/4   1/1      2)
 # A float atomicAdd total of 10,000 values (~5e4): the order of the additions is the device's, and
 # every order is CUDA-correct, so the last bits vary from run to run (measured: equal, 7 ulp, and
 # 14 ulp = 1.1e-6 relative in a CI run under ASan). Rounding in a random order is a random walk of
@@ -123,6 +128,10 @@ gc2cl_verify_test(mutation:dropped-barrier
   "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
   ${golden}/shared_barrier/input --include ${golden}/common
   --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/dropped-barrier)
+gc2cl_verify_test(mutation:struct-field-index
+  "run 0 \\(uniform, seed 1\\): FAIL.*s.peak\\[[0-9]\\]: reference .*exit=3"
+  ${golden}/device_symbols/input --include ${golden}/common
+  --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/struct-field-index)
 gc2cl_verify_test(mutation:dropped-cast
   "run 0 \\(uniform, seed 1\\): FAIL.*b\\[[0-9]+\\]: reference 0, translated 1;.*written by nested_kernel1.*exit=3"
   ${golden}/nested_casts/input --include ${golden}/common
