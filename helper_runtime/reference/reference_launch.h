@@ -1,13 +1,12 @@
 // reference_launch.h: how the CPU reference runs a kernel launch. Blocks run one after the other.
 // A kernel without barriers runs its threads in a plain loop; a kernel the cuda-cpu-reference ruleset
 // marked cooperative (it calls __syncthreads or a warp primitive) runs each block's threads as
-// ucontext fibers on one OS thread, switched only at barriers, so a barrier means what it means on
-// CUDA and every run is deterministic (fibers are resumed in thread-index order).
+// fibers on one OS thread (reference_fiber_switch.h), switched only at barriers, so a barrier means
+// what it means on CUDA and every run is deterministic (fibers are resumed in thread-index order).
 #ifndef GC2CL_REFERENCE_LAUNCH_H
 #define GC2CL_REFERENCE_LAUNCH_H
 
 #include <sys/mman.h>
-#include <ucontext.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -23,6 +22,8 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "reference_fiber_switch.h"
 
 struct dim3 {
   unsigned int x, y, z;
@@ -85,13 +86,13 @@ inline bool mark_cooperative(const char* kernel) {
 enum class Wait { None, Block, Warp, Done };
 
 struct Fiber {
-  ucontext_t context;
+  FiberContext context;
   uint3 thread_idx;
   Wait wait = Wait::None;
 };
 
 struct Cooperative {
-  ucontext_t scheduler;
+  FiberContext scheduler;
   std::vector<Fiber> fibers;
   std::size_t current = 0;
   std::vector<std::uint64_t> warp_slots;  // one 64-bit slot per thread for shuffles and ballots
@@ -124,7 +125,7 @@ inline void suspend(Wait wait) {
   }
   Fiber& f = c->fibers[c->current];
   f.wait = wait;
-  swapcontext(&f.context, &c->scheduler);
+  fiber_switch(&f.context, &c->scheduler);
   g_now.thread_idx = f.thread_idx;
 }
 
@@ -134,11 +135,14 @@ struct FiberStart {
   void* data;
 };
 inline FiberStart g_fiber_start;
-inline void fiber_entry() {
+// A fiber's first frame: runs the thread, then hands back to the scheduler for good.
+[[noreturn]] inline void fiber_entry() {
   g_fiber_start.body(g_fiber_start.data);
   Cooperative* c = g_cooperative;
-  c->fibers[c->current].wait = Wait::Done;
-  // returning resumes uc_link, the scheduler
+  Fiber& f = c->fibers[c->current];
+  f.wait = Wait::Done;
+  fiber_switch(&f.context, &c->scheduler);  // never resumed
+  __builtin_unreachable();
 }
 
 inline unsigned threads_per_block() { return g_now.block.x * g_now.block.y * g_now.block.z; }
@@ -175,16 +179,6 @@ inline bool release(Cooperative& c) {
   return true;
 }
 
-// getcontext "returns twice" for the compiler (like setjmp); kept out of line so the scheduler's
-// loop variables are not thought clobbered. The saved context is only a template for makecontext.
-__attribute__((noinline)) inline void prepare_fiber(ucontext_t* context, void* stack, ucontext_t* link) {
-  getcontext(context);
-  context->uc_stack.ss_sp = stack;
-  context->uc_stack.ss_size = k_stack_bytes;
-  context->uc_link = link;
-  makecontext(context, fiber_entry, 0);
-}
-
 template <class F>
 void run_block_cooperative(F& thread_body) {
   Cooperative c;
@@ -196,7 +190,7 @@ void run_block_cooperative(F& thread_body) {
     for (unsigned y = 0; y < b.y; ++y)
       for (unsigned x = 0; x < b.x; ++x, ++i) {
         c.fibers[i].thread_idx = uint3{x, y, z};
-        prepare_fiber(&c.fibers[i].context, stack_for(i), &c.scheduler);
+        fiber_prepare(&c.fibers[i].context, stack_for(i), k_stack_bytes, fiber_entry);
       }
   g_cooperative = &c;
   g_fiber_start = {[](void* p) { (*static_cast<F*>(p))(); }, &thread_body};
@@ -206,7 +200,7 @@ void run_block_cooperative(F& thread_body) {
       if (f.wait != Wait::None) continue;
       c.current = i;
       g_now.thread_idx = f.thread_idx;
-      swapcontext(&c.scheduler, &f.context);
+      fiber_switch(&c.scheduler, &f.context);
     }
   } while (release(c));
   g_cooperative = nullptr;
