@@ -35,9 +35,10 @@ const char* k_usage =
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
     "  gc2cl verify EXPORT [--entry NAME] [--seed S] [--runs N] [--ulp K | --rtol R] [-o WORKDIR]\n"
     "               [--inputs FILE] [--report FILE] [--timeout SECONDS] [--include DIR]...\n"
-    "               [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
+    "               [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--sanitize]\n"
     "      runs the export's CUDA on the CPU (reference) and its translation on the same seeded\n"
-    "      inputs and compares every output; writes verify-report.json; exit 0 only if all pass\n"
+    "      inputs and compares every output; writes verify-report.json; exit 0 only if all pass;\n"
+    "      --sanitize builds both under ASan/UBSan (the export's own undefined behaviour vs ours)\n"
     "  gc2cl rules list|test|lint [--ruleset DIR] [--extra-rules DIR]...\n"
     "  gc2cl rules explain ID [--report gc2cl-report.json] [--ruleset DIR] [--extra-rules DIR]...\n"
     "  gc2cl rules new AREA/NAME [--ruleset DIR | --extra-rules DIR]\n"
@@ -67,6 +68,7 @@ struct Args {
   std::vector<std::string> extra_rules;
   bool strict = false, dry_run = false, force = false, annotate = false, check = false;
   bool no_check = false;
+  bool sanitize = false;  // verify --sanitize
   bool quiet = false, verbose = false;
   std::string jobs;
   std::string entry, seed, runs, ulp, rtol, timeout;  // verify
@@ -99,6 +101,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       if (a == "--quiet" || a == "-q") { args->quiet = true; continue; }
       if (a == "--verbose" || a == "-v") { args->verbose = true; continue; }
       if (a == "--annotate") { args->annotate = true; continue; }
+      if (a == "--sanitize") { args->sanitize = true; continue; }
       if (i + 1 >= argc) {
         *error = "option '" + a + "' needs a value";
         return false;
@@ -231,7 +234,7 @@ int run(int argc, char** argv) {
   if (command == "verify") {
     if (!parse(argc, argv, 2,
                {"-o", "--entry", "--seed", "--runs", "--ulp", "--rtol", "--report", "--timeout",
-                "--include", "--inputs", "--ruleset", "--extra-rules", "--target"},
+                "--include", "--inputs", "--ruleset", "--extra-rules", "--target", "--sanitize"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -244,6 +247,7 @@ int run(int argc, char** argv) {
     options.work_dir = args.out;
     options.include_dirs = args.include_dirs;
     options.inputs_file = args.inputs;
+    options.sanitize = args.sanitize;
     if (!args.inputs.empty() && !args.runs.empty()) return usage_error("--inputs and --runs exclude each other");
     if (!args.report.empty()) options.report_path = args.report;
     auto number = [](const std::string& v, unsigned long long max, unsigned long long* out) {

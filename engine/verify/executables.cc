@@ -48,8 +48,9 @@ int shell(const std::string& command, const std::string& log_path, std::string* 
 
 // The reference is compiled without contraction or fast math, so its floating point is the C++
 // abstract machine's; the harness and the export's headers see CUDA through cuda_reference.h.
-std::string flags(Flavor flavor, const std::vector<std::string>& include_dirs) {
+std::string flags(Flavor flavor, const std::vector<std::string>& include_dirs, bool sanitize) {
   std::string f = " -std=c++17 -O1 -w -ffp-contract=off -fno-fast-math";
+  if (sanitize) f += " -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer";
   if (flavor == Flavor::Reference) f += " -include cuda_reference.h";
   for (const std::string& d : include_dirs) f += " -I " + quote(d);
   return f;
@@ -59,7 +60,7 @@ std::string flags(Flavor flavor, const std::vector<std::string>& include_dirs) {
 
 BuildResult compile_objects(Flavor flavor, const std::string& src_dir,
                             const std::vector<std::string>& sources, const std::string& obj_dir,
-                            const std::vector<std::string>& include_dirs) {
+                            const std::vector<std::string>& include_dirs, bool sanitize) {
   BuildResult r;
   std::error_code ec;
   fs::create_directories(obj_dir, ec);
@@ -67,7 +68,7 @@ BuildResult compile_objects(Flavor flavor, const std::string& src_dir,
     const std::string& s = sources[i];
     const bool c = s.size() > 2 && s.compare(s.size() - 2, 2, ".c") == 0;
     const std::string obj = (fs::path(obj_dir) / (std::to_string(i) + ".o")).string();
-    const std::string cmd = compiler() + (c ? " -x c++" : "") + flags(flavor, include_dirs) + " -c " +
+    const std::string cmd = compiler() + (c ? " -x c++" : "") + flags(flavor, include_dirs, sanitize) + " -c " +
                             quote((fs::path(src_dir) / s).string()) + " -o " + quote(obj);
     if (shell(cmd, obj + ".log", &r.log) != 0) {
       r.log = s + ":\n" + tail(r.log);
@@ -80,9 +81,9 @@ BuildResult compile_objects(Flavor flavor, const std::string& src_dir,
 
 BuildResult link_executable(Flavor flavor, const std::string& harness, const std::string& obj_dir,
                             const std::vector<std::string>& include_dirs, const std::string& exe,
-                            const std::vector<std::string>& extra_libs) {
+                            const std::vector<std::string>& extra_libs, bool sanitize) {
   BuildResult r;
-  std::string cmd = compiler() + flags(flavor, include_dirs) + " " + quote(harness);
+  std::string cmd = compiler() + flags(flavor, include_dirs, sanitize) + " " + quote(harness);
   std::error_code ec;
   std::vector<std::string> objects;
   for (const auto& e : fs::directory_iterator(obj_dir, ec)) {
@@ -95,6 +96,22 @@ BuildResult link_executable(Flavor flavor, const std::string& harness, const std
   r.ok = shell(cmd, exe + ".log", &r.log) == 0;
   if (!r.ok) r.log = tail(r.log);
   return r;
+}
+
+std::vector<std::string> sanitizer_environment() {
+  const std::string code = std::to_string(k_sanitizer_exit);
+  return {"ASAN_OPTIONS=detect_leaks=0:exitcode=" + code + ":abort_on_error=0",
+          "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=" + code};
+}
+
+std::string sanitizer_summary(const std::string& log) {
+  const std::size_t at = log.rfind("SUMMARY: ");
+  if (at != std::string::npos) return log.substr(at + 9, log.find('\n', at) - at - 9);
+  const std::size_t ub = log.find("runtime error: ");
+  if (ub == std::string::npos) return "";
+  const std::size_t start = log.rfind('\n', ub);
+  const std::size_t from = start == std::string::npos ? 0 : start + 1;
+  return log.substr(from, log.find('\n', ub) - from);
 }
 
 RunResult run_executable(const std::string& exe, const std::string& in, const std::string& out,

@@ -15,14 +15,24 @@ struct BuildResult {
 
 enum class Flavor { Reference, Translated };
 
+// With `sanitize` (verify --sanitize) both executables are built under AddressSanitizer and
+// UndefinedBehaviorSanitizer, stopping at the first finding with exit code k_sanitizer_exit.
+constexpr int k_sanitizer_exit = 78;
+
 // Compiles `sources` (relative to `src_dir`) into objects under `obj_dir`.
 BuildResult compile_objects(Flavor flavor, const std::string& src_dir,
                             const std::vector<std::string>& sources, const std::string& obj_dir,
-                            const std::vector<std::string>& include_dirs);
+                            const std::vector<std::string>& include_dirs, bool sanitize = false);
 // Compiles `harness` and links it with the objects of `obj_dir` into `exe`.
 BuildResult link_executable(Flavor flavor, const std::string& harness, const std::string& obj_dir,
                             const std::vector<std::string>& include_dirs, const std::string& exe,
-                            const std::vector<std::string>& extra_libs);
+                            const std::vector<std::string>& extra_libs, bool sanitize = false);
+
+// The environment a sanitized executable runs with: leaks not reported (the export's own frees
+// are not verify's concern), the first finding stops it with k_sanitizer_exit.
+std::vector<std::string> sanitizer_environment();
+// The sanitizer's one-line summary in an executable's log ("" when there is none).
+std::string sanitizer_summary(const std::string& log);
 
 struct RunResult {
   int exit_code = -1;    // 124: timed out

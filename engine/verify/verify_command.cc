@@ -166,7 +166,12 @@ std::string write_missing_gateway_headers(const std::string& export_dir, const s
 std::string exit_failure(const std::string& side, const std::string& exe, const RunResult& r,
                          const LaunchLog& launches) {
   std::string s = side + " (" + fs::path(exe).filename().string() + ")";
-  if (r.exit_code == 124) {
+  if (r.exit_code == k_sanitizer_exit) {
+    const std::string summary = sanitizer_summary(r.log);
+    s += std::string(" stopped at a sanitizer finding, ") +
+         (side == "the reference" ? "in the export's own code" : "not in the reference: a translation bug") +
+         (summary.empty() ? "" : " (" + summary + ")");
+  } else if (r.exit_code == 124) {
     s += " timed out";
   } else if (r.exit_code > 128) {
     const int sig = r.exit_code - 128;
@@ -176,6 +181,7 @@ std::string exit_failure(const std::string& side, const std::string& exe, const 
     s += " exited with " + std::to_string(r.exit_code);
   }
   s += launches.last.empty() ? "; it had launched no kernel" : "; last kernel launched: " + launches.last;
+  if (r.exit_code == k_sanitizer_exit) return s;  // the summary said it; the full log is in the work folder
   return s + (r.log.empty() ? "" : ": " + r.log);
 }
 
@@ -215,15 +221,20 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run) {
   std::error_code ec;
   fs::remove(ref_log, ec);
   fs::remove(cl_log, ec);
+  const auto env = [&](std::vector<std::string> v) {
+    if (o.sanitize) {
+      for (const std::string& e : sanitizer_environment()) v.push_back(e);
+    }
+    return v;
+  };
   const RunResult a = run_executable(x.ref_exe, base + ".in", base + ".reference.out",
-                                     {"GC2CL_LAUNCH_LOG=" + ref_log}, o.timeout_s);
+                                     env({"GC2CL_LAUNCH_LOG=" + ref_log}), o.timeout_s);
   // Again with device memory poisoned with 0xff: what differs was never written on the device.
   const RunResult a2 = run_executable(x.ref_exe, base + ".in", base + ".reference-poisoned.out",
-                                      {"GC2CL_REF_POISON=255"}, o.timeout_s);
+                                      env({"GC2CL_REF_POISON=255"}), o.timeout_s);
   const RunResult c = run_executable(
       x.cl_exe, base + ".in", base + ".translated.out",
-      {"GC2CL_KERNEL_DIR=" + x.kernel_dir, "GC2CL_LAUNCH_LOG=" + cl_log},
-      o.timeout_s);
+      env({"GC2CL_KERNEL_DIR=" + x.kernel_dir, "GC2CL_LAUNCH_LOG=" + cl_log}), o.timeout_s);
   rr.reference_launches = read_launch_log(ref_log, *x.catalog);
   rr.translated_launches = read_launch_log(cl_log, *x.catalog);
   std::string ref_bytes, cl_bytes, alt_bytes;
@@ -235,6 +246,10 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run) {
   if (a.exit_code == 76) {
     rr.not_comparable = true;
     rr.error = a.log;
+  } else if (a.exit_code == k_sanitizer_exit && o.sanitize) {
+    // Undefined behaviour in the export's own code: no defined answer, as above.
+    rr.not_comparable = true;
+    rr.error = exit_failure("the reference", x.ref_exe, a, rr.reference_launches);
   } else if (a.exit_code != 0) {
     rr.error = exit_failure("the reference", x.ref_exe, a, rr.reference_launches);
   } else if (c.exit_code != 0) {
@@ -289,14 +304,14 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
                  kernel_dir(o.export_dir, (fs::path(work) / "translated").string()), harness_outputs(e), {},
                  &writers, &statuses, &catalog};
   BuildResult b = link_executable(Flavor::Reference, harness, (fs::path(work) / "obj-reference").string(),
-                                  ref_includes, x.ref_exe, ref_libs);
+                                  ref_includes, x.ref_exe, ref_libs, o.sanitize);
   if (!b.ok) {
     rec->status = "error";
     rec->reason = "the reference harness does not build:\n" + b.log;
     return;
   }
   b = link_executable(Flavor::Translated, harness, (fs::path(work) / "obj-translated").string(),
-                      cl_includes, x.cl_exe, cl_libs);
+                      cl_includes, x.cl_exe, cl_libs, o.sanitize);
   if (!b.ok) {
     rec->status = "error";
     rec->reason = "the translated harness does not build:\n" + b.log;
@@ -452,13 +467,13 @@ CommandResult run_verify(const VerifyOptions& o) {
     build_error = ref.unsupported;
   } else {
     BuildResult b = compile_objects(Flavor::Reference, ref_dir.string(), ref.compile,
-                                    (w / "obj-reference").string(), ref_includes);
+                                    (w / "obj-reference").string(), ref_includes, o.sanitize);
     if (!b.ok) {
       build_error = "the reference does not build: " + b.log;
       result.diagnostics.push_back(error(codes::k_verify_reference, o.export_dir, build_error));
     } else {
       b = compile_objects(Flavor::Translated, (w / "translated").string(), cl_sources,
-                          (w / "obj-translated").string(), cl_includes);
+                          (w / "obj-translated").string(), cl_includes, o.sanitize);
       if (!b.ok) {
         build_error = "the translation does not build: " + b.log;
         result.diagnostics.push_back(error(codes::k_verify_translated, o.export_dir, build_error));

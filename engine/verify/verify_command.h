@@ -25,6 +25,9 @@ struct VerifyOptions {
   std::string report_path = "verify-report.json";
   int timeout_s = 300;          // per executable run
   std::string inputs_file;      // --inputs FILE: one run on these bytes (inputs.h) instead of seeded ones
+  // --sanitize: both executables under ASan/UBSan, so that undefined behaviour of the export's own
+  // code (found in the reference) is told apart from the translation's.
+  bool sanitize = false;
 };
 
 CommandResult run_verify(const VerifyOptions& options);

@@ -155,6 +155,15 @@ gc2cl_verify_test(layout-entry-option
   "verify lay_scale run 0 \\(uniform, seed 1\\): pass.*1/1 entry points pass, 1/1 runs; kernels exercised 1/2 \\(50%\\); 32 values compared.*exit=0"
   ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --include ${golden}/common --runs 1 --entry lay_scale)
 
+# --sanitize: the export's own out-of-bounds read stops the reference under UBSan/ASan, which is
+# reported as the export's (not compared), never as a translation bug; a clean export still passes.
+gc2cl_verify_test(sanitize-export-ub
+  "san run 0 \\(uniform, seed 1\\): not compared: the reference \\(san.reference\\) stopped at a sanitizer finding, in the export's own code \\([^)]*san.cpp:[0-9]+:[0-9]+: runtime error: index 16 out of bounds for type 'double \\[16\\]'\\); last kernel launched: san_kernel1.*exit=3"
+  ${CMAKE_CURRENT_SOURCE_DIR}/sanitize_export_ub --include ${golden}/common --runs 1 --sanitize)
+gc2cl_verify_test(sanitize-clean
+  "1/1 entry points pass, 2/2 runs; kernels exercised 1/1 \\(100%\\); 148 values compared.*exit=0"
+  ${golden}/nested_casts/input --include ${golden}/common --runs 2 --sanitize)
+
 # The reference is deterministic: two verify runs with one seed give the same inputs and the
 # same reference output bytes.
 add_test(NAME verify:reference-deterministic
