@@ -36,6 +36,7 @@ const char* k_usage =
     "  gc2cl verify EXPORT [--entry NAME] [--seed S] [--runs N] [--ulp K | --rtol R] [-o WORKDIR]\n"
     "               [--inputs FILE] [--report FILE] [--timeout SECONDS] [--include DIR]...\n"
     "               [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--sanitize]\n"
+    "               [--budget SECONDS]   (coverage search per entry point, default 20; 0 = none)\n"
     "      runs the export's CUDA on the CPU (reference) and its translation on the same seeded\n"
     "      inputs and compares every output; writes verify-report.json; exit 0 only if all pass;\n"
     "      --sanitize builds both under ASan/UBSan (the export's own undefined behaviour vs ours)\n"
@@ -71,7 +72,7 @@ struct Args {
   bool sanitize = false;  // verify --sanitize
   bool quiet = false, verbose = false;
   std::string jobs;
-  std::string entry, seed, runs, ulp, rtol, timeout;  // verify
+  std::string entry, seed, runs, ulp, rtol, timeout, budget;  // verify
   std::vector<std::string> include_dirs;              // verify --include
   std::string inputs;                                 // verify --inputs
   std::string verify_report;                          // review --verify-report
@@ -124,6 +125,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       else if (a == "--ulp") args->ulp = v;
       else if (a == "--rtol") args->rtol = v;
       else if (a == "--timeout") args->timeout = v;
+      else if (a == "--budget") args->budget = v;
       continue;
     }
     args->positional.push_back(a);
@@ -234,7 +236,7 @@ int run(int argc, char** argv) {
   if (command == "verify") {
     if (!parse(argc, argv, 2,
                {"-o", "--entry", "--seed", "--runs", "--ulp", "--rtol", "--report", "--timeout",
-                "--include", "--inputs", "--ruleset", "--extra-rules", "--target", "--sanitize"},
+                "--include", "--inputs", "--ruleset", "--extra-rules", "--target", "--sanitize", "--budget"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -280,6 +282,10 @@ int run(int argc, char** argv) {
     if (!args.timeout.empty()) {
       if (!number(args.timeout, 86400, &n) || n == 0) return usage_error("--timeout takes 1 to 86400 seconds");
       options.timeout_s = static_cast<int>(n);
+    }
+    if (!args.budget.empty()) {
+      if (!number(args.budget, 86400, &n)) return usage_error("--budget takes 0 to 86400 seconds");
+      options.budget_s = static_cast<double>(n);
     }
     return finish(gc2cl::run_verify(options));
   }

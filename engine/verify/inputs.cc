@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -138,7 +139,90 @@ std::uint64_t record_bytes(const EntryParam& p) {
   return record;
 }
 
+// The coverage search's structured families (search_family): each element's value from its
+// index i in its parameter, n the parameter's element count, and the attempt's scale.
+enum class Family { Scaled, Ramp, Reversed, Checkerboard, Dominant, Count };
+const char* family_name(Family f) {
+  static const char* names[] = {"scaled", "ramp", "reversed", "checkerboard", "diagonally-dominant"};
+  return names[static_cast<int>(f)];
+}
+
+double family_value(Family f, Rng& r, std::uint64_t i, std::uint64_t n, double scale) {
+  switch (f) {
+    case Family::Scaled: return scale * r.unit();
+    case Family::Ramp: return static_cast<double>(i) * scale / static_cast<double>(n > 1 ? n - 1 : 1);
+    case Family::Reversed: return static_cast<double>(n - 1 - i) * scale / static_cast<double>(n > 1 ? n - 1 : 1);
+    case Family::Checkerboard: {
+      // A square grid when n is one (an image), else alternating elements.
+      const std::uint64_t side = static_cast<std::uint64_t>(std::sqrt(static_cast<double>(n)));
+      const std::uint64_t cell = side * side == n && side > 1 ? (i / side + i % side) : i;
+      return (cell % 2) * scale;
+    }
+    case Family::Dominant: {
+      // A square matrix when n is one: identity times n plus small noise (SPD-like, well conditioned).
+      const std::uint64_t side = static_cast<std::uint64_t>(std::sqrt(static_cast<double>(n)));
+      const bool diagonal = side * side == n && i / side == i % side;
+      return (diagonal ? static_cast<double>(side + 1) : 0.0) + 0.1 * r.unit();
+    }
+    case Family::Count: break;
+  }
+  return 0.0;
+}
+
+void append_family_value(std::string* out, ElemType t, double v) {
+  const double clipped = std::max(-1e18, std::min(1e18, v));
+  switch (t) {
+    case ElemType::F16: append(out, half_bits(static_cast<float>(v))); break;
+    case ElemType::F64: append(out, v); break;
+    case ElemType::F32: append(out, static_cast<float>(v)); break;
+    case ElemType::Bool: append(out, static_cast<std::uint8_t>(v != 0.0)); break;
+    case ElemType::I8: append(out, static_cast<std::int8_t>(std::max(-128.0, std::min(127.0, v)))); break;
+    case ElemType::U8: append(out, static_cast<std::uint8_t>(std::max(0.0, std::min(255.0, v)))); break;
+    case ElemType::I16: append(out, static_cast<std::int16_t>(std::max(-32768.0, std::min(32767.0, v)))); break;
+    case ElemType::U16: append(out, static_cast<std::uint16_t>(std::max(0.0, std::min(65535.0, v)))); break;
+    case ElemType::I32: append(out, static_cast<std::int32_t>(std::max(-2e9, std::min(2e9, v)))); break;
+    case ElemType::U32: append(out, static_cast<std::uint32_t>(std::max(0.0, std::min(4e9, v)))); break;
+    case ElemType::I64: append(out, static_cast<std::int64_t>(clipped)); break;
+    case ElemType::U64: append(out, static_cast<std::uint64_t>(std::max(0.0, clipped))); break;
+  }
+}
+
 }  // namespace
+
+std::string make_search_inputs(const EntryPoint& entry, std::uint64_t seed, int attempt, std::string* kind) {
+  Rng r{seed * 7919ULL + 0x5ea4c4ULL + static_cast<std::uint64_t>(attempt) * 1000003ULL};
+  const Family family = static_cast<Family>(attempt % static_cast<int>(Family::Count));
+  // Magnitudes from 10^-2 to 10^5, so domain checks (a sampling rate above a frequency limit, a
+  // count above a threshold) are met by some attempt; lengths from 1 to 256.
+  const double scale = std::pow(10.0, static_cast<double>(static_cast<int>(r.next() % 8U)) - 2.0);
+  const std::int32_t length = static_cast<std::int32_t>(1 + r.next() % 256U);
+  std::string out;
+  for (const EntryParam& p : entry.params) {
+    if (takes_no_bytes(p.role)) continue;
+    std::uint64_t count = p.count;
+    if (sized(p.role)) {
+      const std::vector<std::int32_t> sizes = sizes_of(p, length);
+      for (std::int32_t s : sizes) append(&out, s);
+      count = elements_of(sizes) * static_cast<std::uint64_t>(value_lanes(p));
+    }
+    // Each leaf of a struct, or the parameter itself, as one array of `count` records' values.
+    const std::uint64_t leaves = p.fields.empty() ? 1 : p.fields.size();
+    for (std::uint64_t i = 0; i < count; ++i) {
+      for (std::uint64_t l = 0; l < leaves; ++l) {
+        const ElemType t = p.fields.empty() ? p.elem : p.fields[l].elem;
+        const std::uint64_t per = p.fields.empty() ? 1 : p.fields[l].count;
+        for (std::uint64_t c = 0; c < per; ++c) {
+          append_family_value(&out, t, family_value(family, r, i * per + c, count * per, scale));
+        }
+      }
+    }
+  }
+  char label[96];
+  std::snprintf(label, sizeof label, "search: %s, scale %g, length %d", family_name(family), scale,
+                static_cast<int>(length));
+  *kind = label;
+  return out;
+}
 
 const char* run_kind(int run) {
   static const char* kinds[] = {"uniform", "zeros", "edge", "signed"};

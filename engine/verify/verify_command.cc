@@ -1,6 +1,8 @@
 #include "verify/verify_command.h"
 
 #include <algorithm>
+#include <chrono>
+#include <set>
 
 #include <unistd.h>
 
@@ -206,14 +208,16 @@ struct EntryContext {
 
 // One run: both executables on the same input file, then every output compared, and the kernels
 // each launched.
-RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run) {
+// `inputs` are the run's input bytes; nullptr: the user's --inputs file.
+RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run, const std::string& kind,
+                   const std::string* inputs) {
   const VerifyOptions& o = *x.options;
   RunRecord rr;
   rr.run = run;
-  rr.kind = o.inputs_file.empty() ? run_kind(run) : "user";
+  rr.kind = kind;
   const std::string base = (fs::path(x.work) / (e.name + "-" + std::to_string(run))).string();
-  if (o.inputs_file.empty()) {
-    write_file_atomically(base + ".in", make_inputs(e, o.seed, run));
+  if (inputs != nullptr) {
+    write_file_atomically(base + ".in", *inputs);
   } else {
     fs::copy_file(o.inputs_file, base + ".in", fs::copy_options::overwrite_existing);
   }
@@ -290,6 +294,45 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run) {
   return rr;
 }
 
+// Coverage-directed inputs: while some of the export's kernels stayed unlaunched and the budget
+// lasts, try structured input families on the reference alone (its launch log is the signal), and
+// keep every input that launches a kernel no run launched before as a full run (both sides,
+// compared). Kernels another entry point launches can never be reached from this one: the budget
+// bounds that search.
+template <class Keep>
+void search_coverage(const EntryContext& x, const EntryPoint& e, int first_run, std::set<std::string>* covered,
+                     EntryRecord* rec, Keep keep) {
+  const VerifyOptions& o = *x.options;
+  const auto start = std::chrono::steady_clock::now();
+  const auto left = [&] {
+    return o.budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto uncovered = [&] {
+    return std::any_of(x.catalog->cuda_names.begin(), x.catalog->cuda_names.end(),
+                       [&](const std::string& k) { return covered->count(k) == 0; });
+  };
+  int run = first_run;
+  const std::string probe = (fs::path(x.work) / (e.name + "-search")).string();
+  for (int attempt = 0; uncovered() && left() > 0; ++attempt) {
+    std::string kind;
+    const std::string inputs = make_search_inputs(e, o.seed, attempt, &kind);
+    write_file_atomically(probe + ".in", inputs);
+    std::error_code ec;
+    fs::remove(probe + ".launches", ec);
+    const int limit = std::max(1, std::min(o.timeout_s, static_cast<int>(left()) + 1));
+    const RunResult r = run_executable(x.ref_exe, probe + ".in", probe + ".out",
+                                       {"GC2CL_LAUNCH_LOG=" + probe + ".launches"}, limit);
+    ++rec->search_attempts;
+    if (r.exit_code != 0) continue;
+    const LaunchLog log = read_launch_log(probe + ".launches", *x.catalog);
+    if (std::all_of(log.kernels.begin(), log.kernels.end(), [&](const std::string& k) { return covered->count(k) != 0; })) {
+      continue;
+    }
+    keep(run_once(x, e, run++, kind, &inputs));
+  }
+  rec->search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string& work,
                   const std::string& project, bool call_initialize,
                   const std::vector<std::string>& ref_includes, const std::vector<std::string>& ref_libs,
@@ -321,12 +364,22 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
   bool all = true;
   int compared = 0;
   const int runs = o.inputs_file.empty() ? o.runs : 1;
-  for (int run = 0; run < runs; ++run) {
-    RunRecord rr = run_once(x, e, run);
+  std::set<std::string> covered;
+  auto keep = [&](RunRecord rr) {
+    covered.insert(rr.reference_launches.kernels.begin(), rr.reference_launches.kernels.end());
     all = all && (rr.pass || rr.not_comparable);
     compared += rr.not_comparable ? 0 : 1;
     rec->runs.push_back(std::move(rr));
+  };
+  for (int run = 0; run < runs; ++run) {
+    if (o.inputs_file.empty()) {
+      const std::string inputs = make_inputs(e, o.seed, run);
+      keep(run_once(x, e, run, run_kind(run), &inputs));
+    } else {
+      keep(run_once(x, e, run, "user", nullptr));
+    }
   }
+  if (o.inputs_file.empty()) search_coverage(x, e, runs, &covered, rec, keep);
   // No run that could be compared: nothing verified, which is neither a pass nor a mismatch.
   const bool none = compared == 0 && !rec->runs.empty() &&
                     std::all_of(rec->runs.begin(), rec->runs.end(), [](const RunRecord& r) { return r.not_comparable; });

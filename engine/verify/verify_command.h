@@ -28,6 +28,9 @@ struct VerifyOptions {
   // --sanitize: both executables under ASan/UBSan, so that undefined behaviour of the export's own
   // code (found in the reference) is told apart from the translation's.
   bool sanitize = false;
+  // --budget SECONDS: per entry point, how long the coverage search may try other inputs after
+  // the fixed runs left some of the export's kernels unlaunched (0: no search).
+  double budget_s = 20;
 };
 
 CommandResult run_verify(const VerifyOptions& options);

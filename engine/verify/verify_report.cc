@@ -132,7 +132,8 @@ std::string verify_report_json(const VerifyRecord& r) {
       else (run.pass ? runs_passed : runs_failed)++;
     }
     nlohmann::json j = {{"name", e.name}, {"header", e.header}, {"line", e.line},
-                        {"status", e.status}, {"runs", runs}};
+                        {"status", e.status}, {"runs", runs},
+                        {"coverage_search", {{"attempts", e.search_attempts}, {"seconds", e.search_seconds}}}};
     if (!e.reason.empty()) j["reason"] = e.reason;
     entries.push_back(j);
     if (e.status == "pass") ++passed;

@@ -47,6 +47,8 @@ struct EntryRecord {
                               // not_compared: none could)
   std::string reason;         // unsupported / error: why
   std::vector<RunRecord> runs;
+  int search_attempts = 0;      // inputs the coverage search tried on the reference
+  double search_seconds = 0;    // and how long it took
 };
 
 struct VerifyRecord {

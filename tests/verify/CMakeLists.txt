@@ -153,7 +153,8 @@ gc2cl_verify_test(layout-src-include
   ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --include ${golden}/common --runs 2)
 gc2cl_verify_test(layout-entry-option
   "verify lay_scale run 0 \\(uniform, seed 1\\): pass.*1/1 entry points pass, 1/1 runs; kernels exercised 1/2 \\(50%\\); 32 values compared.*exit=0"
-  ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --include ${golden}/common --runs 1 --entry lay_scale)
+  ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --include ${golden}/common --runs 1 --entry lay_scale
+  --budget 0)
 
 # --sanitize: the export's own out-of-bounds read stops the reference under UBSan/ASan, which is
 # reported as the export's (not compared), never as a translation bug; a clean export still passes.
@@ -163,6 +164,15 @@ gc2cl_verify_test(sanitize-export-ub
 gc2cl_verify_test(sanitize-clean
   "1/1 entry points pass, 2/2 runs; kernels exercised 1/1 \\(100%\\); 148 values compared.*exit=0"
   ${golden}/nested_casts/input --include ${golden}/common --runs 2 --sanitize)
+
+# The coverage search: gate_kernel2 runs only for inputs above 500, which no fixed run draws; the
+# search finds such an input and keeps it as a compared run. Without a budget it stays unlaunched.
+gc2cl_verify_test(coverage-search
+  "gate run 4 \\(search: [^)]*\\): pass \\(1 outputs, 64 values\\); 2 kernels launched.*1/1 entry points pass, 5/5 runs; kernels exercised 2/2 \\(100%\\); 320 values compared.*exit=0"
+  ${CMAKE_CURRENT_SOURCE_DIR}/coverage_search --include ${golden}/common)
+gc2cl_verify_test(coverage-search-off
+  "1/1 entry points pass, 4/4 runs; kernels exercised 1/2 \\(50%\\); 256 values compared.*exit=0"
+  ${CMAKE_CURRENT_SOURCE_DIR}/coverage_search --include ${golden}/common --budget 0)
 
 # The reference is deterministic: two verify runs with one seed give the same inputs and the
 # same reference output bytes.

@@ -5,10 +5,13 @@
 #include "cublas_v2.h"
 #include "cufft.h"
 #include "cusolverDn.h"
+#include "lapacke.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -272,4 +275,36 @@ TEST_CASE("reference cuSOLVER: LU solve, singular pivots, NaN input, QR", "[refe
   CHECK(c[0] == Approx(Q[0]));
   CHECK(c[1] == Approx(0.0).margin(1e-12));
   cusolverDnDestroy(h);
+}
+
+// MATLAB's ILP64 LAPACK calls (ptrdiff_t index arrays) through helper_runtime/include/lapacke.h's
+// shim give what the 32-bit-index calls give.
+TEST_CASE("reference LAPACKE: ptrdiff_t index arrays (MATLAB's ILP64 form) match the 32-bit calls", "[reference]") {
+  const double a0[9] = {2, 1, 1, 4, -6, 0, -2, 7, 2};  // column-major 3 x 3
+  double lu64[9], lu32[9];
+  std::copy(a0, a0 + 9, lu64);
+  std::copy(a0, a0 + 9, lu32);
+  std::ptrdiff_t ipiv64[3] = {0, 0, 0};
+  lapack_int ipiv32[3] = {0, 0, 0};
+  const std::ptrdiff_t m = 3;
+  CHECK(LAPACKE_dgetrf(LAPACK_COL_MAJOR, m, m, lu64, m, ipiv64) == 0);
+  CHECK(LAPACKE_dgetrf(LAPACK_COL_MAJOR, 3, 3, lu32, 3, ipiv32) == 0);
+  for (int i = 0; i < 3; ++i) CHECK(ipiv64[i] == ipiv32[i]);
+  for (int i = 0; i < 9; ++i) CHECK(lu64[i] == lu32[i]);
+  double b64[3] = {1, 2, 3}, b32[3] = {1, 2, 3};
+  CHECK(LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', m, 1, lu64, m, ipiv64, b64, m) == 0);
+  CHECK(LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', 3, 1, lu32, 3, ipiv32, b32, 3) == 0);
+  for (int i = 0; i < 3; ++i) CHECK(b64[i] == b32[i]);
+  // Pivoted QR as GPU Coder's mldivide calls it (layout 102 = column-major, jpvt zeroed: free).
+  double qr64[9], qr32[9], tau64[3], tau32[3];
+  std::copy(a0, a0 + 9, qr64);
+  std::copy(a0, a0 + 9, qr32);
+  std::ptrdiff_t jpvt64[3] = {0, 0, 0};
+  lapack_int jpvt32[3] = {0, 0, 0};
+  const std::ptrdiff_t info = LAPACKE_dgeqp3(102, m, m, qr64, m, &jpvt64[0], tau64);
+  CHECK(info == 0);
+  CHECK(LAPACKE_dgeqp3(102, 3, 3, qr32, 3, jpvt32, tau32) == 0);
+  for (int i = 0; i < 3; ++i) CHECK(jpvt64[i] == jpvt32[i]);
+  for (int i = 0; i < 9; ++i) CHECK(qr64[i] == qr32[i]);
+  CHECK(jpvt64[0] >= 1);  // 1-based column indices came back
 }
