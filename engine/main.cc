@@ -33,7 +33,8 @@ const char* k_usage =
     "  gc2cl review EXPORT -o REVIEW.html [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE]\n"
     "               [--verify-report FILE]   (default: ./verify-report.json when it names EXPORT)\n"
     "  gc2cl scan EXPORT [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--strict]\n"
-    "  gc2cl verify EXPORT [--entry NAME] [--seed S] [--runs N] [--ulp K | --rtol R] [-o WORKDIR]\n"
+    "  gc2cl verify EXPORT [--entry NAME] [--seed S] [--runs N] [--accuracy K | --ulp K | --rtol R]\n"
+    "               [-o WORKDIR]\n"
     "               [--inputs FILE] [--report FILE] [--timeout SECONDS] [--include DIR]...\n"
     "               [--ruleset DIR] [--extra-rules DIR]... [--target NAME|FILE] [--sanitize]\n"
     "               [--budget SECONDS]   (coverage search per entry point, default 20; 0 = none)\n"
@@ -72,7 +73,7 @@ struct Args {
   bool sanitize = false;  // verify --sanitize
   bool quiet = false, verbose = false;
   std::string jobs;
-  std::string entry, seed, runs, ulp, rtol, timeout, budget;  // verify
+  std::string entry, seed, runs, ulp, rtol, timeout, budget, accuracy;  // verify
   std::vector<std::string> include_dirs;              // verify --include
   std::string inputs;                                 // verify --inputs
   std::string verify_report;                          // review --verify-report
@@ -126,6 +127,7 @@ bool parse(int argc, char** argv, int first, const std::vector<std::string>& all
       else if (a == "--rtol") args->rtol = v;
       else if (a == "--timeout") args->timeout = v;
       else if (a == "--budget") args->budget = v;
+      else if (a == "--accuracy") args->accuracy = v;
       continue;
     }
     args->positional.push_back(a);
@@ -236,7 +238,7 @@ int run(int argc, char** argv) {
   if (command == "verify") {
     if (!parse(argc, argv, 2,
                {"-o", "--entry", "--seed", "--runs", "--ulp", "--rtol", "--report", "--timeout",
-                "--include", "--inputs", "--ruleset", "--extra-rules", "--target", "--sanitize", "--budget"},
+                "--include", "--inputs", "--ruleset", "--extra-rules", "--target", "--sanitize", "--budget", "--accuracy"},
                &args, &error)) {
       return usage_error(error);
     }
@@ -267,9 +269,21 @@ int run(int argc, char** argv) {
       options.runs = static_cast<int>(n);
     }
     if (!args.ulp.empty() && !args.rtol.empty()) return usage_error("--ulp and --rtol exclude each other");
+    if (!args.accuracy.empty() && (!args.ulp.empty() || !args.rtol.empty())) {
+      return usage_error("--accuracy excludes --ulp and --rtol");
+    }
     if (!args.ulp.empty()) {
       if (!number(args.ulp, 1ULL << 52, &n)) return usage_error("--ulp takes a non-negative integer");
       options.tolerance.ulp = n;
+      options.tolerance.accuracy = 0;  // the ulp bound alone
+    }
+    if (!args.accuracy.empty()) {
+      char* end = nullptr;
+      const double k = std::strtod(args.accuracy.c_str(), &end);
+      if (end == args.accuracy.c_str() || *end != '\0' || !(k >= 1.0) || k > 1e6) {
+        return usage_error("--accuracy takes a factor from 1 to 1e6");
+      }
+      options.tolerance.accuracy = k;
     }
     if (!args.rtol.empty()) {
       char* end = nullptr;

@@ -83,9 +83,42 @@ std::string show(double v, int digits) {
   return s.str();
 }
 
+// The reference's rounding error at element i: how far its directed-rounding runs moved it (0
+// where one is NaN or infinite and the other not, or none is given).
+template <class Reader>
+double rounding_error(const std::string& ref, const std::vector<const std::string*>& rounded, std::uint64_t i) {
+  double err = 0.0;
+  for (const std::string* r : rounded) {
+    const FloatElement e = Reader::read(ref, *r, i);
+    if (e.is_nan_a || e.is_nan_b || std::isinf(e.a) || std::isinf(e.b)) continue;
+    err = std::fmax(err, std::fabs(e.a - e.b));
+  }
+  return err;
+}
+
+// The root mean square of rounding_error over the output's finite elements: transforms and
+// reductions (an FFT, a matrix product) spread rounding error over a whole output, so an element's
+// own change under directed rounding can be near zero by chance while its error is not.
+template <class Reader>
+double rms_rounding_error(const std::string& ref, const std::vector<const std::string*>& rounded, std::uint64_t n) {
+  if (rounded.empty()) return 0.0;
+  double sum = 0.0;
+  std::uint64_t count = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const double e = rounding_error<Reader>(ref, rounded, i);
+    if (!std::isfinite(e)) continue;
+    sum += e * e;
+    ++count;
+  }
+  return count == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(count));
+}
+
 template <class Reader>
 void compare_floats(const std::string& ref, const std::string& got, std::uint64_t n,
-                    const Tolerance& tol, const std::string* alt, OutputComparison* c) {
+                    const Tolerance& tol, const std::string* alt,
+                    const std::vector<const std::string*>& rounded, OutputComparison* c) {
+  const bool accuracy = tol.rtol <= 0.0 && tol.accuracy > 0.0 && !rounded.empty();
+  const double output_error = accuracy ? rms_rounding_error<Reader>(ref, rounded, n) : 0.0;
   for (std::uint64_t i = 0; i < n; ++i) {
     if (!defined(alt, ref, i, Reader::size)) {
       ++c->undefined;
@@ -101,6 +134,14 @@ void compare_floats(const std::string& ref, const std::string& got, std::uint64_
       if (abs > c->max_abs_error) c->max_abs_error = abs;
       equal = tol.rtol > 0.0 ? (e.a == e.b || abs <= tol.rtol * std::fmax(1.0, std::fmax(std::fabs(e.a), std::fabs(e.b))))
                              : e.ulps <= tol.ulp;
+      if (accuracy) {
+        const double own = std::fmax(rounding_error<Reader>(ref, rounded, i), output_error);
+        c->max_reference_error = std::fmax(c->max_reference_error, own);
+        if (!equal && std::isfinite(abs) && abs <= tol.accuracy * own) {
+          equal = true;
+          ++c->within_accuracy;
+        }
+      }
     }
     if (!equal) {
       ++c->mismatches;
@@ -167,7 +208,7 @@ bool read_outputs(const std::string& bytes, const std::vector<ElemType>& types,
 OutputComparison compare_output(const std::string& name, ElemType elem, std::uint64_t ref_count,
                                 const std::string& ref, std::uint64_t got_count,
                                 const std::string& got, const Tolerance& tolerance,
-                                const std::string* ref_alt) {
+                                const std::string* ref_alt, const std::vector<const std::string*>& rounded_in) {
   OutputComparison c;
   c.name = name;
   c.elem = elem;
@@ -175,10 +216,14 @@ OutputComparison compare_output(const std::string& name, ElemType elem, std::uin
   c.translated_count = got_count;
   const std::uint64_t n = ref_count < got_count ? ref_count : got_count;
   const std::string* alt = ref_alt != nullptr && ref_alt->size() == ref.size() ? ref_alt : nullptr;
+  std::vector<const std::string*> rounded;
+  for (const std::string* r : rounded_in) {
+    if (r != nullptr && r->size() == ref.size()) rounded.push_back(r);
+  }
   switch (elem) {
-    case ElemType::F64: compare_floats<IeeeReader<double>>(ref, got, n, tolerance, alt, &c); break;
-    case ElemType::F32: compare_floats<IeeeReader<float>>(ref, got, n, tolerance, alt, &c); break;
-    case ElemType::F16: compare_floats<HalfReader>(ref, got, n, tolerance, alt, &c); break;
+    case ElemType::F64: compare_floats<IeeeReader<double>>(ref, got, n, tolerance, alt, rounded, &c); break;
+    case ElemType::F32: compare_floats<IeeeReader<float>>(ref, got, n, tolerance, alt, rounded, &c); break;
+    case ElemType::F16: compare_floats<HalfReader>(ref, got, n, tolerance, alt, rounded, &c); break;
     case ElemType::I8: compare_ints<std::int8_t>(ref, got, n, alt, &c); break;
     case ElemType::U8: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;
     case ElemType::Bool: compare_ints<std::uint8_t>(ref, got, n, alt, &c); break;

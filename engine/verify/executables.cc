@@ -51,7 +51,9 @@ int shell(const std::string& command, const std::string& log_path, std::string* 
 std::string flags(Flavor flavor, const std::vector<std::string>& include_dirs, bool sanitize) {
   std::string f = " -std=c++17 -O1 -w -ffp-contract=off -fno-fast-math";
   if (sanitize) f += " -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer";
-  if (flavor == Flavor::Reference) f += " -include cuda_reference.h";
+  // -frounding-math: the reference's directed-rounding runs (accuracy mode) round every
+  // operation as asked, none folded at compile time in round-to-nearest.
+  if (flavor == Flavor::Reference) f += " -frounding-math -include cuda_reference.h";
   for (const std::string& d : include_dirs) f += " -I " + quote(d);
   return f;
 }

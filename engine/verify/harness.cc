@@ -74,7 +74,8 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   std::string s;
   s += "// gc2cl verify harness for '" + entry.name + "' (generated; compiled against the reference\n"
        "// and against the translation alike).\n"
-       "#include <chrono>\n#include <cstdint>\n#include <cstdio>\n#include <cstdlib>\n#include <string>\n\n";
+       "#include <cfenv>\n#include <chrono>\n#include <cstdint>\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n"
+       "#include <string>\n\n";
   if (entry.header.empty()) {
     s += "#include \"rtwtypes.h\"\n";
     for (const std::string& h : entry.type_headers) s += "#include \"" + h + "\"\n";
@@ -122,7 +123,12 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
        "  if (argc != 3) return 64;\n"
        "  in_file = std::fopen(argv[1], \"rb\");\n"
        "  out_file = std::fopen(argv[2], \"wb\");\n"
-       "  if (!in_file || !out_file) return 66;\n";
+       "  if (!in_file || !out_file) return 66;\n"
+       "  // verify's accuracy mode runs the reference again rounding upward and downward.\n"
+       "  if (const char* mode = std::getenv(\"GC2CL_REF_ROUNDING\")) {\n"
+       "    if (std::strcmp(mode, \"upward\") == 0) std::fesetround(FE_UPWARD);\n"
+       "    if (std::strcmp(mode, \"downward\") == 0) std::fesetround(FE_DOWNWARD);\n"
+       "  }\n";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
     if (p.role == Role::DataOut || p.role == Role::SizeOut || p.role == Role::Workspace ||

@@ -239,6 +239,24 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run, const st
   const RunResult c = run_executable(
       x.cl_exe, base + ".in", base + ".translated.out",
       env({"GC2CL_KERNEL_DIR=" + x.kernel_dir, "GC2CL_LAUNCH_LOG=" + cl_log}), o.timeout_s);
+  // Accuracy mode: the reference again rounding upward and downward, for its own rounding error.
+  std::vector<std::string> rounded_bytes;
+  const bool accuracy = o.tolerance.rtol <= 0.0 && o.tolerance.accuracy > 0.0 && a.exit_code == 0;
+  for (const char* mode : {"upward", "downward"}) {
+    if (!accuracy) break;
+    const std::string out = base + ".reference-" + mode + ".out";
+    std::string bytes;
+    if (run_executable(x.ref_exe, base + ".in", out, env({std::string("GC2CL_REF_ROUNDING=") + mode}),
+                       o.timeout_s).exit_code == 0 &&
+        read_file(out, &bytes)) {
+      rounded_bytes.push_back(std::move(bytes));
+    }
+  }
+  std::vector<std::vector<std::pair<std::uint64_t, std::string>>> rounded_out;
+  for (const std::string& bytes : rounded_bytes) {
+    std::vector<std::pair<std::uint64_t, std::string>> outs;
+    if (read_outputs(bytes, x.types, &outs)) rounded_out.push_back(std::move(outs));
+  }
   rr.reference_launches = read_launch_log(ref_log, *x.catalog);
   rr.translated_launches = read_launch_log(cl_log, *x.catalog);
   std::string ref_bytes, cl_bytes, alt_bytes;
@@ -270,8 +288,12 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run, const st
   for (std::size_t i = 0; i < x.outs.size(); ++i) {
     OutputResult r;
     const std::string* alt = have_alt && alt_out[i].first == ref_out[i].first ? &alt_out[i].second : nullptr;
+    std::vector<const std::string*> rounded;
+    for (const auto& outs : rounded_out) {
+      if (outs[i].first == ref_out[i].first) rounded.push_back(&outs[i].second);
+    }
     r.comparison = compare_output(x.outs[i].name, x.outs[i].elem, ref_out[i].first, ref_out[i].second,
-                                  cl_out[i].first, cl_out[i].second, o.tolerance, alt);
+                                  cl_out[i].first, cl_out[i].second, o.tolerance, alt, rounded);
     r.kernels = writers_of(*x.writers, x.outs[i].name);
     for (const KernelRef& k : r.kernels) {
       const auto st = x.statuses->find(k.name);

@@ -72,6 +72,8 @@ nlohmann::json output_json(const OutputResult& o) {
     j["max_abs_error"] = std::isfinite(c.max_abs_error) ? nlohmann::json(c.max_abs_error)
                                                         : nlohmann::json("inf");
     j["max_ulp_error"] = c.max_ulp_error;
+    j["max_reference_error"] = c.max_reference_error;  // the reference's own (directed rounding)
+    j["within_accuracy"] = c.within_accuracy;
   }
   if (!c.pass) {
     j["first_index"] = c.first_index;
@@ -154,7 +156,7 @@ std::string verify_report_json(const VerifyRecord& r) {
       {"target", r.target.empty() ? "default" : r.target},
       {"seed", r.seed},
       {"runs", r.runs},
-      {"tolerance", {{"ulp", r.tolerance.ulp}, {"rtol", r.tolerance.rtol}}},
+      {"tolerance", {{"ulp", r.tolerance.ulp}, {"rtol", r.tolerance.rtol}, {"accuracy", r.tolerance.accuracy}}},
       {"entry_points", entries},
       {"summary", {{"entry_points", r.entries.size()}, {"passed", passed}, {"failed", failed},
                    {"unsupported", unsupported}, {"not_compared", not_compared}, {"errors", errors}, {"runs_passed", runs_passed},
@@ -219,6 +221,9 @@ std::string verify_summary(const VerifyRecord& r, const std::string& report_path
           << c.reference_count << " differ";
         if (elem_info(c.elem).is_float) {
           s << ", max abs error " << c.max_abs_error << ", max " << c.max_ulp_error << " ulp";
+          if (r.tolerance.rtol <= 0.0 && r.tolerance.accuracy > 0.0) {
+            s << " (the reference's own rounding error there: up to " << c.max_reference_error << ")";
+          }
         }
         s << "; " << kernels_text(o) << "\n";
       }

@@ -354,3 +354,36 @@ TEST_CASE("verify: struct parameters are flattened into leaves, nested structs a
   CHECK(make_inputs(bus, 1, 0).size() == 2 * (24 + 4 + 16 + 4 + 16 + 32 + 1));
   fs::remove_all(dir);
 }
+
+TEST_CASE("verify: accuracy mode passes what stays within twice the reference's own rounding error",
+          "[verify]") {
+  // Element 0: the translation is 1e-12 off and the reference moves by 1e-12 when rounding
+  // otherwise: within 2x. Element 1: 1e-9 off against the same spread: a mismatch.
+  const std::string ref = bytes_of<double>({1.0, 2.0});
+  const std::string up = bytes_of<double>({1.0 + 1e-12, 2.0 + 1e-12});
+  const std::string down = bytes_of<double>({1.0 - 1e-12, 2.0});
+  const std::string got = bytes_of<double>({1.0 + 1e-12, 2.0 + 1e-9});
+  Tolerance t;  // the default: 4 ulp, accuracy 2
+  const OutputComparison c = compare_output("y", ElemType::F64, 2, ref, 2, got, t, nullptr, {&up, &down});
+  CHECK_FALSE(c.pass);
+  CHECK(c.mismatches == 1);
+  CHECK(c.first_index == 1);
+  CHECK(c.within_accuracy == 1);
+  CHECK(c.max_reference_error == Approx(1e-12).epsilon(1e-3));
+  // Without the directed-rounding runs (or with --ulp, accuracy 0) only the ulp bound applies.
+  CHECK(compare_output("y", ElemType::F64, 2, ref, 2, got, t).mismatches == 2);
+  t.accuracy = 0;
+  CHECK(compare_output("y", ElemType::F64, 2, ref, 2, got, t, nullptr, {&up, &down}).mismatches == 2);
+}
+
+TEST_CASE("verify: accuracy mode's floor is the output's RMS rounding error (transforms spread it)",
+          "[verify]") {
+  // Element 1 does not move under directed rounding, but the output's others do by 1e-12: its
+  // 1.5e-12 difference is within twice the RMS (~1.15e-12 here).
+  const std::string ref = bytes_of<double>({1.0, 2.0, 3.0, 4.0});
+  const std::string up = bytes_of<double>({1.0 + 1e-12, 2.0, 3.0 + 1e-12, 4.0 + 1e-12});
+  const std::string got = bytes_of<double>({1.0, 2.0 + 1.5e-12, 3.0, 4.0});
+  const OutputComparison c = compare_output("y", ElemType::F64, 4, ref, 4, got, Tolerance{}, nullptr, {&up});
+  CHECK(c.pass);
+  CHECK(c.within_accuracy == 1);
+}

@@ -28,12 +28,14 @@ foreach(target pocl-cpu kalray-mppa-coolidge2)
     "run 0 \\(uniform, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*run 3 \\(signed, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*1/1 entry points pass, 4/4 runs; kernels exercised 2/2 \\(100%\\); [1-9][0-9][0-9][0-9]+ values compared.*exit=0"
     ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export --target ${target})
 endforeach()
-# With contraction allowed (as nvcc --fmad=true) the costs' sums round otherwise and the bound
-# catches it, naming the kernel: the bound is real.
+# With contraction allowed (as nvcc --fmad=true) the costs' sums round otherwise and the 4-ulp bound
+# (--ulp 4, the ulp mode alone) catches it, naming the kernel: the bound is real. (The default
+# accuracy mode lets through what stays within twice the reference's own rounding error; two
+# costs near zero in the signed run are still outside it, docs/verify.md.)
 gc2cl_verify_test(frenet:fp-contract-outside-bound
   "cost_data\\[[0-9]+\\]: reference .* max [0-9]+ ulp; written by frenet_planner_kernel2 \\(frenet_planner.cu:81, translated\\).*exit=3"
   ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export
-  --target ${CMAKE_CURRENT_SOURCE_DIR}/targets/pocl-cpu-fp-contract.yaml)
+  --target ${CMAKE_CURRENT_SOURCE_DIR}/targets/pocl-cpu-fp-contract.yaml --ulp 4)
 
 # A golden case's summary: every entry point passes, RUNS runs compared and passed, every kernel
 # of the export launched (KERNELS = K/K), and at least 10^(DIGITS-1) values compared: a pass that
@@ -90,10 +92,9 @@ gc2cl_verify_golden(type_closure             4/4   2/2      3)
 gc2cl_verify_golden(device_symbols           2/4   1/1      2)
 # A float atomicAdd total of 10,000 values (~5e4): the order of the additions is the device's, and
 # every order is CUDA-correct, so the last bits vary from run to run (measured: equal, 7 ulp, and
-# 14 ulp = 1.1e-6 relative in a CI run under ASan). Rounding in a random order is a random walk of
-# about u * sqrt(n) * the partial sums' size, 3e-6 relative here: the bound is ten times that,
-# still under one lost or doubled addition of any value above 1.5.
-gc2cl_verify_golden(atomics_cas              4/4   1/1      2 --rtol 3e-5)
+# 14 ulp = 1.1e-6 relative in a CI run under ASan). The default accuracy mode needs no bound of its
+# own: the reference's directed-rounding runs move the total by more than that.
+gc2cl_verify_golden(atomics_cas              4/4   1/1      2)
 # emxArray inputs and outputs, a *_data + *_size input, an internal function (its own header, not
 # the project's: not an entry point). The zeros run hands in empty arrays: nothing to compare.
 gc2cl_verify_test(golden:variable_size_io
@@ -113,12 +114,16 @@ gc2cl_verify_test(golden:warp_primitives
 # on those pointers: undefined on CUDA, and hours of fibers in the reference. The first three runs.
 gc2cl_verify_golden(helper_address_spaces    2/3   1/1      5 --runs 3)
 # cuBLAS, cuSOLVER and cuFFT calls: the reference runs loops, LAPACKE and FFTW on the host, the
-# translation CLBlast, LAPACKE and clFFT on the device. FFTW and clFFT sum in different orders:
-# measured up to 128 ulp, 5.3e-15 in --rtol's measure, so --rtol 1e-12 (about 190 times that).
+# translation CLBlast, LAPACKE and clFFT on the device. FFTW and clFFT sum in different orders (up
+# to 128 ulp): within twice the reference's own rounding error, the default accuracy mode.
 # These exports have no kernel of their own: every value they compare comes from a library call.
 gc2cl_verify_golden(library_calls            4/4   0/0      2)
 gc2cl_verify_golden(library_solver           4/4   0/0      2)
-gc2cl_verify_golden(library_fft              4/4   0/0      3 --rtol 1e-12)
+gc2cl_verify_golden(library_fft              4/4   0/0      3)
+# The rtol mode, kept as an option: FFTW and clFFT sum in different orders, measured up to 128 ulp,
+# 5.3e-15 in --rtol's measure, so --rtol 1e-12 (about 190 times that) passes too.
+gc2cl_verify_test(golden:library_fft:rtol "1/1 entry points pass, 4/4 runs.*exit=0"
+  ${golden}/library_fft/input --include ${golden}/common --rtol 1e-12)
 # Mutations: each wrong rule is caught, at the output it corrupts and the kernel that wrote it.
 gc2cl_verify_test(mutation:thread-idx-axis
   "run 0 \\(uniform, seed 1\\): FAIL.*out\\[[0-9]+\\]: reference .*written by stencil_kernel1.*exit=3"
@@ -132,6 +137,16 @@ gc2cl_verify_test(mutation:struct-field-index
   "run 0 \\(uniform, seed 1\\): FAIL.*s.peak\\[[0-9]\\]: reference .*exit=3"
   ${golden}/device_symbols/input --include ${golden}/common
   --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/struct-field-index)
+# Small damage in the default accuracy mode: one element never computed, and a constant moved by
+# one part in 10^7 (far beyond double rounding, small beside the values). Both caught every run.
+gc2cl_verify_test(mutation:loop-bound
+  "lay run 0 \\(uniform, seed 1\\): FAIL.*y\\[63\\]: reference [-0-9.]+, translated 0; 1 of 64 differ.*lay run 3 \\(signed, seed 1\\): FAIL.*0/1 entry points pass, 0/4 runs.*exit=3"
+  ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --entry lay --budget 0 --include ${golden}/common
+  --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/loop-bound)
+gc2cl_verify_test(mutation:constant-nudged
+  "lay run 0 \\(uniform, seed 1\\): FAIL.*64 of 64 differ, max abs error 1e-07.*the reference's own rounding error there: up to [0-9.e-]+\\).*0/1 entry points pass, 0/4 runs.*exit=3"
+  ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --entry lay --budget 0 --include ${golden}/common
+  --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/constant-nudged)
 gc2cl_verify_test(mutation:dropped-cast
   "run 0 \\(uniform, seed 1\\): FAIL.*b\\[[0-9]+\\]: reference 0, translated 1;.*written by nested_kernel1.*exit=3"
   ${golden}/nested_casts/input --include ${golden}/common
