@@ -187,6 +187,15 @@ void append_family_value(std::string* out, ElemType t, double v) {
   }
 }
 
+// A sized input's int32 sizes for this run's length, appended; the element count to follow (a
+// fixed-size parameter's own count, appending nothing).
+std::uint64_t append_sizes(const EntryParam& p, std::int32_t length, std::string* out) {
+  if (!sized(p.role)) return p.count;
+  const std::vector<std::int32_t> sizes = sizes_of(p, length);
+  for (std::int32_t s : sizes) append(out, s);
+  return elements_of(sizes) * static_cast<std::uint64_t>(value_lanes(p));
+}
+
 }  // namespace
 
 std::string make_search_inputs(const EntryPoint& entry, std::uint64_t seed, int attempt, std::string* kind) {
@@ -199,12 +208,7 @@ std::string make_search_inputs(const EntryPoint& entry, std::uint64_t seed, int 
   std::string out;
   for (const EntryParam& p : entry.params) {
     if (takes_no_bytes(p.role)) continue;
-    std::uint64_t count = p.count;
-    if (sized(p.role)) {
-      const std::vector<std::int32_t> sizes = sizes_of(p, length);
-      for (std::int32_t s : sizes) append(&out, s);
-      count = elements_of(sizes) * static_cast<std::uint64_t>(value_lanes(p));
-    }
+    const std::uint64_t count = append_sizes(p, length, &out);
     // Each leaf of a struct, or the parameter itself, as one array of `count` records' values.
     const std::uint64_t leaves = p.fields.empty() ? 1 : p.fields.size();
     for (std::uint64_t i = 0; i < count; ++i) {
@@ -239,12 +243,7 @@ std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run) {
   std::string out;
   for (const EntryParam& p : entry.params) {
     if (takes_no_bytes(p.role)) continue;
-    std::uint64_t count = p.count;
-    if (sized(p.role)) {
-      const std::vector<std::int32_t> sizes = sizes_of(p, length);
-      for (std::int32_t s : sizes) append(&out, s);
-      count = elements_of(sizes) * static_cast<std::uint64_t>(value_lanes(p));
-    }
+    const std::uint64_t count = append_sizes(p, length, &out);
     for (std::uint64_t i = 0; i < count; ++i) {
       if (p.fields.empty()) append_value(&out, p.elem, r, kind);
       for (const auto& f : p.fields) {
