@@ -368,10 +368,13 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
         int rank = 0;
         const std::vector<bool> read = dims_read(source, p.name + "\\s*->\\s*size", &rank);
         const bool any = rank > 0;
-        for (int d = 0; d < std::max(rank, 2); ++d) q.dims.push_back(!any || read[d] ? -1 : 1);
         q.role = p.is_const       ? EntryParam::Role::EmxIn
                  : sized_by_code ? EntryParam::Role::EmxOut
                                  : EntryParam::Role::EmxInOut;
+        // An output the code sizes through size[0] alone is one-dimensional (emxInit_T(&y, 1)):
+        // with a second, zero size its emxEnsureCapacity would allocate nothing.
+        const int dims = q.role == EntryParam::Role::EmxOut && rank == 1 ? 1 : std::max(rank, 2);
+        for (int d = 0; d < dims; ++d) q.dims.push_back(!any || read[d] ? -1 : 1);
         q.count = static_cast<std::uint64_t>(lanes);
       }
     } else if (p.pointer_depth == 1 && !p.is_const && !p.is_array &&
