@@ -28,7 +28,15 @@ std::string render_verify_section(const std::string& verify_report_json) {
   out += "<p id=\"verify-verdict\" class=\"" + std::string(all_pass ? "ok" : "bad") + "\">" +
          (all_pass ? "every entry point passes every run" : "not every entry point passes") +
          " &middot; seed " + html_escape(num(r, "seed")) + ", target " + html_escape(str(r, "target")) +
-         "</p><table><tr><th>entry point</th><th>status</th><th>runs passed</th><th>details</th></tr>";
+         "</p>";
+  // Coverage beside the verdict (verify_report_version 2): a pass that ran few kernels or compared
+  // few values is a weak one.
+  if (summary.contains("kernels_total")) {
+    out += "<p id=\"verify-coverage\">kernels exercised " + html_escape(num(summary, "kernels_exercised")) +
+           " / " + html_escape(num(summary, "kernels_total")) + " &middot; " +
+           html_escape(num(summary, "values_compared")) + " values compared</p>";
+  }
+  out += "<table><tr><th>entry point</th><th>status</th><th>runs passed</th><th>details</th></tr>";
   for (const nlohmann::json& e : r["entry_points"]) {
     if (!e.is_object()) continue;
     int runs = 0, passed = 0;
@@ -40,7 +48,7 @@ std::string render_verify_section(const std::string& verify_report_json) {
         continue;
       }
       details += "<div>run " + html_escape(num(run, "run")) + " (" + html_escape(str(run, "kind")) +
-                 "): " + html_escape(str(run, "error"));
+                 "): " + html_escape(str(run, "error")) + html_escape(str(run, "coverage_error"));
       for (const nlohmann::json& o : run.value("outputs", nlohmann::json::array())) {
         if (str(o, "status") == "pass") continue;
         details += " <code>" + html_escape(str(o, "name")) + "[" + html_escape(num(o, "first_index")) +

@@ -215,4 +215,4 @@ add_test(NAME verify:review-page
                  $<TARGET_FILE:gc2cl> ${golden}/nested_casts/input ${golden}/common
          WORKING_DIRECTORY ${work})
 set_tests_properties(verify:review-page PROPERTIES PASS_REGULAR_EXPRESSION
-  "every entry point passes every run.*<code>nested</code></td><td>pass</td><td>1 / 1")
+  "every entry point passes every run.*kernels exercised 1 / 1 &middot; 74 values compared.*<code>nested</code></td><td>pass</td><td>1 / 1")
