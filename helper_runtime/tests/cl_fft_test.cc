@@ -108,8 +108,7 @@ TEST_CASE("cufftExecC2C / Z2Z: packed layouts, 1-D to 3-D, batched, in and out o
 namespace {
 // GPU Coder's row transforms: n = cols, istride = rows, idist = 1, batch = rows, on a column-major
 // rows x cols matrix (acquireCUFFTPlan(1, &n, &n, rows, 1, type, rows)).
-template <class C> void c2c_strided_rows() {
-  const int rows = 3, cols = 10;
+template <class C> void c2c_strided_rows(int rows = 3, int cols = 10) {
   const auto x = random_vector<C>(static_cast<size_t>(rows) * cols, 32);
   std::vector<C> want(x.size());
   for (int r = 0; r < rows; ++r) {
@@ -228,6 +227,8 @@ TEST_CASE("cuFFT strided row transforms (acquireCUFFTPlan) and real transforms R
   ScopedEnv env({});
   c2c_strided_rows<cf>();
   c2c_strided_rows<cd>();
+  // The shape of a wavelet transform's inverse (corpus 26's wt): many rows, a length of 5 x 11.
+  c2c_strided_rows<cf>(110, 55);
   real_round_trip<float>();
   real_round_trip<double>();
 }
