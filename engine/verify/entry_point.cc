@@ -1,6 +1,7 @@
 #include "verify/entry_point.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -310,6 +311,35 @@ std::vector<int> var_dims(const std::string& source, const std::string& base, in
   return dims;
 }
 
+// The `arguments` block defaults GPU Coder leaves in comments, by parameter name: a number, a
+// row of numbers in brackets, true or false.
+std::map<std::string, std::vector<double>> argument_defaults(const std::string& source) {
+  std::map<std::string, std::vector<double>> out;
+  static const RE2 line("//\\s*'\\w+:\\d+'\\s+(\\w+)\\s+\\([^)\\n]*\\)[^=\\n]*=\\s*([^\\n]+)");
+  re2::StringPiece in(source);
+  std::string name, value;
+  while (RE2::FindAndConsume(&in, line, &name, &value)) {
+    std::string v = value;
+    while (!v.empty() && (v.back() == ' ' || v.back() == '\r' || v.back() == ';')) v.pop_back();
+    if (!v.empty() && v.front() == '[' && v.back() == ']') v = v.substr(1, v.size() - 2);
+    std::vector<double> numbers;
+    std::size_t pos = 0;
+    bool ok = !v.empty();
+    while (ok && pos < v.size()) {
+      while (pos < v.size() && (v[pos] == ' ' || v[pos] == ',')) ++pos;
+      if (pos >= v.size()) break;
+      if (v.compare(pos, 4, "true") == 0) { numbers.push_back(1); pos += 4; continue; }
+      if (v.compare(pos, 5, "false") == 0) { numbers.push_back(0); pos += 5; continue; }
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str() + pos, &end);
+      if (end == v.c_str() + pos) ok = false;
+      else { numbers.push_back(d); pos = static_cast<std::size_t>(end - v.c_str()); }
+    }
+    if (ok && !numbers.empty()) out[name] = numbers;
+  }
+  return out;
+}
+
 EntryPoint classify(const Function& f, const std::string& header, const SourceText& text,
                     const ExportTexts& files) {
   EntryPoint e;
@@ -330,12 +360,14 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
     if (!source.empty()) break;
   }
   const std::set<std::string> on_device = launched_directly(source, f.name);
+  const std::map<std::string, std::vector<double>> defaults = argument_defaults(source);
   std::map<std::string, int> by_name;
   for (const Param& p : f.params) {
     EntryParam q;
     lanes = 1;
     q.name = p.name;
     q.c_type = p.type;
+    if (const auto d = defaults.find(p.name); d != defaults.end()) q.defaults = d->second;
     q.extent = p.array_extent;
     q.pointer_depth = p.pointer_depth;
     by_name[p.name] = static_cast<int>(e.params.size());

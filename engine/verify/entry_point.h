@@ -67,6 +67,10 @@ struct EntryParam {
   // An array the entry point passes to a kernel as it is (MEX code for gpuArray I/O takes device
   // pointers): the harness hands it a cudaMalloc'd copy and copies an output back after the call.
   bool on_device = false;
+  // The default value(s) of the MATLAB function's `arguments` block, which GPU Coder copies into
+  // comments (`// 'f:12' fs (1,1) double = 1000`, `= [1 300]`): inputs inside the function's
+  // domain, for the coverage search. Empty when the source declares none.
+  std::vector<double> defaults;
 };
 
 struct EntryPoint {

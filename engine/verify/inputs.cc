@@ -141,14 +141,16 @@ std::uint64_t record_bytes(const EntryParam& p) {
 
 // The coverage search's structured families (search_family): each element's value from its
 // index i in its parameter, n the parameter's element count, and the attempt's scale.
-enum class Family { Scaled, Ramp, Reversed, Checkerboard, Dominant, Count };
+enum class Family { Defaults, Scaled, Ramp, Reversed, Checkerboard, Dominant, Count };
 const char* family_name(Family f) {
-  static const char* names[] = {"scaled", "ramp", "reversed", "checkerboard", "diagonally-dominant"};
+  static const char* names[] = {"argument defaults", "scaled", "ramp", "reversed", "checkerboard",
+                                "diagonally-dominant"};
   return names[static_cast<int>(f)];
 }
 
 double family_value(Family f, Rng& r, std::uint64_t i, std::uint64_t n, double scale) {
   switch (f) {
+    case Family::Defaults:  // parameters without defaults: uniform at the drawn scale
     case Family::Scaled: return scale * r.unit();
     case Family::Ramp: return static_cast<double>(i) * scale / static_cast<double>(n > 1 ? n - 1 : 1);
     case Family::Reversed: return static_cast<double>(n - 1 - i) * scale / static_cast<double>(n > 1 ? n - 1 : 1);
@@ -200,7 +202,11 @@ std::uint64_t append_sizes(const EntryParam& p, std::int32_t length, std::string
 
 std::string make_search_inputs(const EntryPoint& entry, std::uint64_t seed, int attempt, std::string* kind) {
   Rng r{seed * 7919ULL + 0x5ea4c4ULL + static_cast<std::uint64_t>(attempt) * 1000003ULL};
-  const Family family = static_cast<Family>(attempt % static_cast<int>(Family::Count));
+  // The `arguments` defaults (where the source has them) lead every round of families.
+  const bool has_defaults = std::any_of(entry.params.begin(), entry.params.end(),
+                                        [](const EntryParam& p) { return !p.defaults.empty(); });
+  const int first = has_defaults ? 0 : 1, families = static_cast<int>(Family::Count) - first;
+  const Family family = static_cast<Family>(first + attempt % families);
   // Magnitudes from 10^-2 to 10^5, so domain checks (a sampling rate above a frequency limit, a
   // count above a threshold) are met by some attempt; lengths from 1 to 256.
   const double scale = std::pow(10.0, static_cast<double>(static_cast<int>(r.next() % 8U)) - 2.0);
@@ -209,6 +215,10 @@ std::string make_search_inputs(const EntryPoint& entry, std::uint64_t seed, int 
   for (const EntryParam& p : entry.params) {
     if (takes_no_bytes(p.role)) continue;
     const std::uint64_t count = append_sizes(p, length, &out);
+    if (family == Family::Defaults && !p.defaults.empty() && p.fields.empty()) {
+      for (std::uint64_t i = 0; i < count; ++i) append_family_value(&out, p.elem, p.defaults[i % p.defaults.size()]);
+      continue;
+    }
     // Each leaf of a struct, or the parameter itself, as one array of `count` records' values.
     const std::uint64_t leaves = p.fields.empty() ? 1 : p.fields.size();
     for (std::uint64_t i = 0; i < count; ++i) {

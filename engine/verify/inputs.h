@@ -16,9 +16,10 @@ namespace gc2cl {
 
 const char* run_kind(int run);  // "uniform", "zeros", "edge", "signed"
 // Inputs for attempt N of the coverage search (verify --budget), after the fixed runs left
-// kernels unlaunched: structured families in turn (scaled uniform, ramp, reversed ramp,
-// checkerboard, diagonally dominant square matrices), each at a drawn magnitude (10^-2..10^5) and
-// length (1..256). *kind names the family, scale and length.
+// kernels unlaunched: structured families in turn (the MATLAB `arguments` defaults where the
+// source has them, scaled uniform, ramp, reversed ramp, checkerboard, diagonally dominant square
+// matrices), each at a drawn magnitude (10^-2..10^5) and length (1..256). *kind names the family,
+// scale and length.
 std::string make_search_inputs(const EntryPoint& entry, std::uint64_t seed, int attempt, std::string* kind);
 std::string make_inputs(const EntryPoint& entry, std::uint64_t seed, int run);
 // The size an input file for `entry` must have (what make_inputs writes and `--inputs FILE` must

@@ -387,3 +387,42 @@ TEST_CASE("verify: accuracy mode's floor is the output's RMS rounding error (tra
   CHECK(c.pass);
   CHECK(c.within_accuracy == 1);
 }
+
+TEST_CASE("verify: the MATLAB arguments block's defaults, left in comments, are read per parameter",
+          "[verify]") {
+  const fs::path dir = fs::temp_directory_path() / "gc2cl_verify_argument_defaults";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream h(dir / "band.h");
+    h << "#include \"rtwtypes.h\"\nextern void band(real_T fs, const real_T lims[2], boolean_T wrap, real_T y[4]);\n";
+    std::ofstream c(dir / "band.cu");
+    c << "#include \"band.h\"\n"
+         "void band(real_T fs, const real_T lims[2], boolean_T wrap, real_T y[4])\n{\n"
+         "  // 'band:4' fs (1,1) double = 1000\n"
+         "  // 'band:5' lims (1,2) double {mustBePositive} = [1 300]\n"
+         "  // 'band:6' wrap (1,1) logical = true\n"
+         "  y[0] = fs;\n}\n";
+  }
+  std::vector<Diagnostic> d;
+  const std::vector<EntryPoint> e = find_entry_points(dir.string(), &d);
+  REQUIRE(e.size() == 1);
+  REQUIRE(e[0].params.size() == 4);
+  CHECK(e[0].params[0].defaults == std::vector<double>{1000});
+  CHECK(e[0].params[1].defaults == std::vector<double>{1, 300});
+  CHECK(e[0].params[2].defaults == std::vector<double>{1});
+  CHECK(e[0].params[3].defaults.empty());
+  // The search's first attempt hands them in: fs, lims, wrap.
+  std::string kind;
+  const std::string in = make_search_inputs(e[0], 1, 0, &kind);
+  CHECK(kind.rfind("search: argument defaults", 0) == 0);
+  REQUIRE(in.size() == 8 + 16 + 1 + 32);  // y[4] is in/out: it takes inputs too
+  double fs = 0, lims[2] = {0, 0};
+  std::memcpy(&fs, in.data(), 8);
+  std::memcpy(lims, in.data() + 8, 16);
+  CHECK(fs == 1000);
+  CHECK(lims[0] == 1);
+  CHECK(lims[1] == 300);
+  CHECK(in[24] == 1);
+  fs::remove_all(dir);
+}
