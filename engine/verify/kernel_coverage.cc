@@ -20,6 +20,7 @@ KernelCatalog read_kernel_catalog(const std::string& report_path) {
     const std::string cuda = k["cuda_name"].get<std::string>();
     catalog.cuda_names.insert(cuda);
     if (k.contains("name") && k["name"].is_string()) catalog.cuda_name_of[k["name"].get<std::string>()] = cuda;
+    if (k.contains("status") && k["status"].is_string()) catalog.status_of[cuda] = k["status"].get<std::string>();
   }
   return catalog;
 }

@@ -11,10 +11,12 @@
 
 namespace gc2cl {
 
-// The export's kernels, from gc2cl-report.json: CUDA names, and OpenCL name -> CUDA name.
+// The export's kernels, from gc2cl-report.json: CUDA names, OpenCL name -> CUDA name, and each
+// CUDA name's translation status (translated, unsupported, ...).
 struct KernelCatalog {
   std::set<std::string> cuda_names;
   std::map<std::string, std::string> cuda_name_of;  // OpenCL name -> CUDA name
+  std::map<std::string, std::string> status_of;     // CUDA name -> report status
 };
 KernelCatalog read_kernel_catalog(const std::string& report_path);
 

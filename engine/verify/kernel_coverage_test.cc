@@ -30,6 +30,7 @@ TEST_CASE("coverage: the catalog maps OpenCL names back to CUDA names", "[verify
   const KernelCatalog c = two_kernels();
   CHECK(c.cuda_names == std::set<std::string>{"scale_kernel1", "sum"});
   CHECK(c.cuda_name_of.at("sum_1") == "sum");
+  CHECK(c.status_of.at("sum") == "translated");
   CHECK(read_kernel_catalog("/nonexistent/report.json").cuda_names.empty());
 }
 

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <map>
 
-#include <nlohmann/json.hpp>
 #include <re2/re2.h>
 
 #include "file_bytes.h"
@@ -121,20 +120,6 @@ std::string kernel_dir(const std::string& export_dir, const std::string& dir) {
   return dir;
 }
 
-std::map<std::string, std::string> kernel_statuses(const std::string& report_path) {
-  std::map<std::string, std::string> status;
-  std::string text;
-  if (!read_file(report_path, &text)) return status;
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_object() || !j.contains("kernels")) return status;
-  for (const auto& k : j["kernels"]) {
-    if (k.contains("cuda_name") && k.contains("status")) {
-      status[k["cuda_name"].get<std::string>()] = k["status"].get<std::string>();
-    }
-  }
-  return status;
-}
-
 // The MEX gateway's headers are often left out of a copied export while the initialize TU
 // still includes them; verify does not build the gateway, so empty headers stand in.
 std::string write_missing_gateway_headers(const std::string& export_dir, const std::string& dir) {
@@ -147,18 +132,18 @@ std::string write_missing_gateway_headers(const std::string& export_dir, const s
                        [&](const std::string& f) { std::error_code e; return fs::exists(fs::path(f) / name, e); });
   };
   for (const std::string& folder : folders) {
-  for (const auto& e : fs::directory_iterator(folder, ec)) {
-    std::string text;
-    if (!e.is_regular_file() || !read_file(e.path().string(), &text)) continue;
-    re2::StringPiece in(text);
-    std::string name;
-    while (RE2::FindAndConsume(&in, include, &name)) {
-      if (!exists_in_export(name)) {
-        write_file_atomically((fs::path(dir) / name).string(),
-                              "// Empty stand-in (gc2cl verify): the export does not contain " + name + ".\n");
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+      std::string text;
+      if (!e.is_regular_file() || !read_file(e.path().string(), &text)) continue;
+      re2::StringPiece in(text);
+      std::string name;
+      while (RE2::FindAndConsume(&in, include, &name)) {
+        if (!exists_in_export(name)) {
+          write_file_atomically((fs::path(dir) / name).string(),
+                                "// Empty stand-in (gc2cl verify): the export does not contain " + name + ".\n");
+        }
       }
     }
-  }
   }
   return dir;
 }
@@ -202,7 +187,6 @@ struct EntryContext {
   std::vector<HarnessOutput> outs;
   std::vector<ElemType> types;
   const std::map<std::string, std::vector<KernelRef>>* writers;
-  const std::map<std::string, std::string>* statuses;
   const KernelCatalog* catalog;
 };
 
@@ -296,8 +280,8 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run, const st
                                   cl_out[i].first, cl_out[i].second, o.tolerance, alt, rounded);
     r.kernels = writers_of(*x.writers, x.outs[i].name);
     for (const KernelRef& k : r.kernels) {
-      const auto st = x.statuses->find(k.name);
-      r.kernel_status.push_back(st == x.statuses->end() ? "unknown" : st->second);
+      const auto st = x.catalog->status_of.find(k.name);
+      r.kernel_status.push_back(st == x.catalog->status_of.end() ? "unknown" : st->second);
     }
     rr.pass = rr.pass && r.comparison.pass;
     rr.outputs.push_back(std::move(r));
@@ -360,14 +344,13 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
                   const std::vector<std::string>& ref_includes, const std::vector<std::string>& ref_libs,
                   const std::vector<std::string>& cl_includes, const std::vector<std::string>& cl_libs,
                   const std::map<std::string, std::vector<KernelRef>>& writers,
-                  const std::map<std::string, std::string>& statuses, const KernelCatalog& catalog,
-                  EntryRecord* rec) {
+                  const KernelCatalog& catalog, EntryRecord* rec) {
   const std::string harness = (fs::path(work) / ("harness_" + e.name + ".cpp")).string();
   write_file_atomically(harness, make_harness(e, project, call_initialize));
   EntryContext x{&o, work, (fs::path(work) / (e.name + ".reference")).string(),
                  (fs::path(work) / (e.name + ".translated")).string(),
                  kernel_dir(o.export_dir, (fs::path(work) / "translated").string()), harness_outputs(e), {},
-                 &writers, &statuses, &catalog};
+                 &writers, &catalog};
   BuildResult b = link_executable(Flavor::Reference, harness, (fs::path(work) / "obj-reference").string(),
                                   ref_includes, x.ref_exe, ref_libs, o.sanitize);
   if (!b.ok) {
@@ -558,7 +541,6 @@ CommandResult run_verify(const VerifyOptions& o) {
   const std::string project = project_name(o.export_dir);
   const bool call_initialize = !project.empty() && main_calls_initialize(o.export_dir, project);
   const auto writers = output_writers(o.export_dir);
-  const auto statuses = kernel_statuses((w / "translated" / "gc2cl-report.json").string());
   const KernelCatalog catalog = read_kernel_catalog((w / "translated" / "gc2cl-report.json").string());
   record.kernels = catalog.cuda_names;
   const std::vector<std::string> cl_libs =
@@ -578,7 +560,7 @@ CommandResult run_verify(const VerifyOptions& o) {
       rec.reason = build_error;
     } else {
       verify_entry(o, e, work, project, call_initialize, ref_includes, ref.libraries, cl_includes, cl_libs,
-                   writers, statuses, catalog, &rec);
+                   writers, catalog, &rec);
       if (rec.status == "error") {
         result.diagnostics.push_back(error(codes::k_verify_run, e.header, rec.reason));
       }
