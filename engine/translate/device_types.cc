@@ -297,6 +297,26 @@ int DeviceTypes::struct_size(const std::string& alias) const {
   return offset == 0 ? 0 : (offset + align - 1) / align * align;
 }
 
+std::string DeviceTypes::emx_data_type(const std::string& alias) const {
+  auto it = m_types.find(resolve(alias));
+  if (it == m_types.end() || it->second.kind != TypeDefinition::Kind::Block) return "";
+  // Members one by one: `T *data;` and `int32_T *size;` (or `int *size;`) make it an emxArray.
+  std::string data_type;
+  bool has_size = false;
+  const std::string& body = it->second.body_code;
+  for (std::size_t start = 0, semi; (semi = body.find(';', start)) != std::string::npos; start = semi + 1) {
+    const std::string member = normalise_space(body.substr(start, semi - start));
+    const std::size_t star = member.rfind('*');
+    if (star == std::string::npos || member.find('*') != star) continue;
+    const std::string name = normalise_space(member.substr(star + 1));
+    std::string type = normalise_space(member.substr(0, star));
+    if (type.compare(0, 6, "const ") == 0) type = type.substr(6);
+    if (name == "data") data_type = type;
+    if (name == "size") has_size = classify_scalar(resolve(type)).cls == ScalarClass::Integer;
+  }
+  return has_size ? data_type : "";
+}
+
 // rtwtypes' struct types that helper_runtime/device/gc2cl_device.h defines for every .cl: emitting
 // the export's copy (from its rtwtypes.h) again would be a redefinition.
 static bool defined_by_device_header(const std::string& name) {

@@ -35,6 +35,7 @@ class DeviceTypes : public TypeOracle {
   bool is_known_struct(const std::string& type) const override;
   bool struct_has_pointers(const std::string& type) const override;
   int struct_size(const std::string& type) const override;
+  std::string emx_data_type(const std::string& type) const override;
   // A bool member, directly or in a member struct: OpenCL C leaves its size to the device, so such
   // a struct cannot live in memory the host writes.
   bool struct_has_bool(const std::string& type) const;

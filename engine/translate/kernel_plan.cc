@@ -22,10 +22,13 @@ std::string literal_number(std::string token) {
 
 std::string const_prefix(bool is_const) { return is_const ? "const " : ""; }
 
-// emxArray_real32_T -> real32_T (the element type of the data pointer).
-std::string emx_element_type(const std::string& type) {
+// emxArray_real32_T -> real32_T (the element type of the data pointer): from the struct's
+// definition when the export has one (model-suffixed names need it), else from the name.
+std::string emx_element_type(const std::string& type, const TypeOracle& types) {
   const std::string prefix = "emxArray_";
-  return type.compare(0, prefix.size(), prefix) == 0 ? type.substr(prefix.size()) : "";
+  if (type.compare(0, prefix.size(), prefix) != 0) return "";
+  const std::string defined = types.emx_data_type(type);
+  return defined.empty() ? type.substr(prefix.size()) : defined;
 }
 
 // `head(p1, p2, ...)` filled to 100 columns, continuation lines aligned after the '('.
@@ -111,7 +114,7 @@ KernelPlan plan_kernel(const Function& kernel, int function_index, const std::st
                                  "): a kernel argument of type half needs cl_khr_fp16");
       continue;
     }
-    const std::string emx = emx_element_type(p.type);
+    const std::string emx = emx_element_type(p.type, types);
     if (!emx.empty()) {
       if (p.pointer_depth > 1 || p.is_array) {
         plan.unsupported.push_back("parameter '" + p.name + "' is an array of or pointer to pointers to " +

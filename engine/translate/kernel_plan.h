@@ -69,6 +69,10 @@ struct TypeOracle {
   virtual bool is_known_struct(const std::string& type) const = 0;
   virtual bool struct_has_pointers(const std::string& type) const = 0;
   virtual int struct_size(const std::string& type) const = 0;
+  // The element type of an emxArray struct (its `T *data;` beside `int32_T *size;`), whatever the
+  // struct is called: Simulink ERT suffixes the model's name (emxArray_real_T_model_T). "" when
+  // `type` is not such a struct or is not defined.
+  virtual std::string emx_data_type(const std::string& type) const = 0;
 };
 
 KernelPlan plan_kernel(const Function& kernel, int function_index, const std::string& cl_name,
