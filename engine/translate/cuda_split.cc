@@ -8,6 +8,7 @@
 
 #include "translate/code_search.h"
 #include "translate/half_storage.h"
+#include "translate/local_pointers.h"
 #include "translate/splitter.h"
 
 namespace gc2cl {
@@ -315,6 +316,9 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{Span{hit, semi + 1}, "", "generator/shared-hoist"});
       }
     }
+    // Pointer locals into the __shared__ tiles, and the casts on them, stay __local.
+    for (const LocalPointerEdit& e : local_pointer_edits(m_code, f.body, shared_names))
+      edits.push_back(TextEdit{e.span, e.text, "generator/local-pointers"});
     // Half precision as storage: loads, rounding stores, float locals.
     if (!plan.half_buffers.empty() || !plan.half_emx.empty() ||
         !find_identifier(m_code, f.body, "__half").empty()) {
