@@ -9,6 +9,21 @@
 namespace gc2cl {
 namespace split_detail {
 
+std::size_t Splitter::before_extern_c_block(std::size_t at) const {
+  std::size_t open = std::string::npos;
+  int depth = 0;
+  for (std::size_t i = 0; i < at && i < m_code.size(); ++i) {
+    if (m_code[i] == '{' && depth++ == 0) open = i;
+    if (m_code[i] == '}' && depth > 0) --depth;
+  }
+  if (depth != 1 || open == std::string::npos) return at;
+  std::size_t head = m_bytes.rfind("extern", open);
+  if (head == std::string::npos || m_bytes.find_first_not_of(" \t\r\n\"C", head + 6) != open)
+    return at;
+  while (head > 0 && m_bytes[head - 1] != '\n') --head;
+  return head;
+}
+
 void Splitter::emit_host() {
   std::vector<TextEdit> edits;
   std::string base = m_opt.cl_file;
@@ -113,7 +128,9 @@ void Splitter::emit_host() {
         inc.target == "cuda_runtime_api.h" || inc.target == "opencl_helper.h")
       has_runtime_include = true;
   if (!has_runtime_include) {
-    const std::size_t at = m_st.includes.empty() ? text_start : m_st.includes.front().span.begin;
+    std::size_t at = m_st.includes.empty() ? text_start : m_st.includes.front().span.begin;
+    // Simulink ERT wraps its includes in `extern "C" { ... }`: the C++ header goes before the block.
+    at = before_extern_c_block(at);
     edits.insert(edits.begin(),
                  TextEdit{Span{at, at}, "#include \"opencl_helper.h\"\n", "generator/host-document"});
   }

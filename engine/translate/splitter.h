@@ -66,6 +66,8 @@ class Splitter {
   std::string emitted_signature(const Function& f, const HelperClone* clone = nullptr) const;
   void emit_device();
   void emit_host();
+  // `at`, or the line of the `extern "C" {` whose block holds `at` (nothing else open around it).
+  std::size_t before_extern_c_block(std::size_t at) const;
   std::vector<Piece> kernel_body_pieces(std::size_t k);
   std::vector<Piece> helper_body_pieces(const Function& f, const std::vector<CallRename>& renames) const;
 
