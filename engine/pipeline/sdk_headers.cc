@@ -1,13 +1,13 @@
 #include "pipeline/sdk_headers.h"
 
-#include <array>
 #include <utility>
 
 namespace gc2cl {
 
 std::string sdk_of_header(const std::string& header) {
-  // Prefix match: "sf_runtime/" covers the whole Stateflow runtime folder.
-  static const std::array<std::pair<const char*, const char*>, 29> k_sdk = {{
+  // Prefix match: "sf_runtime/" covers the whole Stateflow runtime folder; a leading '*' matches
+  // the end of the name instead.
+  static const std::pair<const char*, const char*> k_sdk[] = {
       {"mex.h", "MATLAB (MEX target)"},         {"emlrt.h", "MATLAB (MEX target)"},
       {"matrix.h", "MATLAB (MEX target)"},      {"mwmathutil.h", "MATLAB (MEX target)"},
       {"covrt.h", "MATLAB (coverage runtime)"}, {"blas.h", "MATLAB (MEX BLAS)"},
@@ -23,6 +23,14 @@ std::string sdk_of_header(const std::string& header) {
       {"NvInferRuntime.h", "TensorRT (deep-learning target)"},
       {"NvInferPlugin.h", "TensorRT (deep-learning target)"},
       {"NvOnnxParser.h", "TensorRT (deep-learning target)"},
+      {"NvInferVersion.h", "TensorRT (deep-learning target)"},
+      // The toolboxes' prebuilt shared libraries (Computer Vision's insertShapeUtilsCore_api.hpp).
+      {"*Core_api.hpp", "MATLAB (toolbox shared library)"},
+      {"rclcpp/", "ROS 2"},
+      {"rcl/", "ROS 2"},
+      {"rmw/", "ROS 2"},
+      {"rcutils/", "ROS 2"},
+      {"rosidl_runtime_cpp/", "ROS 2"},
       {"cusparse.h", "cuSPARSE (not mapped)"},
       {"curand.h", "cuRAND (not mapped)"},
       {"npp.h", "NPP (not mapped)"},
@@ -33,10 +41,13 @@ std::string sdk_of_header(const std::string& header) {
       {"cuda.h", "CUDA driver API (not mapped)"},
       {"cnn_exec.hpp", "deep-learning runtime (cuDNN/TensorRT)"},
       {"cnn_api.hpp", "deep-learning runtime (cuDNN/TensorRT)"},
-  }};
+  };
   for (const auto& [prefix, sdk] : k_sdk) {
     const std::string p = prefix;
     if (header == p || (p.back() == '/' && header.compare(0, p.size(), p) == 0)) return sdk;
+    if (p[0] == '*' && header.size() >= p.size() &&
+        header.compare(header.size() - (p.size() - 1), p.size() - 1, p, 1) == 0)
+      return sdk;
   }
   return "";
 }
