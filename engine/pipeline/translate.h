@@ -41,6 +41,8 @@ struct TranslateOptions {
   // "unverified"; Required (--check): a missing platform is an error; Off (--no-check).
   enum class Check { Auto, Required, Off } check = Check::Auto;
   int jobs = 1;              // translation units translated in parallel
+  // Header folders outside the export for the .cpp compile check (`gc2cl verify --include`).
+  std::vector<std::string> include_dirs;
   enum class Noise { Quiet, Normal, Verbose } noise = Noise::Normal;
   bool progress = false;     // a progress line on stderr (main.cc sets it for a terminal)
 };

@@ -111,7 +111,8 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
       pch->prepare_async(tus >= 2);  // one TU gains nothing from making a PCH
       auto host_cache = std::make_shared<HostCheckCache>(verify_cache,
                                                          host_compiler_identity(cxx, version.output));
-      check.compile_cpp = [&writer, cxx, include, header_dirs, pch, host_cache, hits](
+      const std::vector<std::string> extra_dirs = options.include_dirs;
+      check.compile_cpp = [&writer, cxx, include, header_dirs, extra_dirs, pch, host_cache, hits](
                               const std::string& cpp_rel, std::string* output) {
         const std::string tmp = writer.tmp_dir();
         std::vector<std::string> argv = {cxx, "-std=c++17", "-fsyntax-only"};
@@ -120,6 +121,7 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
           argv.push_back("-I");
           argv.push_back(d == "." ? tmp : tmp + "/" + d);
         }
+        for (const std::string& d : extra_dirs) argv.insert(argv.end(), {"-I", d});
         argv.push_back("-I");
         argv.push_back(include);
         argv.push_back(tmp + "/" + cpp_rel);

@@ -388,7 +388,7 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
         q.data_type = emx_element(files, cell);
       }
       const bool sized_by_code =
-          RE2::PartialMatch(source, "\\bemxEnsureCapacity\\w*\\(\\s*" + p.name + "\\s*,");
+          RE2::PartialMatch(source, "\\b\\w*emxEnsureCapacity\\w*\\(\\s*" + p.name + "\\s*,");
       if (!q.cell_type.empty() && (p.is_const || !sized_by_code)) {
         e.unsupported = "parameter '" + p.name + "' is a cell array input (only cell array outputs are driven)";
       } else if (p.pointer_depth != 1 || p.is_array || q.data_type.empty() ||

@@ -211,7 +211,7 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run, const st
   fs::remove(cl_log, ec);
   const auto env = [&](std::vector<std::string> v) {
     if (o.sanitize) {
-      for (const std::string& e : sanitizer_environment()) v.push_back(e);
+      for (const std::string& var : sanitizer_environment()) v.push_back(var);
     }
     return v;
   };
@@ -464,6 +464,7 @@ CommandResult run_verify(const VerifyOptions& o) {
   t.rules = o.rules;
   t.target = o.target;
   t.noise = TranslateOptions::Noise::Quiet;
+  for (const std::string& d : o.include_dirs) t.include_dirs.push_back(fs::absolute(d).string());
   CommandResult translated = run_translate(t);
   bool no_platform = false;
   for (Diagnostic& d : translated.diagnostics) {
