@@ -42,6 +42,10 @@ constructs:
     area: memory
     status: supported
     description: '__shared__ arrays declared in nested blocks hoisted to kernel scope (OpenCL requires __local at kernel scope); __shared__ inside helpers reported'
+  - id: generator/local-pointers
+    area: memory
+    status: supported
+    description: 'pointer locals into __shared__ tiles (p = (T *)tile; p = &tile[i]; q = p + k), and the casts applied to them or to the tiles (*(float4 *)&p[i]), declared and cast __local; the address-space rules give every other device pointer __global'
   - id: generator/half-storage
     area: device functions
     status: supported
@@ -61,7 +65,7 @@ constructs:
   - id: generator/emx-flatten
     area: structs
     status: supported
-    description: 'emxArray structs passed by value (R2021b+): only NAME.data crosses, as __global T *NAME_data; any other member use reported'
+    description: 'emxArray structs passed by value (R2021b+): only NAME.data crosses, as __global T *NAME_data; the element type is read from the struct''s definition, so Simulink ERT''s model-suffixed names (emxArray_real32_T_model_T) work too; any other member use reported'
   - id: generator/emx-device-pointer
     area: structs
     status: supported

@@ -90,6 +90,10 @@ gc2cl_verify_golden(wrapped_launch           4/4   2/2      4)
 # (device_symbols: its zeros and signed runs launch nothing, n <= 0).
 gc2cl_verify_golden(type_closure             4/4   2/2      3)
 gc2cl_verify_golden(device_symbols           2/4   1/1      2)
+# Simulink ERT shapes (R2025b): emxArrays by value whose type names carry the model's suffix (one
+# cut short), includes inside extern "C" blocks, pointer locals into a __shared__ tile read as
+# float4. The zeros run's empty input launches only the tile kernel.
+gc2cl_verify_golden(simulink_ert             4/4   2/2      3)
 # A float atomicAdd total of 10,000 values (~5e4): the order of the additions is the device's, and
 # every order is CUDA-correct, so the last bits vary from run to run (measured: equal, 7 ulp, and
 # 14 ulp = 1.1e-6 relative in a CI run under ASan). The default accuracy mode needs no bound of its
