@@ -663,8 +663,14 @@ class Scanner {
       type_toks.pop_back();
     }
     if (type_toks.empty()) return false;  // FOO(x) or a call: a function needs a return type
-    // Parameters that start with a literal mean a call or direct initialisation, not a function.
+    // Parameters that start with a literal mean a call or direct initialisation, not a function;
+    // a literal template argument (`coder::gpu_array<real_T, 2> x`) is not one.
+    int angle = 0;
     for (std::size_t k = open + 1; k < close_paren; ++k) {
+      if (punct(k, '<') && m_tok[k - 1].kind == Tok::Ident) ++angle;
+      else if (punct(k, '>') && angle > 0) --angle;
+      else if (is(k, ">>")) angle = std::max(0, angle - 2);
+      if (angle > 0) continue;
       if (m_tok[k].kind == Tok::Number || m_tok[k].kind == Tok::String ||
           m_tok[k].kind == Tok::Char)
         if (k == open + 1 || punct(k - 1, ',')) return false;

@@ -348,6 +348,22 @@ TEST_CASE("structure: device helpers, overloads, __constant__ tables, emxArray b
   CHECK_FALSE(s.globals[1].is_array);
 }
 
+TEST_CASE("structure: R2023b+ coder::gpu_array parameters - a literal template argument is not a call") {
+  const std::string text =
+      "static __global__ __launch_bounds__(1024, 1) void k1(const coder::\n"
+      "  gpu_array<real_T, 2> x, coder::gpu_array<real_T, 2> y, const int32_T n)\n"
+      "{\n}\n"
+      "real_T table(3, 4);\n";
+  SourceText src("ga.cu", text);
+  Structure s = scan_structure(src);
+  CHECK(problems_text(s) == "");
+  check_functions(src, s,
+                  {{"global", "k1", true, true, false, "void", "1024, 1",
+                    "coder::gpu_array<real_T, 2>|x|const|0||, coder::gpu_array<real_T, 2>|y||0||, "
+                    "int32_T|n|const|0||",
+                    1}});
+}
+
 TEST_CASE("structure: S-function chart - extern \"C\", #ifdef sections, chartInstance args") {
   const std::string text =
       "#ifdef __cplusplus\n"
