@@ -8,6 +8,7 @@
 
 #include "translate/code_search.h"
 #include "translate/half_storage.h"
+#include "translate/kernel_inventory.h"
 #include "translate/local_pointers.h"
 #include "translate/splitter.h"
 
@@ -379,6 +380,36 @@ void Splitter::plan_kernels() {
   m_plan_launches.resize(m_plans.size());
 }
 
+void Splitter::account_for_unparsed() {
+  std::set<std::string> defined;
+  for (const KernelPlan& p : m_plans) defined.insert(p.cuda_name);
+  std::vector<UnparsedKernel> unparsed = unparsed_kernels(m_code, m_st);
+  // A definition speaks for its prototypes; a prototype alone is reported where it stands.
+  std::stable_sort(unparsed.begin(), unparsed.end(), [](const UnparsedKernel& a, const UnparsedKernel& b) {
+    return a.is_definition > b.is_definition;
+  });
+  for (const UnparsedKernel& u : unparsed) {
+    if (defined.count(u.name) != 0 || m_unparsed_names.count(u.name) != 0) continue;
+    const std::string shown = u.name.empty() ? "(no name found)" : u.name;
+    KernelRecord r;
+    r.name = r.cuda_name = shown;
+    r.file = m_opt.relative_path;
+    r.line = line_of(u.offset);
+    r.status = "unsupported";
+    r.reason = "kernel definition not understood: gc2cl could not parse this __global__ " +
+               std::string(u.is_definition ? "definition" : "declaration");
+    diag("GC2CL-E205", Severity::Error, u.offset, "generator/kernel-definitions",
+         "kernel '" + shown + "': " + r.reason,
+         "the kernel is left out of the .cl; reduce the declaration to GPU Coder's form or file an issue");
+    m_unparsed_names[u.name] = r.line;
+    m_unparsed.push_back(std::move(r));
+  }
+  for (std::size_t at : unparsed_launches(m_code, m_st))
+    diag("GC2CL-E206", Severity::Error, at, "generator/launch",
+         "kernel launch '<<<' not understood: gc2cl could not find its kernel name, configuration "
+         "or arguments", "the launch is left as it is");
+}
+
 void Splitter::resolve_launches() {
   for (std::size_t li = 0; li < m_st.launches.size(); ++li) {
     const Launch& l = m_st.launches[li];
@@ -388,6 +419,13 @@ void Splitter::resolve_launches() {
     std::vector<std::size_t> candidates;
     for (std::size_t k = 0; k < m_plans.size(); ++k)
       if (m_plans[k].cuda_name == l.kernel) candidates.push_back(k);
+    if (candidates.empty() && m_unparsed_names.count(l.kernel) != 0) {
+      diag("GC2CL-E201", Severity::Error, l.name_span.begin, "generator/launch",
+           "launch of '" + l.kernel + "', whose definition gc2cl did not understand (line " +
+               std::to_string(m_unparsed_names.at(l.kernel)) + ")",
+           "the kernel is reported unsupported; its launch is left as it is");
+      continue;
+    }
     if (candidates.empty()) {
       diag("GC2CL-E201", Severity::Error, l.name_span.begin, "generator/launch",
            "launch of '" + l.kernel + "', which is not defined in this translation unit",
@@ -542,11 +580,13 @@ SplitResult Splitter::run() {
   m_clones = std::make_unique<AddressSpaceClones>(m_code, m_st, m_kernel_defs, emitted_helpers,
                                                   m_overloaded_helpers);
   plan_kernels();
+  account_for_unparsed();
   resolve_launches();
   capability_warnings();
   emit_device();
   emit_host();
   for (const KernelPlan& p : m_plans) m_result.kernels.push_back(p.record);
+  for (const KernelRecord& r : m_unparsed) m_result.kernels.push_back(r);
   for (const Launch& l : m_st.launches) {
     if (l.enclosing_function < 0) continue;
     const Function& f = m_st.functions[static_cast<std::size_t>(l.enclosing_function)];

@@ -66,6 +66,8 @@ class Splitter {
   std::string emitted_signature(const Function& f, const HelperClone* clone = nullptr) const;
   void emit_device();
   void emit_host();
+  // Every __global__ and <<< the structure scan did not understand, reported (kernel_inventory.h).
+  void account_for_unparsed();
   // `at`, or the line of the `extern "C" {` whose block holds `at` (nothing else open around it).
   std::size_t before_extern_c_block(std::size_t at) const;
   std::vector<Piece> kernel_body_pieces(std::size_t k);
@@ -94,6 +96,8 @@ class Splitter {
   HelperTables m_tables;                      // run-time __constant__ tables helpers read
   std::unique_ptr<AddressSpaceClones> m_clones;  // helpers called with non-global pointers
   std::vector<KernelPlan> m_plans;            // parallel to m_kernel_defs
+  std::vector<KernelRecord> m_unparsed;       // kernels whose declaration was not understood
+  std::map<std::string, int> m_unparsed_names;  // their names -> line
   std::vector<std::vector<TextEdit>> m_body_edits;  // parallel: edits inside the kernel body
   std::vector<std::string> m_hoisted;         // parallel: text inserted after the body's '{'
   std::map<int, int> m_launch_plan;           // launch index -> plan index
