@@ -25,6 +25,7 @@
 #include "pipeline/target_cache.h"
 #include "pipeline/translate_unit.h"
 #include "pipeline/translate_verification.h"
+#include "translate/kernel_inventory.h"
 #include "pipeline/unified_diff.h"
 #include "pipeline/verify_outputs.h"
 #include "rules/apply.h"
@@ -455,10 +456,21 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       records.push_back(std::move(rec));
       continue;
     }
+    // Kernels in files that are not translated are still accounted for in the report.
+    auto runtime_label = [](const std::string& family) {
+      return family.rfind("MathWorks", 0) == 0 ? family : "MathWorks " + family;
+    };
+    auto account_kernels = [&](const SourceText& text, const std::string& why) {
+      for (KernelRecord& k : kernels_not_translated(text, e.relative_path, why))
+        t.kernels.push_back(std::move(k));
+    };
     if (e.kind == FileKind::MathWorksRuntime) {
       const RuntimeFile rf = classify_runtime_file(e.relative_path, helper_include);
       if (rf.replaced) {  // helper_runtime's header of that name is found instead
         runtime_replaced[rf.family].push_back(e.relative_path);
+        if (const std::shared_ptr<const SourceText> text = load(e))
+          account_kernels(*text, runtime_label(rf.family) + " file that helper_runtime's " +
+                                     rf.replacement + " replaces; its own kernels are not translated");
         records.push_back(std::move(rec));
         continue;
       }
@@ -474,6 +486,14 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     if (!src) {
       records.push_back(std::move(rec));
       continue;
+    }
+    if (e.kind == FileKind::MathWorksRuntime) {
+      account_kernels(*src, runtime_label(classify_runtime_file(e.relative_path, "").family) +
+                                " file, a library gc2cl does not map to OpenCL");
+    } else if (e.kind == FileKind::Header) {
+      account_kernels(*src, "kernels are translated from the .cu files that define them, not from headers");
+    } else {
+      account_kernels(*src, "a file gc2cl copies without translating");
     }
     if (e.kind == FileKind::Header) {
       note_unterminated(*src, &t.diagnostics);
