@@ -268,6 +268,11 @@ void Splitter::plan_kernels() {
         edits.push_back(TextEdit{Span{hit, member_end}, emx + "_data", "generator/emx-flatten"});
       }
     }
+    // coder::gpu_array by value (R2023b+): NAME[i], NAME.size(k), NAME.data(), NAME.numel().
+    for (const CoderArrayParam& a : plan.coder_arrays) {
+      const std::string problem = coder_array_edits(m_code, f.body, a, &edits);
+      if (!problem.empty()) plan.unsupported.push_back(problem);
+    }
     // A device-resident emxArray (R2019b): NAME->data and NAME->size become the two buffers.
     for (const std::string& emx : plan.resident_emx_names) {
       for (std::size_t hit : find_identifier(m_code, f.body, emx)) {
@@ -378,6 +383,54 @@ void Splitter::plan_kernels() {
     m_hoisted.push_back(hoisted);
   }
   m_plan_launches.resize(m_plans.size());
+}
+
+std::string coder_array_edits(const std::string& code, Span body, const CoderArrayParam& a,
+                              std::vector<TextEdit>* edits) {
+  auto ident_end = [&](std::size_t p) {
+    while (p < code.size() && is_ident_char(code[p])) ++p;
+    return p;
+  };
+  for (std::size_t hit : find_identifier(code, body, a.name)) {
+    const std::size_t p = skip_space(code, hit + a.name.size());
+    if (p < code.size() && code[p] == '[') {
+      edits->push_back(TextEdit{Span{hit, hit + a.name.size()}, a.name + "_data", "generator/coder-array"});
+      continue;
+    }
+    std::string member;
+    std::size_t open = std::string::npos;
+    if (p < code.size() && code[p] == '.') {
+      const std::size_t m = skip_space(code, p + 1);
+      member = code.substr(m, ident_end(m) - m);
+      open = skip_space(code, ident_end(m));
+    }
+    const std::size_t close = open < code.size() && code[open] == '(' ? matching_bracket(code, open, body.end)
+                                                                      : std::string::npos;
+    if (close == std::string::npos) {
+      return "coder::gpu_array '" + a.name + "' is used other than through " + a.name + "[i], .size(k), " +
+             ".data() and .numel()";
+    }
+    const std::string inner = normalise_space(code.substr(open + 1, close - open - 1));
+    std::string text;
+    if (member == "data" && inner.empty()) {
+      text = a.name + "_data";
+    } else if (member == "numel" && inner.empty()) {
+      for (int k = 0; k < a.rank; ++k) text += (k ? " * " : "(") + a.name + "_size" + std::to_string(k);
+      text += ")";
+    } else if (member == "size") {
+      std::string digits = inner;
+      while (!digits.empty() && (digits.back() == 'U' || digits.back() == 'u' || digits.back() == 'L')) digits.pop_back();
+      const bool literal = !digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos;
+      if (!literal || std::stoi(digits) >= a.rank)
+        return "coder::gpu_array '" + a.name + "' is sized by a dimension that is not a literal below " +
+               std::to_string(a.rank) + " (" + a.name + ".size(" + inner + "))";
+      text = a.name + "_size" + digits;
+    } else {
+      return "coder::gpu_array '" + a.name + "' calls ." + member + "(), which device code cannot have";
+    }
+    edits->push_back(TextEdit{Span{hit, close + 1}, text, "generator/coder-array"});
+  }
+  return "";
 }
 
 void Splitter::account_for_unparsed() {

@@ -1,5 +1,7 @@
 #include "translate/kernel_plan.h"
 
+#include <re2/re2.h>
+
 #include <cctype>
 
 #include "translate/code_search.h"
@@ -21,6 +23,13 @@ std::string literal_number(std::string token) {
 }
 
 std::string const_prefix(bool is_const) { return is_const ? "const " : ""; }
+
+// `coder::gpu_array<real_T, 2>` / `coder::array<real_T, 2U>` (the structure scan's spelling) ->
+// its element type and rank.
+bool coder_array_type(const std::string& type, std::string* elem, int* rank) {
+  static const RE2 k_type("coder\\s*::\\s*(?:gpu_)?array\\s*<\\s*(\\w+)\\s*,\\s*(\\d+)[uU]?\\s*>");
+  return RE2::FullMatch(type, k_type, elem, rank) && *rank >= 1 && *rank <= 8;
+}
 
 // emxArray_real32_T -> real32_T (the element type of the data pointer): from the struct's
 // definition when the export has one (model-suffixed names need it), else from the name.
@@ -112,6 +121,32 @@ KernelPlan plan_kernel(const Function& kernel, int function_index, const std::st
     if (scalar.cls == ScalarClass::Half && p.pointer_depth == 0 && !p.is_array) {
       plan.unsupported.push_back("parameter '" + p.name + "' is a half precision scalar (" + p.type +
                                  "): a kernel argument of type half needs cl_khr_fp16");
+      continue;
+    }
+    std::string coder_elem;
+    int coder_rank = 0;
+    if (coder_array_type(p.type, &coder_elem, &coder_rank)) {
+      if (p.pointer_depth != 0 || p.is_array || classify_scalar(coder_elem).cls == ScalarClass::NotScalar ||
+          classify_scalar(coder_elem).cls == ScalarClass::Half) {
+        plan.unsupported.push_back("parameter '" + p.name + "' is a " + p.type +
+                                   " other than by value of a numeric or logical element type");
+        continue;
+      }
+      b.role = ParamRole::CoderArrayData;
+      b.name = p.name + "_data";
+      b.cl_decl = "__global " + const_prefix(p.is_const) + cl_boundary_type(coder_elem) + " *" + b.name;
+      plan.params.push_back(b);
+      for (int k = 0; k < coder_rank; ++k) {
+        BoundaryParam size = b;
+        size.role = ParamRole::CoderArraySize;
+        size.name = p.name + "_size" + std::to_string(k);
+        size.cl_decl = "const int " + size.name;
+        size.host_type = "int";
+        size.bytes = 4;
+        size.dimension = k;
+        plan.params.push_back(size);
+      }
+      plan.coder_arrays.push_back(CoderArrayParam{p.name, coder_rank});
       continue;
     }
     const std::string emx = emx_element_type(p.type, types);

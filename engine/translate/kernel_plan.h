@@ -19,6 +19,8 @@ enum class ParamRole {
   EmxData,        // emxArray by value: only its data pointer crosses, as NAME_data
   ResidentEmxData,  // pointer to a device-resident emxArray (R2019b): its data pointer, NAME_data
   ResidentEmxSize,  // ... and its size pointer, NAME_size
+  CoderArrayData,  // coder::gpu_array<T, N> / coder::array<T, N> by value (R2023b+): NAME_data
+  CoderArraySize,  // ... and each of its N sizes by value, NAME_size0 .. NAME_size{N-1}
   PackedSlot,     // the one __global const K_args *gc2cl_args parameter
   ConstantTable,  // a __constant__ table filled at run time: __constant T *NAME
 };
@@ -32,6 +34,14 @@ struct BoundaryParam {
   int launch_arg = -1;       // index of the launch argument it takes, -1 for generated ones
   int bytes = 8;
   std::string symbol_bytes;  // ConstantTable: "sizeof(T[N])", the symbol buffer's size
+  int dimension = -1;        // CoderArraySize: which size
+};
+
+// A coder::gpu_array / coder::array kernel parameter: NAME[i] -> NAME_data[i], NAME.size(k) ->
+// NAME_sizek.
+struct CoderArrayParam {
+  std::string name;
+  int rank = 0;
 };
 
 struct ConstantTableUse {
@@ -54,6 +64,7 @@ struct KernelPlan {
   PackedLayout layout;
   std::vector<std::string> emx_names;  // emxArray params flattened to NAME_data
   std::vector<std::string> resident_emx_names;  // NAME->data / NAME->size -> NAME_data / NAME_size
+  std::vector<CoderArrayParam> coder_arrays;
   std::vector<std::string> half_buffers;  // half pointer/array parameters (half_storage.h)
   std::vector<std::string> half_emx;      // half emxArrays by value (among emx_names)
   std::string reqd_work_group_size;    // "32, 1, 1" or ""

@@ -103,6 +103,12 @@ std::string launch_call_text(const KernelPlan& plan, const Launch& launch, const
       case ParamRole::ResidentEmxSize:
         args.push_back("gc2cl::global_arg(gc2cl::resident_emx_size(" + arg + "))");
         break;
+      case ParamRole::CoderArrayData:
+        args.push_back("gc2cl::global_arg((" + arg + ").data())");
+        break;
+      case ParamRole::CoderArraySize:
+        args.push_back("gc2cl::scalar_arg<int>((" + arg + ").size(" + std::to_string(b.dimension) + "))");
+        break;
       case ParamRole::PackedSlot:
         args.push_back("gc2cl::packed_arg(&gc2cl_args_v, sizeof gc2cl_args_v)");
         break;

@@ -66,6 +66,10 @@ constructs:
     area: structs
     status: supported
     description: 'emxArray structs passed by value (R2021b+): only NAME.data crosses, as __global T *NAME_data; the element type is read from the struct''s definition, so Simulink ERT''s model-suffixed names (emxArray_real32_T_model_T) work too; any other member use reported'
+  - id: generator/coder-array
+    area: structs
+    status: supported
+    description: 'coder::gpu_array<T, N> / coder::array<T, N> kernel parameters by value (R2023b+): __global T *NAME_data plus N sizes const int NAME_size0..; NAME[i] -> NAME_data[i], NAME.size(k) -> NAME_sizek (k a literal), NAME.data(), NAME.numel(); launches pass data() and size(k). Host code compiles against the export''s coder_array.h or helper_runtime''s coder_array.h / coder_gpu_array.h (set_size from sizes or &cpu, arrayCopyCpuToGpu / arrayCopyGpuToCpu, memory through the pointer table). Other member calls in device code reported'
   - id: generator/emx-device-pointer
     area: structs
     status: supported
