@@ -409,6 +409,31 @@ EntryPoint classify(const Function& f, const std::string& header, const SourceTe
         for (int d = 0; d < dims; ++d) q.dims.push_back(!any || read[d] ? -1 : 1);
         q.count = static_cast<std::uint64_t>(lanes);
       }
+    } else if (std::string elem, rank_text;
+               RE2::FullMatch(p.type, "coder\\s*::\\s*array\\s*<\\s*(\\w+)\\s*,\\s*(\\d+)[uU]?\\s*>", &elem,
+                              &rank_text)) {
+      // A `coder::array<T, N> &` (R2020b+ C++): driven like an emxArray, through its members.
+      q.coder_array = true;
+      q.data_type = elem;
+      const int rank = std::stoi(rank_text);
+      if (!p.is_reference || p.pointer_depth != 0 || p.is_array || rank < 1 || rank > 8 ||
+          !elem_type_of(elem, &q.elem, &lanes)) {
+        e.unsupported = "parameter '" + p.name + "' is a " + p.type +
+                        " other than by reference to numbers, logicals or complex numbers";
+      } else {
+        const bool sized_by_code = RE2::PartialMatch(source, "\\b" + p.name + "\\s*\\.\\s*set_size\\s*\\(");
+        q.role = p.is_const       ? EntryParam::Role::EmxIn
+                 : sized_by_code ? EntryParam::Role::EmxOut
+                                 : EntryParam::Role::EmxInOut;
+        const RE2 use("\\b" + p.name + "\\s*\\.\\s*size\\s*\\(\\s*(\\d)[uU]?\\s*\\)");
+        std::vector<bool> read(10, false);
+        re2::StringPiece in(source);
+        int k = 0;
+        bool any = false;
+        while (RE2::FindAndConsume(&in, use, &k)) any = read[static_cast<std::size_t>(k)] = true;
+        for (int d = 0; d < rank; ++d) q.dims.push_back(!any || read[static_cast<std::size_t>(d)] ? -1 : 1);
+        q.count = static_cast<std::uint64_t>(lanes);
+      }
     } else if (p.pointer_depth == 1 && !p.is_const && !p.is_array &&
                p.type.find("Stack") != std::string::npos) {
       q.role = EntryParam::Role::Workspace;  // GPU Coder's large-stack struct, passed as SD

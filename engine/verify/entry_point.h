@@ -67,6 +67,9 @@ struct EntryParam {
   // An array the entry point passes to a kernel as it is (MEX code for gpuArray I/O takes device
   // pointers): the harness hands it a cudaMalloc'd copy and copies an output back after the call.
   bool on_device = false;
+  // EmxIn/EmxOut/EmxInOut held as a `coder::array<T, N> &` (R2020b+ C++ output) instead of an
+  // emxArray: the harness sizes it with set_size and reads it through size(k) and data().
+  bool coder_array = false;
   // The default value(s) of the MATLAB function's `arguments` block, which GPU Coder copies into
   // comments (`// 'f:12' fs (1,1) double = 1000`, `= [1 300]`): inputs inside the function's
   // domain, for the coverage search. Empty when the source declares none.

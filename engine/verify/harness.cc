@@ -105,7 +105,10 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   // Parameters live in static storage: data buffers may be large.
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
-    if (is_emx(p)) {
+    if (is_emx(p) && p.coder_array) {
+      s += "static coder::array<" + p.data_type + ", " + std::to_string(p.dims.size()) + "> " + var(i) +
+           ";\nstatic int32_T " + var(i) + "_size[" + std::to_string(p.dims.size()) + "];\n";
+    } else if (is_emx(p)) {
       s += "static " + p.c_type + " " + var(i) + ";\nstatic int32_T " + var(i) + "_size[" +
            std::to_string(p.dims.size()) + "];\n";
     } else if (p.role == Role::DataOut || p.role == Role::VarIn) {
@@ -144,6 +147,20 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
       s += "    if (n > " + std::to_string(p.count / lanes(p)) +
            "LL) { std::fprintf(stderr, \"verify harness: " + p.name + " larger than its capacity\\n\"); return 65; }\n";
       s += "    take(" + var(i) + ", static_cast<std::size_t>(n) * sizeof " + var(i) + "[0]);\n  }\n";
+      continue;
+    }
+    if (is_emx(p) && p.coder_array) {
+      // A coder::array: an input sized from the file (set_size) and filled through data(); an
+      // output left empty for the entry point to size.
+      const std::string v = var(i);
+      if (p.role != Role::EmxOut) {
+        s += "  {\n    take(" + v + "_size, sizeof " + v + "_size);\n    " + v + ".set_size(";
+        for (std::size_t k = 0; k < p.dims.size(); ++k)
+          s += (k ? ", " : "") + std::string(v + "_size[" + std::to_string(k) + "] < 0 ? 0 : ") + v + "_size[" +
+               std::to_string(k) + "]";
+        s += ");\n    take(" + v + ".data(), static_cast<std::size_t>(" + v + ".numel()) * sizeof(" +
+             p.data_type + "));\n  }\n";
+      }
       continue;
     }
     if (is_emx(p)) {
@@ -231,6 +248,13 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
       s += "    for (std::uint64_t k = 0; k < " + cells + "; ++k) if (" + v + ".data[k].f1) std::fwrite(" + v +
            ".data[k].f1->data, " + elem + ", cell_elements(" + v + ".data[k].f1->size, " + v +
            ".data[k].f1->numDimensions) * " + std::to_string(lanes(p)) + ", out_file);\n  }\n";
+    } else if ((p.role == Role::EmxOut || p.role == Role::EmxInOut) && p.coder_array) {
+      const std::string v = var(i);
+      for (std::size_t k = 0; k < p.dims.size(); ++k)
+        s += "  " + v + "_size[" + std::to_string(k) + "] = " + v + ".size(" + std::to_string(k) + ");\n";
+      s += "  give(" + v + "_size, " + std::to_string(p.dims.size()) + ", 4);\n";
+      s += "  give(" + v + ".data(), static_cast<std::uint64_t>(" + v + ".numel()) * " +
+           std::to_string(lanes(p)) + ", " + elem + ");\n";
     } else if (p.role == Role::EmxOut || p.role == Role::EmxInOut) {
       const std::string v = var(i);
       s += "  give(" + v + "_size, " + std::to_string(p.dims.size()) + ", 4);\n";
