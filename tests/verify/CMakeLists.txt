@@ -94,6 +94,10 @@ gc2cl_verify_golden(device_symbols           2/4   1/1      2)
 # cut short), includes inside extern "C" blocks, pointer locals into a __shared__ tile read as
 # float4. The zeros run's empty input launches only the tile kernel.
 gc2cl_verify_golden(simulink_ert             4/4   2/2      3)
+# R2023b+ dynamic arrays: coder::array<T, N> & entry parameters, coder::gpu_array<T, N> kernel
+# parameters (NAME[i], NAME.size(k)), set_size(&cpu), arrayCopyCpuToGpu/GpuToCpu. The zeros run's
+# empty arrays launch nothing.
+gc2cl_verify_golden(coder_gpu_array          3/4   2/2      4)
 # A float atomicAdd total of 10,000 values (~5e4): the order of the additions is the device's, and
 # every order is CUDA-correct, so the last bits vary from run to run (measured: equal, 7 ulp, and
 # 14 ulp = 1.1e-6 relative in a CI run under ASan). The default accuracy mode needs no bound of its
@@ -151,6 +155,10 @@ gc2cl_verify_test(mutation:constant-nudged
   "lay run 0 \\(uniform, seed 1\\): FAIL.*64 of 64 differ, max abs error 1e-07.*the reference's own rounding error there: up to [0-9.e-]+\\).*0/1 entry points pass, 0/4 runs.*exit=3"
   ${CMAKE_CURRENT_SOURCE_DIR}/layout_src_include --entry lay --budget 0 --include ${golden}/common
   --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/constant-nudged)
+gc2cl_verify_test(mutation:coder-array-dimension
+  "colscale run 2 \\(edge, seed 1\\): FAIL.*s\\[0\\]: reference .*colscale run 3 \\(signed, seed 1\\): FAIL.*0/1 entry points pass.*exit=3"
+  ${golden}/coder_gpu_array/input --include ${golden}/common
+  --extra-rules ${CMAKE_CURRENT_SOURCE_DIR}/mutations/coder-array-dimension)
 gc2cl_verify_test(mutation:dropped-cast
   "run 0 \\(uniform, seed 1\\): FAIL.*b\\[[0-9]+\\]: reference 0, translated 1;.*written by nested_kernel1.*exit=3"
   ${golden}/nested_casts/input --include ${golden}/common
