@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,14 +22,6 @@ std::string gc2cl_cache_dir() {
   if (!env("XDG_CACHE_HOME").empty()) return env("XDG_CACHE_HOME") + "/gc2cl";
   if (!env("HOME").empty()) return env("HOME") + "/.cache/gc2cl";
   return "";
-}
-
-std::string cache_entry_path(const char* kind, std::uint64_t key, const char* suffix) {
-  const std::string dir = gc2cl_cache_dir();
-  if (dir.empty()) return "";
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
-  return (fs::path(dir) / (std::string(kind) + "-" + hex + suffix)).string();
 }
 
 std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes) {

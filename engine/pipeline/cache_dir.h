@@ -1,6 +1,7 @@
 // The folder where gc2cl keeps what it may reuse across runs (a precompiled helper header, the
 // parsed built-in ruleset): $GC2CL_CACHE_DIR, else $XDG_CACHE_HOME/gc2cl, else $HOME/.cache/gc2cl;
-// "" when none is set (nothing is cached). Everything in it can be deleted at any time.
+// "" when none is set (nothing is cached). Everything in it can be deleted at any time; its
+// entries' names and pruning: cache_entries.h, verify_cap.h.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -8,9 +9,6 @@
 namespace gc2cl {
 
 std::string gc2cl_cache_dir();
-
-// The cache folder's entry `<kind>-<key as 16 hex digits><suffix>`; "" when nothing is cached.
-std::string cache_entry_path(const char* kind, std::uint64_t key, const char* suffix = "");
 
 // FNV-1a over `bytes`, continuing from `h`, then a separator (so that ("ab","c") != ("a","bc")).
 std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes);

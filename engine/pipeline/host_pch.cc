@@ -3,12 +3,12 @@
 #include <unistd.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 
 #include "file_bytes.h"
 #include "pipeline/build_check.h"
 #include "pipeline/cache_dir.h"
+#include "pipeline/cache_entries.h"
 
 namespace gc2cl {
 
@@ -50,15 +50,16 @@ std::string HelperPch::make() const {
   key = fnv1a(key, m_version);
   for (const std::string& f : m_flags) key = fnv1a(key, f);
   key = fnv1a(key, bytes);
-  char name[40];
-  std::snprintf(name, sizeof name, "pch-%016llx", static_cast<unsigned long long>(key));
-  const fs::path dir = fs::path(cache) / name;
+  // Named by the helper header's owner too, so that another version's PCH is pruned by name.
+  const std::uint64_t owner = pch_owner(bytes);
+  const fs::path dir = cache_entry_path(CacheKind::Pch, owner, key);
+  const std::string name = dir.filename().string();
   std::error_code ec;
   if (fs::is_regular_file(dir / "opencl_helper.h.gch", ec)) return dir.string();
   if (!m_make) return "";
   // Made in a folder of this process's own, then renamed into place: a run beside this one
   // never sees half a file.
-  const fs::path tmp = fs::path(cache) / (std::string(name) + ".tmp-" + std::to_string(getpid()));
+  const fs::path tmp = fs::path(cache) / (name + ".tmp-" + std::to_string(getpid()));
   fs::create_directories(tmp, ec);
   if (ec) return "";
   std::vector<std::string> argv = {m_cxx};
@@ -73,7 +74,9 @@ std::string HelperPch::make() const {
   if (ec) {  // another run put it there first
     fs::remove_all(tmp, ec);
     if (!fs::is_regular_file(dir / "opencl_helper.h.gch", ec)) return "";
+    return dir.string();
   }
+  wrote_new_cache_entry(CacheKind::Pch, owner);
   return dir.string();
 }
 

@@ -8,6 +8,7 @@
 #include "file_bytes.h"
 #include "pipeline/binary_codec.h"
 #include "pipeline/cache_dir.h"
+#include "pipeline/cache_entries.h"
 #include "pipeline/ruleset_validated.h"
 #include "pipeline/translate.h"
 
@@ -122,7 +123,9 @@ bool ruleset_key(const std::string& ruleset_dir, std::uint64_t* key) {
 }
 
 // The cache file for the ruleset whose bytes have key `key`; "" when nothing is cached.
-std::string cache_path(std::uint64_t key) { return cache_entry_path("ruleset", key, ".bin"); }
+std::string cache_path(std::uint64_t key) {
+  return cache_entry_path(CacheKind::Ruleset, binary_owner(), key, ".bin");
+}
 
 // The key covers the files below the ruleset folder only: rule folders outside it are not cached.
 bool rule_dirs_inside(const RulesetSpec& spec) {
@@ -196,7 +199,9 @@ RulesetLoadResult load_ruleset_cached(const std::string& ruleset_dir,
   }
   RulesetReadResult read = read_ruleset_spec(ruleset_dir, extra_rule_dirs);
   if (!path.empty() && read.errors.empty() && rule_dirs_inside(read.spec)) {
-    write_cache_file(path, encode_ruleset_spec(read.spec));
+    if (write_cache_file(path, encode_ruleset_spec(read.spec))) {
+      wrote_new_cache_entry(CacheKind::Ruleset, binary_owner());
+    }
   }
   // The key covers the files below the ruleset folder only; a ruleset that read with errors has
   // every error reported, its RE2s' included.

@@ -10,6 +10,7 @@
 #include <re2/re2.h>
 
 #include "pipeline/cache_dir.h"
+#include "pipeline/cache_entries.h"
 #include "pipeline/translate.h"
 
 namespace gc2cl {
@@ -50,7 +51,7 @@ std::string validated_marker_path(std::uint64_t ruleset_key) {
   const char* lazy = std::getenv("GC2CL_LAZY_RULES");
   if (lazy != nullptr && std::strcmp(lazy, "0") == 0) return "";
   const std::uint64_t h = binary_identity(fnv1a(fnv1a(k_fnv_offset, k_marker_format), std::to_string(ruleset_key)));
-  return cache_entry_path("ruleset-valid", h);
+  return cache_entry_path(CacheKind::RulesetValid, binary_owner(), h);
 }
 
 bool validated_marker_present(const std::string& path) {
@@ -59,7 +60,9 @@ bool validated_marker_present(const std::string& path) {
 }
 
 void write_validated_marker(const std::string& path) {
-  if (!path.empty()) write_cache_file(path, std::string(k_marker_format) + "\n");
+  if (!path.empty() && write_cache_file(path, std::string(k_marker_format) + "\n")) {
+    wrote_new_cache_entry(CacheKind::RulesetValid, binary_owner());
+  }
 }
 
 }  // namespace gc2cl

@@ -3,6 +3,7 @@
 #include "file_bytes.h"
 #include "pipeline/binary_codec.h"
 #include "pipeline/cache_dir.h"
+#include "pipeline/cache_entries.h"
 #include "pipeline/translate.h"
 
 namespace gc2cl {
@@ -18,7 +19,7 @@ constexpr const char* k_format = "gc2cl-target-profile 1";
 
 std::string cache_path(const std::string& path, const std::string& bytes) {
   const std::uint64_t h = fnv1a(fnv1a(fnv1a(fnv1a(k_fnv_offset, k_format), gc2cl_version()), path), bytes);
-  return cache_entry_path("target", h, ".profile");
+  return cache_entry_path(CacheKind::Target, binary_owner(), h, ".profile");
 }
 
 }  // namespace
@@ -58,7 +59,9 @@ TargetLoadResult load_target_profile_cached(const std::string& path) {
     return result;
   }
   result = load_target_profile(path);
-  if (!cached.empty() && result.ok) write_cache_file(cached, encode_target_profile(result.profile));
+  if (!cached.empty() && result.ok && write_cache_file(cached, encode_target_profile(result.profile))) {
+    wrote_new_cache_entry(CacheKind::Target, binary_owner());
+  }
   return result;
 }
 
