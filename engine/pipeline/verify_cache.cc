@@ -7,6 +7,8 @@
 
 #include "file_bytes.h"
 #include "pipeline/cache_dir.h"
+#include "pipeline/cache_limit.h"
+#include "pipeline/verify_cap.h"
 
 namespace gc2cl {
 
@@ -50,8 +52,12 @@ std::string digest128(const std::string& bytes) {
   return out;
 }
 
-VerifyCache::VerifyCache(const std::string& cache_dir) {
-  if (!cache_dir.empty() && !verify_cache_disabled_by_env()) m_dir = cache_dir + "/verify";
+VerifyCache::VerifyCache(const std::string& cache_dir) : VerifyCache(cache_dir, cache_max_from_env().bytes) {}
+
+VerifyCache::VerifyCache(const std::string& cache_dir, std::uint64_t cap) {
+  if (cache_dir.empty() || verify_cache_disabled_by_env()) return;
+  m_dir = cache_dir + "/verify";
+  m_cap = std::make_shared<VerifyCap>(m_dir, cap);
 }
 
 std::string VerifyCache::path_of(const std::string& kind, const std::string& key) const {
@@ -62,7 +68,8 @@ std::string VerifyCache::path_of(const std::string& kind, const std::string& key
 std::optional<std::string> VerifyCache::lookup(const std::string& kind, const std::string& key) const {
   if (!enabled()) return std::nullopt;
   std::string bytes;
-  if (!read_file(path_of(kind, key), &bytes)) return std::nullopt;
+  const std::string path = path_of(kind, key);
+  if (!read_file(path, &bytes)) return std::nullopt;
   const std::size_t magic = std::strlen(k_magic);
   if (bytes.compare(0, magic, k_magic) != 0) return std::nullopt;
   const std::size_t nl = bytes.find('\n', magic);
@@ -71,13 +78,16 @@ std::optional<std::string> VerifyCache::lookup(const std::string& kind, const st
   if (length.empty() || length.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
   const std::size_t n = std::strtoull(length.c_str(), nullptr, 10);
   if (bytes.size() - nl - 1 < n || bytes.compare(nl + 1, n, key) != 0) return std::nullopt;
+  touch_verify_entry(path);
   return bytes.substr(nl + 1 + n);
 }
 
 bool VerifyCache::store(const std::string& kind, const std::string& key, const std::string& value) const {
   if (!enabled()) return false;
-  return write_cache_file(path_of(kind, key),
-                          k_magic + std::to_string(key.size()) + "\n" + key + value);
+  const std::string bytes = k_magic + std::to_string(key.size()) + "\n" + key + value;
+  if (!write_cache_file(path_of(kind, key), bytes)) return false;
+  m_cap->added(bytes.size());
+  return true;
 }
 
 }  // namespace gc2cl
