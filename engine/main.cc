@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "diagnostic.h"
+#include "pipeline/cache_command.h"
+#include "pipeline/cache_limit.h"
 #include "pipeline/translate.h"
 #include "review/review_cli.h"
 #include "verify/verify_command.h"
@@ -44,6 +46,9 @@ const char* k_usage =
     "  gc2cl rules list|test|lint [--ruleset DIR] [--extra-rules DIR]...\n"
     "  gc2cl rules explain ID [--report gc2cl-report.json] [--ruleset DIR] [--extra-rules DIR]...\n"
     "  gc2cl rules new AREA/NAME [--ruleset DIR | --extra-rules DIR]\n"
+    "  gc2cl cache info|prune|clear\n"
+    "      the cache folder ($GC2CL_CACHE_DIR, default ~/.cache/gc2cl): its areas, pruned now, emptied;\n"
+    "      verify/ is kept under $GC2CL_CACHE_MAX (bytes or K/M/G, default 512M)\n"
     "  gc2cl --version | --help\n"
     "\n"
     "exit codes: 0 ok, 1 usage, 2 invalid ruleset/target/input or refused out-dir,\n"
@@ -325,6 +330,17 @@ int run(int argc, char** argv) {
       return usage_error("unknown rules action '" + action + "'");
     }
     return finish(gc2cl::run_rules(action, choice));
+  }
+  if (command == "cache") {
+    if (!parse(argc, argv, 2, {}, &args, &error)) return usage_error(error);
+    if (args.positional.size() != 1) return usage_error("cache takes one of info, prune, clear");
+    const std::string& action = args.positional[0];
+    if (action != "info" && action != "prune" && action != "clear") {
+      return usage_error("unknown cache action '" + action + "'");
+    }
+    const gc2cl::CacheMax max = gc2cl::cache_max_from_env();
+    if (!max.error.empty()) return usage_error(max.error);
+    return finish(gc2cl::run_cache(action, max.bytes));
   }
   return usage_error("unknown command '" + command + "'");
 }

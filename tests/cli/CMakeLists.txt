@@ -1,6 +1,6 @@
 # CLI tests: the built `gc2cl` binary end to end (exit codes, input untouched, no partial output,
-# out-dir refusals, --dry-run, determinism, --diff accepted by patch and git apply), and the
-# bad-input suite of tests/cli/bad_input.
+# out-dir refusals, --dry-run, determinism, --diff accepted by patch and git apply), the bounded
+# cache folder (`gc2cl cache`), and the bad-input suite of tests/cli/bad_input.
 if(NOT TARGET gc2cl)
   message(STATUS "tests/cli: no gc2cl target, CLI tests not added")
   return()
@@ -30,6 +30,11 @@ add_test(NAME cli:jobs-and-noise
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jobs_test.sh $<TARGET_FILE:gc2cl>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:jobs-and-noise PROPERTIES LABELS "cli" TIMEOUT 600)
+
+add_test(NAME cli:cache-bound
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cache_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:cache-bound PROPERTIES LABELS "cli" TIMEOUT 300)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
   add_subdirectory(bad_input)
