@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "pipeline/cache_dir.h"
 #include "pipeline/cache_entries.h"
@@ -85,12 +86,12 @@ std::string clear(const std::string& dir) {
     for (const fs::path& p : paths) freed.add(remove_cache_entry(p));
   }
   const std::string verify = dir + "/verify";
-  CacheTally from_verify;
-  prune_verify_area(verify, 0, &from_verify);
-  freed.add(from_verify);
-  // The folders the verify area's entries were in, when nothing else is left in them.
   std::error_code ec;
-  if (!fs::is_symlink(verify, ec)) {
+  if (!fs::is_symlink(verify, ec)) {  // a verify/ that leads elsewhere is not emptied
+    CacheTally from_verify;
+    prune_verify_area(verify, 0, &from_verify);
+    freed.add(from_verify);
+    // The folders the verify area's entries were in, when nothing else is left in them.
     for (fs::directory_iterator it(verify, ec), end; !ec && it != end; it.increment(ec)) {
       std::error_code rc;
       if (!it->is_symlink(rc) && it->is_directory(rc) && fs::is_empty(it->path(), rc)) fs::remove(it->path(), rc);

@@ -69,6 +69,13 @@ rm -rf "$work/out"
   && pass "clear leaves what is not gc2cl's" || { fail "clear: what is left"; ls -la "$work/cache"; }
 [ "$(cat "$work/outside/keep" 2>/dev/null)" = precious ] && pass "clear follows no symlink" || fail "symlink followed"
 
+mkdir -p "$work/cache2" "$work/elsewhere/cl"
+echo precious >"$work/elsewhere/cl/eeeeeeeeeeeeeeeeeeeeeeeeeeeeeeee"
+ln -s "$work/elsewhere" "$work/cache2/verify"
+GC2CL_CACHE_DIR=$work/cache2 "$gc2cl" cache clear >/dev/null 2>&1
+[ -f "$work/elsewhere/cl/eeeeeeeeeeeeeeeeeeeeeeeeeeeeeeee" ] && pass "clear does not empty a verify/ symlinked elsewhere" \
+  || fail "clear followed verify/ out of the folder"
+
 # Usage and bad values.
 "$gc2cl" cache >/dev/null 2>&1; rc=$?
 [ $rc -eq 1 ] && pass "cache without action: exit 1" || fail "cache without action: exit $rc"
