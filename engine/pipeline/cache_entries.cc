@@ -147,13 +147,18 @@ bool abandoned_leftover(const fs::path& path) {
   return std::time(nullptr) - st.st_mtime > 3600;
 }
 
-CacheTally prune_other_owners(const std::string& dir, CacheKind kind, std::uint64_t owner) {
+CacheTally prune_other_owners(const std::string& dir, CacheKind kind, std::uint64_t owner,
+                              long grace_seconds) {
   CacheTally freed;
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::optional<CacheEntryName> name = parse_cache_entry_name(it->path().filename().string());
     if (!name || name->kind != kind || it->is_symlink(ec)) continue;
-    const bool stale = name->leftover ? abandoned_leftover(it->path()) : name->owner != owner;
+    bool stale = name->leftover ? abandoned_leftover(it->path()) : name->owner != owner;
+    struct stat st {};
+    if (stale && !name->leftover && grace_seconds > 0 && lstat(it->path().c_str(), &st) == 0 &&
+        std::time(nullptr) - st.st_mtime < grace_seconds)
+      stale = false;  // another build's, used lately
     if (stale) freed.add(remove_cache_entry(it->path()));
   }
   return freed;
@@ -167,7 +172,7 @@ void wrote_new_cache_entry(CacheKind kind, std::uint64_t owner) {
     if (!done.insert(kind).second) return;
   }
   const std::string dir = gc2cl_cache_dir();
-  if (!dir.empty()) prune_other_owners(dir, kind, owner);
+  if (!dir.empty()) prune_other_owners(dir, kind, owner, 24 * 3600);
 }
 
 }  // namespace gc2cl

@@ -57,11 +57,14 @@ CacheTally remove_cache_entry(const std::filesystem::path& path);
 bool abandoned_leftover(const std::filesystem::path& path);
 
 // Removes the `kind` entries in `dir` that `owner` does not own, and abandoned leftovers of
-// the kind. What it freed.
-CacheTally prune_other_owners(const std::string& dir, CacheKind kind, std::uint64_t owner);
+// the kind; another owner's entry written less than `grace_seconds` ago is kept. What it freed.
+CacheTally prune_other_owners(const std::string& dir, CacheKind kind, std::uint64_t owner,
+                              long grace_seconds = 0);
 
 // After this run wrote a new `kind` entry: prune_other_owners on the cache folder, at most once
-// per process and kind (the folder is listed once, not at every write).
+// per process and kind (the folder is listed once, not at every write). Entries other binaries
+// wrote in the last day stay, so that two builds used in turn (a release and a sanitizer build)
+// do not delete each other's at every run; `gc2cl cache prune` has no such grace.
 void wrote_new_cache_entry(CacheKind kind, std::uint64_t owner);
 
 }  // namespace gc2cl

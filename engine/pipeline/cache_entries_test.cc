@@ -99,5 +99,22 @@ TEST_CASE("another version's PCH folder goes whole, this one's stays", "[cache]"
   CHECK(names == 0);
 }
 
+TEST_CASE("with a grace period, another binary's recent entry stays and an old one goes", "[cache]") {
+  ScopedCacheDir cache;
+  const fs::path d = cache.dir();
+  const fs::path recent = cache_entry_path(CacheKind::Target, binary_owner() ^ 1, 3, ".profile");
+  const fs::path old = cache_entry_path(CacheKind::Target, binary_owner() ^ 2, 3, ".profile");
+  write(recent);
+  write(old);
+  fs::last_write_time(old, fs::file_time_type::clock::now() - std::chrono::hours(30));
+  const CacheTally freed = prune_other_owners(d.string(), CacheKind::Target, binary_owner(), 24 * 3600);
+  CHECK(freed.entries == 1);
+  CHECK(fs::exists(recent));
+  CHECK_FALSE(fs::exists(old));
+  // Without one (gc2cl cache prune), the recent one goes too.
+  CHECK(prune_other_owners(d.string(), CacheKind::Target, binary_owner()).entries == 1);
+  CHECK_FALSE(fs::exists(recent));
+}
+
 }  // namespace
 }  // namespace gc2cl
