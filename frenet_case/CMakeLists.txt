@@ -73,8 +73,35 @@ if(TARGET gc2cl AND TARGET gc2cl_runtime)
   endif()
 endif()
 
+# The planner in Simulink form (simulink_export/: a model whose MATLAB Function block GPU Coder
+# exported with the ERT target, R2025b style), translated at build time like gpucoder_export/:
+# the model's step function runs as the "simulink" variant, ert_main as frenet_simulink_ert_main.
+set(frenet_have_simulink OFF)
+if(TARGET gc2cl AND TARGET gc2cl_runtime)
+  set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/translated_simulink)
+  file(GLOB frenet_simulink_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/simulink_export/*)
+  set(sim_cpp ${sim_out}/frenet_model.cpp ${sim_out}/rt_nonfinite.cpp)
+  add_custom_command(
+    OUTPUT ${sim_cpp} ${sim_out}/ert_main.cpp ${sim_out}/frenet_model.cl
+    COMMAND $<TARGET_FILE:gc2cl> translate ${CMAKE_CURRENT_SOURCE_DIR}/simulink_export
+            -o ${sim_out} --target pocl-cpu --force
+    COMMAND ${CMAKE_COMMAND} -E touch ${sim_cpp} ${sim_out}/ert_main.cpp ${sim_out}/frenet_model.cl
+    DEPENDS gc2cl ${frenet_simulink_files}
+    COMMENT "gc2cl: translating the Frenet Simulink (ERT) export for pocl-cpu"
+    VERBATIM)
+  add_library(frenet_translated_simulink STATIC ${sim_cpp}
+              ${CMAKE_CURRENT_SOURCE_DIR}/run/simulink_planner.cc)
+  target_include_directories(frenet_translated_simulink PRIVATE ${sim_out})
+  target_compile_definitions(frenet_translated_simulink PRIVATE GC2CL_KERNEL_BUILD_DIR="${sim_out}")
+  target_link_libraries(frenet_translated_simulink PUBLIC gc2cl_runtime frenet_common OpenCL::OpenCL)
+  add_executable(frenet_simulink_ert_main ${sim_out}/ert_main.cpp)
+  target_include_directories(frenet_simulink_ert_main PRIVATE ${sim_out})
+  target_link_libraries(frenet_simulink_ert_main PRIVATE frenet_translated_simulink)
+  set(frenet_have_simulink ON)
+endif()
+
 # frenet_variant_exe(<exe> <source> [translated lib]): an executable that can run every variant,
-# the translated one from the given library.
+# the translated one from the given library (and the Simulink one, when it is built).
 function(frenet_variant_exe exe source)
   add_executable(${exe} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/run/variants.cc)
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/run)
@@ -84,6 +111,12 @@ function(frenet_variant_exe exe source)
     target_compile_definitions(${exe} PRIVATE FRENET_HAVE_TRANSLATED=1)
   else()
     target_compile_definitions(${exe} PRIVATE FRENET_HAVE_TRANSLATED=0)
+  endif()
+  if(frenet_have_simulink)
+    target_link_libraries(${exe} PRIVATE frenet_translated_simulink)
+    target_compile_definitions(${exe} PRIVATE FRENET_HAVE_SIMULINK=1)
+  else()
+    target_compile_definitions(${exe} PRIVATE FRENET_HAVE_SIMULINK=0)
   endif()
   gc2cl_warnings(${exe})
 endfunction()
@@ -136,6 +169,13 @@ add_test(NAME frenet_export_nvcc_compile
                  ${CMAKE_CURRENT_BINARY_DIR}/nvcc_objects)
 set_tests_properties(frenet_export_nvcc_compile PROPERTIES
                      SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE} LABELS "frenet;nvcc")
+add_test(NAME frenet_simulink_export_nvcc_compile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/nvcc_compile.sh "${FRENET_NVCC}"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/simulink_export
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tests/nvcc_stubs
+                 ${CMAKE_CURRENT_BINARY_DIR}/nvcc_objects_simulink)
+set_tests_properties(frenet_simulink_export_nvcc_compile PROPERTIES
+                     SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE} LABELS "frenet;nvcc")
 
 # Unit tests: the scenario data and the baseline's scenario facts (spec §2.4), the comparison.
 add_executable(frenet_unit_tests tests/frenet_scenario_test.cc tests/frenet_compare_test.cc)
@@ -179,6 +219,13 @@ else()
                        PASS_REGULAR_EXPRESSION "translated variant not built")
 endif()
 frenet_diff_tests(frenet_diff handwritten handwritten)
+if(frenet_have_simulink)
+  frenet_diff_tests(frenet_diff simulink simulink)
+  # The export's own ert_main, translated: steps the model every 100 ms (3 steps here).
+  add_test(NAME frenet_simulink_ert_main COMMAND frenet_simulink_ert_main 3)
+  set_tests_properties(frenet_simulink_ert_main PROPERTIES LABELS frenet
+                       PASS_REGULAR_EXPRESSION "step 2: winner [1-9][0-9]* of 4000, [1-9][0-9]* feasible")
+endif()
 if(frenet_have_kalray)
   frenet_variant_exe(frenet_diff_kalray tests/frenet_diff.cc frenet_translated_kalray)
   frenet_diff_tests(frenet_diff_kalray translated translated_kalray)

@@ -29,7 +29,7 @@ int usage(const char* message)
 {
   if (message) std::fprintf(stderr, "frenet_run: %s\n", message);
   std::fprintf(stderr,
-               "usage: frenet_run --variant baseline|translated|handwritten [--candidates N]\n"
+               "usage: frenet_run --variant baseline|translated|handwritten|simulink [--candidates N]\n"
                "                  [--cycles 45] [--trace] [--open-loop FILE] [--dump-states FILE]\n"
                "                  [--warmup 1] [--repeat 1]\n"
                "  --candidates  4000 + k*1000, at most 400000 (spec 2.8)\n"

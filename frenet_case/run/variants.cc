@@ -16,6 +16,10 @@ namespace frenet {
 // Defined in translated_planner.cc, compiled into the frenet_translated library.
 std::unique_ptr<Planner> make_translated_planner(std::string& error);
 #endif
+#if FRENET_HAVE_SIMULINK
+// Defined in simulink_planner.cc, compiled into the frenet_translated_simulink library.
+std::unique_ptr<Planner> make_simulink_planner(std::string& error);
+#endif
 
 std::unique_ptr<Planner> make_variant(const std::string& name, std::string& error,
                                       bool& unavailable)
@@ -44,7 +48,18 @@ std::unique_ptr<Planner> make_variant(const std::string& name, std::string& erro
     return nullptr;
 #endif
   }
-  error = "unknown variant '" + name + "' (baseline, translated, handwritten)";
+  if (name == "simulink") {
+#if FRENET_HAVE_SIMULINK
+    auto planner = make_simulink_planner(error);
+    unavailable = planner == nullptr && error.rfind("no OpenCL", 0) == 0;
+    return planner;
+#else
+    error = "simulink variant not built";
+    unavailable = true;
+    return nullptr;
+#endif
+  }
+  error = "unknown variant '" + name + "' (baseline, translated, handwritten, simulink)";
   return nullptr;
 }
 
@@ -53,6 +68,9 @@ std::vector<std::string> built_variants()
   std::vector<std::string> names{"baseline", "handwritten"};
 #if FRENET_HAVE_TRANSLATED
   names.push_back("translated");
+#endif
+#if FRENET_HAVE_SIMULINK
+  names.push_back("simulink");
 #endif
   return names;
 }

@@ -10,6 +10,7 @@ fi
 mkdir -p "$out_dir" || exit 1
 status=0
 for cu in "$export_dir"/*.cu "$export_dir"/examples/*.cu; do
+  [ -e "$cu" ] || continue  # an export without examples/ (a Simulink ERT export has ert_main.cu)
   obj="$out_dir/$(basename "$cu" .cu).o"
   echo "nvcc -c $cu"
   "$nvcc" -c -std=c++17 --fmad=false -Xcompiler -Wall -Werror all-warnings \
