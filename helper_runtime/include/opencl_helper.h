@@ -296,17 +296,20 @@ void profile_reset();
 void print_profile_summary();
 
 // GC2CL_KERNEL_DIR is what cmake/gc2clTranslate.cmake defines for translated sources.
+// Internal linkage, one per translation unit: TUs of two out-dirs linked into one program (two
+// translated exports) each register their own folder. (An inline variable would be merged into
+// one, keeping a single folder.)
 #if defined(GC2CL_KERNEL_BUILD_DIR) || defined(GC2CL_KERNEL_DIR)
 namespace detail {
-inline bool register_build_kernel_dir() {
+namespace {
 #ifdef GC2CL_KERNEL_BUILD_DIR
-  add_kernel_search_dir(GC2CL_KERNEL_BUILD_DIR);
+[[maybe_unused]] const bool k_build_kernel_dir_registered =
+    (add_kernel_search_dir(GC2CL_KERNEL_BUILD_DIR), true);
 #else
-  add_kernel_search_dir(GC2CL_KERNEL_DIR);
+[[maybe_unused]] const bool k_build_kernel_dir_registered =
+    (add_kernel_search_dir(GC2CL_KERNEL_DIR), true);
 #endif
-  return true;
-}
-inline const bool k_build_kernel_dir_registered = register_build_kernel_dir();
+}  // namespace
 }  // namespace detail
 #endif
 
