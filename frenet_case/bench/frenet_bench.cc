@@ -36,7 +36,7 @@ namespace {
 #endif
 
 const char* const k_usage =
-    "usage: frenet_bench [--variants baseline,translated,handwritten] [--candidates N[,N...]]\n"
+    "usage: frenet_bench [--variants baseline,translated,handwritten,simulink] [--candidates N[,N...]]\n"
     "                    [--cycles 45] [--repeat R] [--clusters 1,2,...] [--wait block,poll]\n"
     "                    [--target pocl-cpu|kalray-mppa-coolidge2] [--budget-ms B] [--json]\n"
     "                    [--cores-per-cluster K]\n"
@@ -377,7 +377,7 @@ std::vector<Config> expand(const Options& opt, long long n, const std::string& s
       configs.push_back(Config{v, self, v, "-", n, 1, "-"});
       continue;
     }
-    if (v != "translated" && v != "handwritten" && v != "translated_kalray") {
+    if (v != "translated" && v != "handwritten" && v != "translated_kalray" && v != "simulink") {
       error = "unknown variant '" + v + "'";
       return {};
     }
@@ -385,6 +385,7 @@ std::vector<Config> expand(const Options& opt, long long n, const std::string& s
       for (const std::string& w : opt.waits) {
         Config c{v, self, v, opt.target, n, k, w};
         if (v == "handwritten") c.target = "-";
+        if (v == "simulink") c.target = "pocl-cpu";  // the Simulink export is translated for it
         if (v == "translated_kalray" || (v == "translated" && opt.target != "pocl-cpu")) {
           c.variant = "translated";
           c.target = "kalray-mppa-coolidge2";
