@@ -587,6 +587,46 @@ std::set<std::string> named_entry_points(const ExportTexts& files) {
 }
 }  // namespace
 
+std::vector<EntryPoint> find_model_entry_points(const std::string& export_dir) {
+  std::vector<EntryPoint> found;
+  const ExportTexts files = read_export_texts(export_dir);
+  for (const auto& [h, bytes] : files.headers) {
+    const std::string model = h.stem().string();
+    const RE2 step("\\bvoid\\s+" + model + "_step\\s*\\(\\s*(?:void)?\\s*\\)\\s*;");
+    const RE2 inports("\\bextern\\s+(?:struct\\s+)?(ExtU_" + model + "_T)\\s+" + model + "_U\\s*;");
+    const RE2 outports("\\bextern\\s+(?:struct\\s+)?(ExtY_" + model + "_T)\\s+" + model + "_Y\\s*;");
+    std::string u_type, y_type;
+    if (!RE2::PartialMatch(bytes, step) || !RE2::PartialMatch(bytes, inports, &u_type) ||
+        !RE2::PartialMatch(bytes, outports, &y_type))
+      continue;
+    EntryPoint e;
+    e.name = model;
+    e.header = h.filename().string();
+    e.model_step = true;
+    e.return_type = "void";
+    const SourceText text(h.filename().string(), std::string(bytes));
+    e.line = 1;
+    for (const Function& f : scan_structure(text).functions)
+      if (f.name == model + "_step") e.line = text.line_col(f.name_span.begin).line;
+    auto port = [&](const std::string& type, const std::string& global, EntryParam::Role role) {
+      EntryParam q;
+      q.name = global;
+      q.c_type = type;
+      q.global_name = global;
+      q.role = role;
+      q.count = 1;
+      std::string why;
+      if (!flatten_struct(files, type, "", 0, &q.fields, &why) && e.unsupported.empty())
+        e.unsupported = "the model's " + global + ": " + why;
+      e.params.push_back(std::move(q));
+    };
+    port(u_type, model + "_U", EntryParam::Role::ArrayIn);
+    port(y_type, model + "_Y", EntryParam::Role::InOut);
+    found.push_back(std::move(e));
+  }
+  return found;
+}
+
 std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
                                           std::vector<Diagnostic>* diagnostics) {
   std::vector<EntryPoint> found;
@@ -632,6 +672,7 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
       }
     }
   }
+  if (found.empty()) found = find_model_entry_points(export_dir);
   // GPU Coder's project is named after its (first) entry point: PROJECT_initialize.h.
   const std::string project = project_name(export_dir);
   const bool has_project = std::any_of(found.begin(), found.end(),
@@ -641,7 +682,8 @@ std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
   for (EntryPoint& e : found) e.internal = has_project && e.name != project && named.count(e.name) == 0;
   if (found.empty() && diagnostics != nullptr) {
     diagnostics->push_back({codes::k_verify_no_entry, Severity::Error, export_dir, 0, 0, "verify",
-                            "no entry point found: no header NAME.h declaring a function NAME, nor a NAME.cu defining one", ""});
+                            "no entry point found: no header NAME.h declaring a function NAME, nor a NAME.cu defining one, "
+                            "nor a Simulink model's MODEL.h declaring MODEL_step(), MODEL_U and MODEL_Y", ""});
   }
   std::sort(found.begin(), found.end(),
             [](const EntryPoint& a, const EntryPoint& b) { return a.name < b.name; });

@@ -70,6 +70,8 @@ struct EntryParam {
   // EmxIn/EmxOut/EmxInOut held as a `coder::array<T, N> &` (R2020b+ C++ output) instead of an
   // emxArray: the harness sizes it with set_size and reads it through size(k) and data().
   bool coder_array = false;
+  // A global the entry point reads or writes instead of an argument (an ERT model's MODEL_U).
+  std::string global_name;
   // The default value(s) of the MATLAB function's `arguments` block, which GPU Coder copies into
   // comments (`// 'f:12' fs (1,1) double = 1000`, `= [1 300]`): inputs inside the function's
   // domain, for the coverage search. Empty when the source declares none.
@@ -89,6 +91,10 @@ struct EntryPoint {
   // A function with a header of its own name that is not the project's entry point (GPU Coder
   // gives internal functions headers too): verified only when `--entry` names it.
   bool internal = false;
+  // A Simulink model exported with the ERT target: no arguments, but the root inports and
+  // outports in the globals MODEL_U and MODEL_Y (params[0] and params[1], `global_name` set),
+  // driven as MODEL_initialize(); inputs into MODEL_U; MODEL_step(); MODEL_Y out; MODEL_terminate().
+  bool model_step = false;
 };
 
 // Every entry point of the export (sorted by name), with `unsupported` set where needed. An
@@ -101,6 +107,11 @@ struct EntryPoint {
 // its `gpu_NAME` allocation, else 1 Mi elements.
 std::vector<EntryPoint> find_entry_points(const std::string& export_dir,
                                           std::vector<Diagnostic>* diagnostics);
+
+// An export of a Simulink model with the ERT target: a header MODEL.h declaring MODEL_step(void)
+// and the globals MODEL_U / MODEL_Y of the model's ExtU_MODEL_T / ExtY_MODEL_T. One entry point
+// named MODEL with model_step set; none when the export is not such a model.
+std::vector<EntryPoint> find_model_entry_points(const std::string& export_dir);
 
 // GPU Coder's project name, from its PROJECT_initialize.h (in any source folder); "" for none.
 std::string project_name(const std::string& export_dir);

@@ -115,6 +115,8 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
       s += "static " + p.c_type + " " + var(i) + "[" + std::to_string(p.count / lanes(p)) + "];\n";
     } else if (!p.extent.empty()) {
       s += "static " + p.c_type + " " + var(i) + "[" + p.extent + "];\n";
+    } else if (!p.global_name.empty()) {
+      s += "static " + p.c_type + "& " + var(i) + " = " + p.global_name + ";\n";
     } else {
       s += "static " + p.c_type + " " + var(i) + ";\n";
     }
@@ -132,6 +134,8 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
        "    if (std::strcmp(mode, \"upward\") == 0) std::fesetround(FE_UPWARD);\n"
        "    if (std::strcmp(mode, \"downward\") == 0) std::fesetround(FE_DOWNWARD);\n"
        "  }\n";
+  // A Simulink model initializes its states and ports before its inputs are set.
+  if (entry.model_step) s += "  " + entry.name + "_initialize();\n";
   for (std::size_t i = 0; i < entry.params.size(); ++i) {
     const EntryParam& p = entry.params[i];
     if (p.role == Role::DataOut || p.role == Role::SizeOut || p.role == Role::Workspace ||
@@ -204,14 +208,18 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
   // The OpenCL context is set up before the timed call (programs still load at first launch).
   s += "  (void)cudaDeviceSynchronize();\n";
   s += "  const auto call_start = std::chrono::steady_clock::now();\n  ";
-  if (entry.return_type != "void") s += "const " + entry.return_type + " result = ";
-  s += entry.name + "(";
-  for (std::size_t i = 0; i < entry.params.size(); ++i) {
-    const EntryParam& p = entry.params[i];
-    if (i) s += ", ";
-    s += p.on_device ? var(i) + "_dev" : (p.pointer_depth == 1 ? "&" : "") + var(i);
+  if (entry.model_step) {
+    s += entry.name + "_step();\n";
+  } else {
+    if (entry.return_type != "void") s += "const " + entry.return_type + " result = ";
+    s += entry.name + "(";
+    for (std::size_t i = 0; i < entry.params.size(); ++i) {
+      const EntryParam& p = entry.params[i];
+      if (i) s += ", ";
+      s += p.on_device ? var(i) + "_dev" : (p.pointer_depth == 1 ? "&" : "") + var(i);
+    }
+    s += ");\n";
   }
-  s += ");\n";
   s += "  {\n    const long long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(\n"
        "        std::chrono::steady_clock::now() - call_start).count();\n"
        "    if (std::FILE* t = std::fopen((std::string(argv[2]) + \".time\").c_str(), \"w\")) {\n"
@@ -285,6 +293,7 @@ std::string make_harness(const EntryPoint& entry, const std::string& project, bo
     }
   }
   if (!project.empty()) s += "  " + project + "_terminate();\n";
+  if (entry.model_step) s += "  " + entry.name + "_terminate();\n";
   s += "  return std::fclose(out_file) == 0 ? 0 : 74;\n}\n";
   return s;
 }

@@ -28,6 +28,11 @@ foreach(target pocl-cpu kalray-mppa-coolidge2)
     "run 0 \\(uniform, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*run 3 \\(signed, seed 1\\): pass \\(7 outputs, [0-9][0-9][0-9]+ values\\).*1/1 entry points pass, 4/4 runs; kernels exercised 2/2 \\(100%\\); [1-9][0-9][0-9][0-9]+ values compared.*exit=0"
     ${PROJECT_SOURCE_DIR}/frenet_case/gpucoder_export --target ${target})
 endforeach()
+# The same planner as a Simulink model exported with the ERT target: no arguments, its root
+# inports and outports in frenet_model_U / frenet_model_Y, stepped once per run.
+gc2cl_verify_test(frenet:simulink
+  "verify frenet_model run 0 \\(uniform, seed 1\\): pass \\(7 outputs, [0-9]+ values\\); 2 kernels launched.*1/1 entry points pass, 4/4 runs; kernels exercised 2/2 \\(100%\\); [1-9][0-9][0-9][0-9][0-9]+ values compared.*exit=0"
+  ${PROJECT_SOURCE_DIR}/frenet_case/simulink_export)
 # With contraction allowed (as nvcc --fmad=true) the costs' sums round otherwise and the 4-ulp bound
 # (--ulp 4, the ulp mode alone) catches it, naming the kernel: the bound is real. (The default
 # accuracy mode lets through what stays within twice the reference's own rounding error; two
