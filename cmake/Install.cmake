@@ -61,11 +61,11 @@ if(TARGET gc2cl_runtime AND TARGET gc2cl_runtime_core)
           FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
   list(APPEND gc2cl_exported_targets gc2cl_runtime)
 endif()
-# The library emulations (helper_runtime/src/libs: gc2cl::blas, gc2cl::solver, gc2cl::fft and the
+# The library emulations (helper_runtime/src/libs: gc2cl::blas, gc2cl::solver, gc2cl::fft, gc2cl::thrust and the
 # bridge they share), each where its package was found; gc2clConfig.cmake finds their packages.
 set(GC2CL_PACKAGE_LIBRARIES "")
 if(TARGET gc2cl_runtime)
-  foreach(lib library_bridge blas solver fft)
+  foreach(lib library_bridge blas solver fft thrust)
     if(TARGET gc2cl_${lib})
       set_target_properties(gc2cl_${lib} PROPERTIES EXPORT_NAME ${lib})
       install(TARGETS gc2cl_${lib} EXPORT gc2clTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -341,10 +341,10 @@ SourceText::SourceText(std::string path, std::string bytes)
     }
     j = e;
   }
-  for (std::size_t j : keep) {
-    if (m_mask[j] == ByteKind::String || m_mask[j] == ByteKind::Char) {
-      m_code_view[j] = b[j];
-      m_code_pp_view[j] = b[j];
+  for (std::size_t at : keep) {
+    if (m_mask[at] == ByteKind::String || m_mask[at] == ByteKind::Char) {
+      m_code_view[at] = b[at];
+      m_code_pp_view[at] = b[at];
     }
   }
 

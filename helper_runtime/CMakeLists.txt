@@ -117,17 +117,32 @@ else()
   message(STATUS "clFFT not found: gc2cl::fft (cuFFT emulation) is not built")
 endif()
 
+# gc2cl::thrust: GPU Coder's Thrust-backed utilities (MWScanUtility.h) over OpenCL kernels of its
+# own, and Boost.Compute (header-only, Debian's libboost-dev) where it is installed.
+add_library(gc2cl_thrust STATIC src/libs/thrust_scan.cc)
+add_library(gc2cl::thrust ALIAS gc2cl_thrust)
+target_include_directories(gc2cl_thrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gc2cl_thrust PUBLIC gc2cl_library_bridge)
+set_target_properties(gc2cl_thrust PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gc2cl_warnings(gc2cl_thrust)
+
 # `gc2cl verify` links a translation that calls one of these emulations with it and the system
 # library it runs on (engine/verify/executables.cc), "archive,-lsystem" per built emulation, then the
 # bridge; gc2cl depends on them so that they are current whenever it is.
 if(TARGET gc2cl_engine)
   set(emulations "")
-  foreach(pair gc2cl_blas:clblast gc2cl_solver:lapacke gc2cl_fft:clFFT)
+  foreach(pair gc2cl_blas:clblast gc2cl_solver:lapacke gc2cl_fft:clFFT gc2cl_thrust:)
     string(REPLACE ":" ";" pair "${pair}")
     list(GET pair 0 target)
-    list(GET pair 1 system)
-    if(TARGET ${target})
+    list(LENGTH pair parts)
+    set(system "")
+    if(parts GREATER 1)
+      list(GET pair 1 system)
+    endif()
+    if(TARGET ${target} AND system)
       string(APPEND emulations "$<TARGET_FILE:${target}>,-l${system}|")
+    elseif(TARGET ${target})
+      string(APPEND emulations "$<TARGET_FILE:${target}>|")
       if(TARGET gc2cl)
         add_dependencies(gc2cl ${target})
       endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages gc2cl needs to build, test and run on PoCL. Idempotent: installs only
 # what is missing, so it is cheap to call at the start of every top-level command. (python3-pyopencl:
-# tools/eval-corpus builds every translated .cl of a corpus with it.)
+# tools/eval-corpus builds every translated .cl of a corpus with it; libboost-dev: Boost.Compute for
+# the Thrust-utility emulation.)
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   python3 python3-pyopencl patch patchutils gnuplot-nox chromium valgrind
   libclblast-dev libclfft-dev liblapacke-dev libfftw3-dev libvkfft-dev
+  libboost-dev
 )
 
 missing=()

@@ -26,6 +26,7 @@ std::string family_of(const std::string& stem) {
   if (contains(stem, "CUSOLVER")) return "cuSOLVER utilities";
   if (contains(stem, "CUFFT")) return "cuFFT utilities";
   if (contains(stem, "Sort")) return "sort utilities (Thrust)";
+  if (contains(stem, "Scan")) return "scan utilities (Thrust)";
   return "MathWorks runtime";
 }
 }  // namespace

@@ -32,8 +32,8 @@ std::string target_name(const std::string& name) {
   return out;
 }
 
-// The cuBLAS / cuSOLVER / cuFFT emulations are libraries of their own (gc2cl::blas, gc2cl::solver,
-// gc2cl::fft), so that an export links only those it calls. Which ones a target needs is read
+// The cuBLAS / cuSOLVER / cuFFT / Thrust-utility emulations are libraries of their own (gc2cl::blas,
+// gc2cl::solver, gc2cl::fft, gc2cl::thrust), so that an export links only those it calls. Which ones a target needs is read
 // from its translated sources when the out-dir is configured: the generator sees paths only.
 std::string library_emulations(const std::string& target, const std::string& visibility,
                                const std::vector<std::string>& sources) {
@@ -47,6 +47,8 @@ std::string library_emulations(const std::string& target, const std::string& vis
   s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::solver)\n  endif()\n";
   s += "  if(gc2cl_text MATCHES \"(cufft[A-Z][A-Za-z0-9_]*|acquireCUFFTPlan)[ \\t\\r\\n]*\\\\(\")\n";
   s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::fft)\n  endif()\n";
+  s += "  if(gc2cl_text MATCHES \"mwCallThrust[A-Za-z0-9_]*[ \\t\\r\\n]*\\\\(\")\n";
+  s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::thrust)\n  endif()\n";
   s += "endforeach()\n";
   return s;
 }

@@ -24,3 +24,9 @@ if(TARGET gc2cl_fft AND GC2CL_VKFFT_INCLUDE)
   target_compile_definitions(gc2cl_fft_compare_bench PRIVATE CL_TARGET_OPENCL_VERSION=120)
   target_link_libraries(gc2cl_fft_compare_bench PRIVATE clFFT OpenCL::OpenCL)
 endif()
+
+# Thrust-utility scans: the line kernel against Boost.Compute and a host loop (not a test):
+# docs/performance.md, "Thrust utilities".   build/release/helper_runtime/bench/gc2cl_scan_bench
+add_executable(gc2cl_scan_bench scan_bench.cc)
+target_link_libraries(gc2cl_scan_bench PRIVATE gc2cl::thrust)
+gc2cl_warnings(gc2cl_scan_bench)

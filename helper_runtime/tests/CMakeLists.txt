@@ -79,7 +79,7 @@ target_compile_definitions(gc2cl_blas_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=
 target_link_libraries(gc2cl_blas_cl_tests PRIVATE gc2cl::blas Catch2::Catch2)
 gc2cl_warnings(gc2cl_blas_cl_tests)
 catch_discover_tests(gc2cl_blas_cl_tests TEST_PREFIX "runtime.blas."
-                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 endif()
 
 if(TARGET gc2cl_solver)
@@ -89,7 +89,7 @@ target_compile_definitions(gc2cl_solver_cl_tests PRIVATE CL_TARGET_OPENCL_VERSIO
 target_link_libraries(gc2cl_solver_cl_tests PRIVATE gc2cl::solver Catch2::Catch2)
 gc2cl_warnings(gc2cl_solver_cl_tests)
 catch_discover_tests(gc2cl_solver_cl_tests TEST_PREFIX "runtime.solver."
-                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 endif()
 
 if(TARGET gc2cl_fft)
@@ -99,5 +99,14 @@ target_compile_definitions(gc2cl_fft_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=1
 target_link_libraries(gc2cl_fft_cl_tests PRIVATE gc2cl::fft Catch2::Catch2)
 gc2cl_warnings(gc2cl_fft_cl_tests)
 catch_discover_tests(gc2cl_fft_cl_tests TEST_PREFIX "runtime.fft."
-                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 endif()
+
+# GPU Coder's Thrust-backed scans over gc2cl::thrust, against a host loop.
+add_executable(gc2cl_thrust_cl_tests cl_test_main.cc cl_thrust_test.cc)
+target_compile_definitions(gc2cl_thrust_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
+                           GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
+target_link_libraries(gc2cl_thrust_cl_tests PRIVATE gc2cl::thrust Catch2::Catch2)
+gc2cl_warnings(gc2cl_thrust_cl_tests)
+catch_discover_tests(gc2cl_thrust_cl_tests TEST_PREFIX "runtime.thrust."
+                     PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})

@@ -1,0 +1,40 @@
+// GPU Coder's Thrust-backed utilities (MWScanUtility.h: cumsum and cumprod-free inclusive scans
+// along a dimension) on OpenCL: what helper_runtime's MWScanUtility.h calls. Device pointers are
+// resolved through the pointer table and the work is enqueued on the runtime's stream, so it keeps
+// CUDA's order with launches and copies. Failures are recorded for cudaGetLastError().
+#ifndef GC2CL_THRUST_H
+#define GC2CL_THRUST_H
+
+#include <cstddef>
+#include <cstdint>
+
+namespace gc2cl {
+namespace thrust_utils {
+
+enum class Elem { F64, F32, I8, U8, I16, U16, I32, U32, I64, U64 };
+
+template <class T> constexpr Elem elem_of();
+template <> constexpr Elem elem_of<double>() { return Elem::F64; }
+template <> constexpr Elem elem_of<float>() { return Elem::F32; }
+template <> constexpr Elem elem_of<std::int8_t>() { return Elem::I8; }
+template <> constexpr Elem elem_of<std::uint8_t>() { return Elem::U8; }
+template <> constexpr Elem elem_of<std::int16_t>() { return Elem::I16; }
+template <> constexpr Elem elem_of<std::uint16_t>() { return Elem::U16; }
+template <> constexpr Elem elem_of<std::int32_t>() { return Elem::I32; }
+template <> constexpr Elem elem_of<std::uint32_t>() { return Elem::U32; }
+template <> constexpr Elem elem_of<std::int64_t>() { return Elem::I64; }
+template <> constexpr Elem elem_of<std::uint64_t>() { return Elem::U64; }
+
+// In-place inclusive sums of the `inner * outer` lines of `len` elements each: line (i, o) is
+// data[o*len*inner + k*inner + i], k = 0 .. len-1 (k = len-1 .. 0 when `reverse`), the layout of
+// scanning one dimension of a column-major array. Summation order: each line in index order,
+// one addition per element, as a sequential cumsum (so integers are exact, and floating-point
+// results are those of the CPU loop). With Boost.Compute and GC2CL_SCAN=boost, a single line is
+// scanned by boost::compute::inclusive_scan instead (its work-group tree order).
+void scan_lines(void* data, Elem elem, std::int64_t inner, std::int64_t len, std::int64_t outer,
+                bool reverse);
+
+}  // namespace thrust_utils
+}  // namespace gc2cl
+
+#endif  // GC2CL_THRUST_H
