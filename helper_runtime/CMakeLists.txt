@@ -119,7 +119,7 @@ endif()
 
 # gc2cl::thrust: GPU Coder's Thrust-backed utilities (MWScanUtility.h) over OpenCL kernels of its
 # own, and Boost.Compute (header-only, Debian's libboost-dev) where it is installed.
-add_library(gc2cl_thrust STATIC src/libs/thrust_scan.cc)
+add_library(gc2cl_thrust STATIC src/libs/thrust_scan.cc src/libs/thrust_sort.cc)
 add_library(gc2cl::thrust ALIAS gc2cl_thrust)
 target_include_directories(gc2cl_thrust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gc2cl_thrust PUBLIC gc2cl_library_bridge)

@@ -47,7 +47,7 @@ std::string library_emulations(const std::string& target, const std::string& vis
   s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::solver)\n  endif()\n";
   s += "  if(gc2cl_text MATCHES \"(cufft[A-Z][A-Za-z0-9_]*|acquireCUFFTPlan)[ \\t\\r\\n]*\\\\(\")\n";
   s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::fft)\n  endif()\n";
-  s += "  if(gc2cl_text MATCHES \"mwCallThrust[A-Za-z0-9_]*[ \\t\\r\\n]*\\\\(\")\n";
+  s += "  if(gc2cl_text MATCHES \"(mwCallThrust[A-Za-z0-9_]*|[a-z]+SortImplWithIndex)[ \\t\\r\\n]*\\\\(\")\n";
   s += "    target_link_libraries(" + target + " " + visibility + " gc2cl::thrust)\n  endif()\n";
   s += "endforeach()\n";
   return s;

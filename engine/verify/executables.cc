@@ -155,7 +155,8 @@ std::vector<std::string> translated_libraries(const std::string& out_dir,
     const bool needed = group.find("gc2cl_blas") != std::string::npos     ? text.find("cublas") != std::string::npos
                         : group.find("gc2cl_solver") != std::string::npos ? text.find("cusolver") != std::string::npos
                         : group.find("gc2cl_fft") != std::string::npos    ? text.find("cufft") != std::string::npos
-                        : group.find("gc2cl_thrust") != std::string::npos ? text.find("mwCallThrust") != std::string::npos
+                        : group.find("gc2cl_thrust") != std::string::npos ? text.find("mwCallThrust") != std::string::npos ||
+                                                                                text.find("SortImplWithIndex") != std::string::npos
                                                                           : true;  // the bridge
     if (!needed) continue;
     for (const std::string& part : split(group, ',')) libs.push_back(quote(part));

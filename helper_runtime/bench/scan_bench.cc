@@ -1,8 +1,10 @@
-// Thrust-utility scan benchmark (not a test): mwCallThrustScan1D and mwCallThrustScanNDEdge on
+// Thrust-utility benchmark (not a test). Scans: mwCallThrustScan1D and mwCallThrustScanNDEdge on
 // the device, gc2cl's line kernel (one work-item per line, index order) against Boost.Compute's
 // inclusive_scan (GC2CL_SCAN=boost, single lines only) and a host loop over the same data, at
-// several sizes. Repetitions alternate the two device strategies; medians side by side. Device
-// times include the call and cudaDeviceSynchronize, not the host<->device copies.
+// several sizes; repetitions alternate the two device strategies. Sorts: thrustSortImplWithIndex
+// (Boost.Compute) against the host round trip it would otherwise take (copy out, std::stable_sort
+// per line, copy back). Medians side by side. Device times include the call and
+// cudaDeviceSynchronize.
 //   gc2cl_scan_bench [repetitions]   (default 15)
 #include <algorithm>
 #include <chrono>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "MWScanUtility.h"
+#include "MWSortWithIndexUtility.h"
 #include "opencl_helper.h"
 
 namespace {
@@ -70,6 +73,46 @@ int main(int argc, char** argv) {
                   same ? "" : "  MISMATCH");
       cudaFree(d);
       if (!same) return 1;
+    }
+  }
+  std::printf("\n%-10s %-7s %12s %12s\n", "n", "lines", "device ms", "host trip ms");
+  for (int n : {1000, 100000, 1000000}) {
+    for (int lines : {1, n / 100}) {
+      const int len = n / lines;
+      const int dims[2] = {len, lines};
+      std::vector<double> h(static_cast<std::size_t>(n));
+      for (int k = 0; k < n; ++k) h[static_cast<std::size_t>(k)] = static_cast<double>((k * 7919) % 1000);
+      double *d = nullptr, *di = nullptr;
+      if (cudaMalloc(&d, sizeof(double) * h.size()) != cudaSuccess ||
+          cudaMalloc(&di, sizeof(double) * h.size()) != cudaSuccess)
+        return 1;
+      std::vector<double> device, trip;
+      for (int r = 0; r < reps; ++r) {
+        cudaMemcpy(d, h.data(), sizeof(double) * h.size(), cudaMemcpyHostToDevice);
+        cudaDeviceSynchronize();
+        auto t0 = Clock::now();
+        thrustSortImplWithIndex(d, di, 2, dims, 1, 'a', false);
+        cudaDeviceSynchronize();
+        device.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        cudaMemcpy(d, h.data(), sizeof(double) * h.size(), cudaMemcpyHostToDevice);
+        cudaDeviceSynchronize();
+        t0 = Clock::now();
+        std::vector<double> v(h.size()), ind(h.size());
+        cudaMemcpy(v.data(), d, sizeof(double) * v.size(), cudaMemcpyDeviceToHost);
+        std::vector<int> order(static_cast<std::size_t>(len));
+        for (int l = 0; l < lines; ++l) {
+          std::iota(order.begin(), order.end(), 0);
+          const double* base = v.data() + static_cast<std::size_t>(l) * static_cast<std::size_t>(len);
+          std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return base[a] < base[b]; });
+          for (int k = 0; k < len; ++k) ind[static_cast<std::size_t>(l * len + k)] = order[static_cast<std::size_t>(k)] + 1;
+        }
+        cudaMemcpy(di, ind.data(), sizeof(double) * ind.size(), cudaMemcpyHostToDevice);
+        cudaDeviceSynchronize();
+        trip.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      }
+      std::printf("%-10d %-7d %12.3f %12.3f\n", n, lines, median(device), median(trip));
+      cudaFree(d);
+      cudaFree(di);
     }
   }
   return 0;

@@ -1,5 +1,5 @@
-// GPU Coder's Thrust-backed utilities (MWScanUtility.h: cumsum and cumprod-free inclusive scans
-// along a dimension) on OpenCL: what helper_runtime's MWScanUtility.h calls. Device pointers are
+// GPU Coder's Thrust-backed utilities on OpenCL (MWScanUtility.h's inclusive scans along a
+// dimension, MWSortWithIndexUtility.h's sorts with index): what helper_runtime's headers call. Device pointers are
 // resolved through the pointer table and the work is enqueued on the runtime's stream, so it keeps
 // CUDA's order with launches and copies. Failures are recorded for cudaGetLastError().
 #ifndef GC2CL_THRUST_H
@@ -33,6 +33,13 @@ template <> constexpr Elem elem_of<std::uint64_t>() { return Elem::U64; }
 // scanned by boost::compute::inclusive_scan instead (its work-group tree order).
 void scan_lines(void* data, Elem elem, std::int64_t inner, std::int64_t len, std::int64_t outer,
                 bool reverse);
+
+// Sorts each line (same layout) in place, stably, ascending or descending as MATLAB's sort: NaN
+// last when ascending, first when descending; `index` (doubles, same layout) receives each
+// element's 1-based position in its line before the sort. Over Boost.Compute's
+// stable_sort_by_key (all elements by value, then by line, both stable).
+void sort_lines_with_index(void* keys, Elem elem, double* index, std::int64_t inner, std::int64_t len,
+                           std::int64_t outer, bool descending);
 
 }  // namespace thrust_utils
 }  // namespace gc2cl

@@ -1,14 +1,20 @@
-// GPU Coder's Thrust-backed scans (MWScanUtility.h) on a real OpenCL device against a host loop in
+// GPU Coder's Thrust-backed scans (MWScanUtility.h) and sorts with index (MWSortWithIndexUtility.h)
+// on a real OpenCL device, the scans against a host loop in
 // index order: every element type family, forward and reverse, 1-D, along the first dimension and
 // along another dimension (column- and row-major), an operand at an offset inside its allocation,
 // and the error for an address outside any allocation. Integers must be identical; floating-point
 // results too, since both sum each line in index order.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include "MWScanUtility.h"
+#include "MWSortWithIndexUtility.h"
 #include "opencl_helper.h"
 
 namespace {
@@ -96,4 +102,98 @@ TEST_CASE("thrust scans: an address outside any allocation is an error, not a cr
   mwCallThrustScan1D(host, false, 4);
   CHECK(cudaGetLastError() == cudaErrorLaunchFailure);
   CHECK(host[3] == 4.0);  // untouched
+}
+
+namespace {
+
+// MATLAB's [B, I] = sort(A, dim): each line by std::stable_sort with NaN last (ascending) or
+// first (descending); I 1-based along the line.
+template <class T>
+void host_sort(std::vector<T>& v, std::vector<double>& ind, long inner, long len, long outer, bool desc) {
+  ind.assign(v.size(), 0.0);
+  for (long o = 0; o < outer; ++o)
+    for (long i = 0; i < inner; ++i) {
+      std::vector<long> order(static_cast<std::size_t>(len));
+      for (long k = 0; k < len; ++k) order[static_cast<std::size_t>(k)] = k;
+      auto at = [&](long k) { return v[static_cast<std::size_t>(o * len * inner + k * inner + i)]; };
+      std::stable_sort(order.begin(), order.end(), [&](long a, long b) {
+        const T x = at(a), y = at(b);
+        const bool nx = x != x, ny = y != y;
+        return desc ? (nx && !ny) || x > y : (!nx && ny) || x < y;
+      });
+      std::vector<T> keys;
+      for (long k : order) keys.push_back(at(k));
+      for (long k = 0; k < len; ++k) {
+        v[static_cast<std::size_t>(o * len * inner + k * inner + i)] = keys[static_cast<std::size_t>(k)];
+        ind[static_cast<std::size_t>(o * len * inner + k * inner + i)] = static_cast<double>(order[static_cast<std::size_t>(k)] + 1);
+      }
+    }
+}
+
+template <class T>
+std::pair<std::vector<T>, std::vector<double>> device_sort(const std::vector<T>& in, int numDims,
+                                                           const int* dims, int dim, char dir, bool row_major) {
+  T* d = nullptr;
+  double* di = nullptr;
+  REQUIRE(cudaMalloc(&d, sizeof(T) * (in.size() + 2)) == cudaSuccess);
+  REQUIRE(cudaMalloc(&di, sizeof(double) * in.size()) == cudaSuccess);
+  REQUIRE(cudaMemcpy(d + 2, in.data(), sizeof(T) * in.size(), cudaMemcpyHostToDevice) == cudaSuccess);
+  thrustSortImplWithIndex(d + 2, di, numDims, dims, dim, dir, row_major);
+  std::pair<std::vector<T>, std::vector<double>> out{std::vector<T>(in.size()), std::vector<double>(in.size())};
+  REQUIRE(cudaMemcpy(out.first.data(), d + 2, sizeof(T) * in.size(), cudaMemcpyDeviceToHost) == cudaSuccess);
+  REQUIRE(cudaMemcpy(out.second.data(), di, sizeof(double) * in.size(), cudaMemcpyDeviceToHost) == cudaSuccess);
+  REQUIRE(cudaGetLastError() == cudaSuccess);
+  cudaFree(d);
+  cudaFree(di);
+  return out;
+}
+
+// Bitwise equality, NaN included.
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(T) * a.size()) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("thrust sort with index: MATLAB's order, stable, along every dimension") {
+  const int dims[3] = {6, 5, 4};
+  std::vector<double> in(120);
+  for (std::size_t k = 0; k < in.size(); ++k) in[k] = static_cast<double>((k * 7) % 11) - 4.0;  // ties
+  in[3] = std::nan("");
+  in[40] = std::nan("");
+  in[41] = -0.0;
+  for (char dir : {'a', 'd'}) {
+    for (int dim : {1, 2, 3}) {
+      INFO("dir " << dir << " dim " << dim);
+      const long inner = dim == 1 ? 1 : dim == 2 ? 6 : 30;
+      const long len = dims[dim - 1];
+      std::vector<double> want = in, ind;
+      host_sort(want, ind, inner, len, 120 / (inner * len), dir == 'd');
+      const auto got = device_sort(in, 3, dims, dim, dir, false);
+      CHECK(same_bits(got.first, want));
+      CHECK(got.second == ind);
+    }
+  }
+  // Row-major, along the last dimension: contiguous lines.
+  std::vector<double> want = in, ind;
+  host_sort(want, ind, 1, 4, 30, false);
+  const auto got = device_sort(in, 3, dims, 3, 'a', true);
+  CHECK(same_bits(got.first, want));
+  CHECK(got.second == ind);
+}
+
+TEST_CASE("thrust sort with index: integers and a vector; a singleton dimension leaves the keys") {
+  std::vector<std::int32_t> in(1000);
+  for (std::size_t k = 0; k < in.size(); ++k) in[k] = static_cast<std::int32_t>((k * 37) % 101) - 50;
+  const int dims[2] = {1, 1000};
+  std::vector<std::int32_t> want = in;
+  std::vector<double> ind;
+  host_sort(want, ind, 1, 1000, 1, true);
+  const auto got = device_sort(in, 2, dims, 2, 'd', false);
+  CHECK(got.first == want);
+  CHECK(got.second == ind);
+  const auto same = device_sort(in, 2, dims, 1, 'a', false);  // dims[0] == 1
+  CHECK(same.first == in);
+  CHECK(same.second == std::vector<double>(1000, 1.0));
 }

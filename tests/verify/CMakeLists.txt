@@ -107,6 +107,9 @@ gc2cl_verify_golden(coder_gpu_array          3/4   2/2      4)
 # kernel: the translation's OpenCL line kernel and the reference's loop both sum each line in index
 # order, so every value is equal bit for bit.
 gc2cl_verify_golden(thrust_scan              4/4   1/1      3)
+# Its sorts with index (MWSortWithIndexUtility.h: thrustSortImplWithIndex, 'd' along rows with
+# ties, 'a' along columns of integers): Boost.Compute on OpenCL against std::stable_sort.
+gc2cl_verify_golden(thrust_sort              4/4   1/1      3)
 # A float atomicAdd total of 10,000 values (~5e4): the order of the additions is the device's, and
 # every order is CUDA-correct, so the last bits vary from run to run (measured: equal, 7 ulp, and
 # 14 ulp = 1.1e-6 relative in a CI run under ASan). The default accuracy mode needs no bound of its
