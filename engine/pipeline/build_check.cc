@@ -1,6 +1,5 @@
 #include "pipeline/build_check.h"
 
-#include <dlfcn.h>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -12,8 +11,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#define CL_TARGET_OPENCL_VERSION 120
-#include <CL/cl.h>
+#include "pipeline/opencl_devices.h"
+#include "pipeline/opencl_library.h"
 
 #ifndef GC2CL_SOURCE_ROOT
 #define GC2CL_SOURCE_ROOT "."
@@ -25,83 +24,40 @@ namespace gc2cl {
 
 namespace fs = std::filesystem;
 
-// The OpenCL entry points the check uses, resolved from libOpenCL.so.1 at run time.
+// The device the check builds on, and the context it builds in.
 struct ClDeviceCompiler::Api {
-  void* lib = nullptr;
-  decltype(&clGetPlatformIDs) get_platforms = nullptr;
-  decltype(&clGetDeviceIDs) get_devices = nullptr;
-  decltype(&clGetDeviceInfo) device_info = nullptr;
-  decltype(&clGetPlatformInfo) platform_info = nullptr;
-  decltype(&clCreateContext) create_context = nullptr;
-  decltype(&clReleaseContext) release_context = nullptr;
-  decltype(&clCreateProgramWithSource) create_program = nullptr;
-  decltype(&clBuildProgram) build_program = nullptr;
-  decltype(&clGetProgramBuildInfo) build_info = nullptr;
-  decltype(&clReleaseProgram) release_program = nullptr;
+  const OpenClLibrary* cl = nullptr;
   cl_device_id device = nullptr;
   cl_context context = nullptr;
 };
 
-namespace {
-template <typename F>
-bool resolve(void* lib, const char* name, F* f) {
-  *f = reinterpret_cast<F>(dlsym(lib, name));
-  return *f != nullptr;
-}
-}  // namespace
-
-ClDeviceCompiler::ClDeviceCompiler() : m_api(std::make_unique<Api>()) {
+ClDeviceCompiler::ClDeviceCompiler(const std::string& selector) : m_api(std::make_unique<Api>()) {
   Api& a = *m_api;
-  a.lib = dlopen("libOpenCL.so.1", RTLD_NOW | RTLD_LOCAL);
-  if (a.lib == nullptr) a.lib = dlopen("libOpenCL.so", RTLD_NOW | RTLD_LOCAL);
-  if (a.lib == nullptr) {
-    m_why = "libOpenCL.so.1 not found";
+  const ClInventory inventory = list_cl_devices();
+  if (!inventory.loaded || inventory.platforms.empty()) {
+    m_why = inventory.why;
+    m_no_match = !selector.empty();
     return;
   }
-  if (!resolve(a.lib, "clGetPlatformIDs", &a.get_platforms) ||
-      !resolve(a.lib, "clGetDeviceIDs", &a.get_devices) ||
-      !resolve(a.lib, "clGetDeviceInfo", &a.device_info) ||
-      !resolve(a.lib, "clGetPlatformInfo", &a.platform_info) ||
-      !resolve(a.lib, "clCreateContext", &a.create_context) ||
-      !resolve(a.lib, "clReleaseContext", &a.release_context) ||
-      !resolve(a.lib, "clCreateProgramWithSource", &a.create_program) ||
-      !resolve(a.lib, "clBuildProgram", &a.build_program) ||
-      !resolve(a.lib, "clGetProgramBuildInfo", &a.build_info) ||
-      !resolve(a.lib, "clReleaseProgram", &a.release_program)) {
-    m_why = "libOpenCL.so.1 lacks OpenCL 1.2 entry points";
+  const ClChoice choice = choose_cl_device(inventory, selector);
+  if (choice.device == nullptr) {
+    if (selector.empty()) {
+      m_why = inventory.why;
+    } else {
+      m_no_match = true;
+      m_why = "--device '" + selector + "' matches no OpenCL platform or device name; the devices here:\n" +
+              describe_cl_devices(inventory);
+      while (!m_why.empty() && m_why.back() == '\n') m_why.pop_back();
+    }
     return;
   }
-  cl_uint count = 0;
-  if (a.get_platforms(0, nullptr, &count) != CL_SUCCESS || count == 0) {
-    m_why = "no OpenCL platform";
-    return;
-  }
-  std::vector<cl_platform_id> platforms(count);
-  a.get_platforms(count, platforms.data(), nullptr);
-  cl_platform_id platform = nullptr;
-  for (cl_platform_id p : platforms) {
-    platform = p;
-    if (a.get_devices(p, CL_DEVICE_TYPE_ALL, 1, &a.device, nullptr) == CL_SUCCESS) break;
-    a.device = nullptr;
-  }
-  if (a.device == nullptr) {
-    m_why = "no OpenCL device";
-    return;
-  }
-  char name[256] = {0};
-  a.device_info(a.device, CL_DEVICE_NAME, sizeof name - 1, name, nullptr);
-  m_device_name = name;
-  auto text = [](auto query, auto* object, cl_uint what) {
-    char buf[1024] = {0};
-    query(object, what, sizeof buf - 1, buf, nullptr);
-    return std::string(buf) + "\n";
-  };
-  m_identity = text(a.platform_info, platform, CL_PLATFORM_NAME) +
-               text(a.platform_info, platform, CL_PLATFORM_VERSION) + m_device_name + "\n" +
-               text(a.device_info, a.device, CL_DEVICE_VERSION) +
-               text(a.device_info, a.device, CL_DRIVER_VERSION);
+  a.cl = opencl_library(nullptr);
+  a.device = static_cast<cl_device_id>(choice.device->id);
+  m_device_name = choice.device->name;
+  m_identity = choice.platform->name + "\n" + choice.platform->version + "\n" + m_device_name + "\n" +
+               choice.device->version + "\n" + choice.device->driver_version + "\n";
   cl_int err = CL_SUCCESS;
-  a.context = a.create_context(nullptr, 1, &a.device, nullptr, nullptr, &err);
+  a.context = a.cl->create_context(nullptr, 1, &a.device, nullptr, nullptr, &err);
   if (err != CL_SUCCESS || a.context == nullptr) {
     m_why = "cannot create an OpenCL context (error " + std::to_string(err) + ")";
     a.context = nullptr;
@@ -111,7 +67,7 @@ ClDeviceCompiler::ClDeviceCompiler() : m_api(std::make_unique<Api>()) {
 }
 
 ClDeviceCompiler::~ClDeviceCompiler() {
-  if (m_api->context != nullptr) m_api->release_context(m_api->context);
+  if (m_api->context != nullptr) m_api->cl->release_context(m_api->context);
   // libOpenCL stays loaded: ICDs may register exit handlers.
 }
 
@@ -123,20 +79,20 @@ bool ClDeviceCompiler::build(const std::string& text, const std::string& options
   const char* src = text.c_str();
   const std::size_t len = text.size();
   cl_int err = CL_SUCCESS;
-  cl_program prog = a.create_program(a.context, 1, &src, &len, &err);
+  cl_program prog = a.cl->create_program(a.context, 1, &src, &len, &err);
   if (err != CL_SUCCESS || prog == nullptr) {
     *log = "clCreateProgramWithSource failed (error " + std::to_string(err) + ")";
     return false;
   }
   // Some ICDs (PoCL) also print the compiler's summary ("3 warnings generated.") on stderr: the
   // log below is what counts; `translate` filters those lines once per run (compiler_chatter.h).
-  err = a.build_program(prog, 1, &a.device, options.c_str(), nullptr, nullptr);
+  err = a.cl->build_program(prog, 1, &a.device, options.c_str(), nullptr, nullptr);
   std::size_t size = 0;
-  a.build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);
+  a.cl->build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);
   std::string text_log(size, '\0');
-  if (size > 0) a.build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, size, text_log.data(), nullptr);
+  if (size > 0) a.cl->build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, size, text_log.data(), nullptr);
   while (!text_log.empty() && (text_log.back() == '\0' || text_log.back() == '\n')) text_log.pop_back();
-  a.release_program(prog);
+  a.cl->release_program(prog);
   if (err != CL_SUCCESS && text_log.empty()) {
     text_log = "clBuildProgram failed (error " + std::to_string(err) + ")";
   }

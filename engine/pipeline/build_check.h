@@ -1,10 +1,11 @@
-// Building what `translate --check` emitted: every .cl on the first available OpenCL device and
+// Building what `translate --check` emitted: every .cl on the OpenCL device (--device) and
 // every .cpp with the system C++ compiler, with the compiler messages mapped back to the original
 // .cu lines through the documents' provenance. libOpenCL is opened at run time (dlopen), so the
 // engine has no link dependency on OpenCL and a machine without it just skips the device check.
 #pragma once
 #include <memory>
 #include <mutex>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -13,15 +14,18 @@
 
 namespace gc2cl {
 
-// The first OpenCL device of the first platform that has one.
+// The device `selector` names (opencl_devices.h; "" = the first device of the first platform
+// that has one).
 class ClDeviceCompiler {
  public:
-  ClDeviceCompiler();
+  explicit ClDeviceCompiler(const std::string& selector = "");
   ~ClDeviceCompiler();
   ClDeviceCompiler(const ClDeviceCompiler&) = delete;
   ClDeviceCompiler& operator=(const ClDeviceCompiler&) = delete;
   bool available() const { return m_ready; }
   const std::string& unavailable_reason() const { return m_why; }
+  // A --device selector that no device matches (unavailable_reason() lists the devices).
+  bool selector_unmatched() const { return m_no_match; }
   const std::string& device_name() const { return m_device_name; }
   // The platform's and device's names and versions (and the driver's), one per line.
   const std::string& identity() const { return m_identity; }
@@ -33,6 +37,7 @@ class ClDeviceCompiler {
   struct Api;
   std::unique_ptr<Api> m_api;
   bool m_ready = false;
+  bool m_no_match = false;
   std::string m_why;
   std::string m_device_name;
   std::string m_identity;
@@ -42,13 +47,15 @@ class ClDeviceCompiler {
 // verification cache holds never starts the platform.
 class LazyDevice {
  public:
+  explicit LazyDevice(std::string selector = "") : m_selector(std::move(selector)) {}
   void start() { get(); }
   ClDeviceCompiler& get() {
-    std::call_once(m_once, [this] { m_device = std::make_unique<ClDeviceCompiler>(); });
+    std::call_once(m_once, [this] { m_device = std::make_unique<ClDeviceCompiler>(m_selector); });
     return *m_device;
   }
 
  private:
+  std::string m_selector;
   std::once_flag m_once;
   std::unique_ptr<ClDeviceCompiler> m_device;
 };

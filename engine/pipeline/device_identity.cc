@@ -98,8 +98,8 @@ std::string mapped_objects() {
 
 }  // namespace
 
-std::string recorded_device_identity(const VerifyCache& cache) {
-  const std::string key = inputs();
+std::string recorded_device_identity(const VerifyCache& cache, const std::string& selector) {
+  const std::string key = inputs() + (selector.empty() ? "" : "selector " + selector + "\n");
   const std::optional<std::string> value = cache.lookup(k_kind, key);
   if (!value) return "";
   std::istringstream lines(*value);
@@ -112,8 +112,9 @@ std::string recorded_device_identity(const VerifyCache& cache) {
   return key + *value;
 }
 
-std::string record_device_identity(const VerifyCache& cache, const std::string& names) {
-  const std::string key = inputs();
+std::string record_device_identity(const VerifyCache& cache, const std::string& names,
+                                   const std::string& selector) {
+  const std::string key = inputs() + (selector.empty() ? "" : "selector " + selector + "\n");
   const std::string value = mapped_objects() + "names " + names + "\n";
   cache.store(k_kind, key, value);
   return key + value;

@@ -13,10 +13,12 @@
 namespace gc2cl {
 
 // The device's identity from the record when it still holds ("" when there is none or it is stale).
-std::string recorded_device_identity(const VerifyCache& cache);
+// `selector` is the --device the device was chosen by ("" = the default device): one record each.
+std::string recorded_device_identity(const VerifyCache& cache, const std::string& selector = "");
 
 // Records `names` (platform and device names, versions) for the platform this process started:
 // to be called right after creating its context. Returns the identity (as recorded_device_identity).
-std::string record_device_identity(const VerifyCache& cache, const std::string& names);
+std::string record_device_identity(const VerifyCache& cache, const std::string& names,
+                                   const std::string& selector = "");
 
 }  // namespace gc2cl

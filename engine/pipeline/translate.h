@@ -44,7 +44,10 @@ struct TranslateOptions {
   // Header folders outside the export for the .cpp compile check (`gc2cl verify --include`).
   std::vector<std::string> include_dirs;
   enum class Noise { Quiet, Normal, Verbose } noise = Noise::Normal;
-  bool progress = false;     // a progress line on stderr (main.cc sets it for a terminal)
+  // A progress line on stderr (files translated, builds done): the command line sets it for a
+  // terminal, or for --progress (progress_line.h).
+  bool progress = false;
+  std::string device;        // --device SELECTOR: the OpenCL device of the build check ("" = first)
 };
 
 struct CommandResult {
@@ -99,6 +102,9 @@ struct RunControl {
   int jobs = 1;  // TUs translated at once (std::thread); outputs are identical for every value
   // Called after each inventory entry is emitted: (entries done, entries in all).
   std::function<void(std::size_t done, std::size_t total)> progress;
+  // Called, from any thread, after each verification build (a .cl built or a .cpp compiled):
+  // (done, expected in all); the total drops as TUs turn out to have no device code.
+  std::function<void(int done, int total)> build_progress;
 };
 
 // Receives each output file as soon as it is made; returns false to stop (a write failed).

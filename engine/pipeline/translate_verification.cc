@@ -24,7 +24,7 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
   const bool verify = options.check != TranslateOptions::Check::Off;
   const bool required = options.check == TranslateOptions::Check::Required;
   auto v = std::make_unique<TranslateVerification>();
-  auto device = std::make_shared<LazyDevice>();
+  auto device = std::make_shared<LazyDevice>(options.device);
   v->cache = std::make_unique<VerifyCache>(gc2cl_cache_dir());
   const VerifyCache& verify_cache = *v->cache;
   auto hits = v->hits;
@@ -42,11 +42,16 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
     const std::string flag = required ? "--check: " : "verification: ";
     // With a recorded identity that still holds, the platform starts only for a build the
     // verification cache does not hold (device_identity.h).
-    std::string identity = verify_cache.enabled() ? recorded_device_identity(verify_cache) : "";
+    std::string identity =
+        verify_cache.enabled() ? recorded_device_identity(verify_cache, options.device) : "";
     if (identity.empty()) {
       device->start();
       if (device->get().available() && verify_cache.enabled()) {
-        identity = record_device_identity(verify_cache, device->get().identity());
+        identity = record_device_identity(verify_cache, device->get().identity(), options.device);
+      }
+      if (device->get().selector_unmatched()) {
+        v->device_error = device->get().unavailable_reason();
+        return v;
       }
     }
     if (!identity.empty() || device->get().available()) {

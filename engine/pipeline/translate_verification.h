@@ -19,6 +19,7 @@ struct TranslateVerification {
   BuildCheck check;                                        // handed to translate_export
   std::shared_ptr<CacheHits> hits = std::make_shared<CacheHits>();  // results the cache held
   bool missing_platform = false;                           // no OpenCL platform: nothing was built
+  std::string device_error;   // --device matches no device: the run stops (exit 2), listing them
   std::unique_ptr<VerifyCache> cache;                      // what check's callbacks look results up in
 };
 

@@ -49,6 +49,7 @@ inline constexpr const char* k_check_no_platform = "GC2CL-E064";   // --check an
 inline constexpr const char* k_runtime_replaced = "GC2CL-N065";    // MathWorks runtime file replaced
 inline constexpr const char* k_runtime_unsupported = "GC2CL-W066"; // MathWorks runtime library not mapped
 inline constexpr const char* k_host_needs_sdk = "GC2CL-N063";      // host TUs need MATLAB/SDK headers
+inline constexpr const char* k_device_unmatched = "GC2CL-E067";    // --device names no OpenCL device (exit 2)
 
 // Findings.
 inline constexpr const char* k_report_rule_default = "GC2CL-W100";
