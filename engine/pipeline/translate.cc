@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -24,6 +25,7 @@
 #include "pipeline/ruleset_cache.h"
 #include "pipeline/target_cache.h"
 #include "pipeline/translate_unit.h"
+#include "pipeline/progress_line.h"
 #include "pipeline/translate_verification.h"
 #include "translate/kernel_inventory.h"
 #include "pipeline/unified_diff.h"
@@ -157,9 +159,6 @@ std::string export_name_of(const std::string& export_dir) {
   if (name.empty()) name = p.parent_path().filename().string();
   return name;
 }
-
-// A terminal shows a progress line from this many inventory entries on.
-constexpr std::size_t k_progress_min_files = 20;
 
 // --verbose: one line per file, then which rules fired.
 std::string verbose_lines(const Translation& t) {
@@ -424,6 +423,19 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
   };
   const std::string helper_include = helper_runtime_dir("include");
   std::map<std::string, std::vector<std::string>> runtime_replaced, runtime_unsupported;
+  // Verification builds for the progress line: one .cl and one .cpp per TU at most.
+  const bool builds_cl = check && check->build_cl, builds_cpp = check && check->compile_cpp;
+  const int per_tu = (builds_cl ? 1 : 0) + (builds_cpp ? 1 : 0);
+  std::atomic<int> builds_done{0}, builds_total{0};
+  if (control.build_progress) {
+    for (const InventoryEntry& e : inv.files)
+      if (e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain) builds_total += per_tu;
+  }
+  auto built = [&](int done, int dropped) {
+    if (!control.build_progress || builds_total == 0) return;
+    const int now = builds_done += done;
+    control.build_progress(now, builds_total -= dropped);
+  };
   std::size_t index = 0;
   for (const InventoryEntry& e : inv.files) {
     const std::size_t i = index++;
@@ -436,6 +448,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       t.diagnostics.insert(t.diagnostics.end(), w->diagnostics.begin(), w->diagnostics.end());
       for (const auto& [id, n] : w->hits) hits[id] += n;
       if (!w->src) {  // unreadable
+        built(0, per_tu);
         t.failed = true;
         records.push_back(std::move(rec));
         continue;
@@ -446,6 +459,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       emit(e.relative_path, std::move(w->host));
       rec.outputs.push_back(w->cpp);
       TranslatedTu tu{e.relative_path, w->cpp, "", e.kind == FileKind::ExampleMain};
+      if (builds_cl) built(w->has_device ? 1 : 0, w->has_device ? 0 : 1);
       if (w->has_device) {
         emit(e.relative_path, std::move(w->device));
         rec.outputs.push_back(w->cl);
@@ -550,8 +564,10 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     std::vector<std::map<std::string, std::string>> tu_sdk(host_maps.size());
     std::atomic<std::size_t> next_tu{0};
     auto compile_worker = [&]() {
-      for (std::size_t k = next_tu++; k < host_maps.size(); k = next_tu++)
+      for (std::size_t k = next_tu++; k < host_maps.size(); k = next_tu++) {
         check_host_compile(*check, host_maps[k].first, host_maps[k].second, &tu_diags[k], &tu_sdk[k]);
+        built(1, 0);
+      }
     };
     std::vector<std::thread> compilers;
     const std::size_t n_compilers = std::min(host_maps.size(), static_cast<std::size_t>(std::max(1, control.jobs)));
@@ -654,20 +670,50 @@ CommandResult run_translate(const TranslateOptions& options) {
   const bool required = options.check == TranslateOptions::Check::Required;
   const std::unique_ptr<TranslateVerification> verification =
       make_translate_verification(options, loaded.target, inv, writer);
+  if (!verification->device_error.empty()) {
+    writer.abort();
+    result.diagnostics.push_back(error_diag(codes::k_device_unmatched, "", verification->device_error));
+    result.exit_code = k_exit_invalid;
+    return result;
+  }
   BuildCheck& check = verification->check;
   RunControl control;
   control.check = &check;
   control.jobs = options.jobs;
-  int last_shown = -1;
-  if (options.progress && options.noise != TranslateOptions::Noise::Quiet) {
-    control.progress = [&last_shown](std::size_t done, std::size_t total) {
-      if (total < k_progress_min_files) return;
-      const int percent = static_cast<int>(100 * done / total);
-      if (percent == last_shown) return;
-      last_shown = percent;
-      std::fprintf(stderr, "\rgc2cl: translating %zu/%zu files (%d%%)", done, total, percent);
-      if (done == total) std::fprintf(stderr, "\r\033[K");
-      std::fflush(stderr);
+  // Files translated, then builds done, on one line (progress_line.h).
+  ProgressLine line(options.progress);
+  struct Counts {
+    std::mutex mutex;
+    std::size_t files = 0, files_total = 0;
+    int builds = 0, builds_total = 0;
+  };
+  auto counts = std::make_shared<Counts>();
+  auto render = [counts, &line](bool urgent) {
+    std::string text;
+    {
+      std::lock_guard<std::mutex> lock(counts->mutex);
+      text = "translating " + std::to_string(counts->files) + "/" + std::to_string(counts->files_total) + " files";
+      if (counts->builds_total > 0)
+        text += ", " + std::to_string(counts->builds) + "/" + std::to_string(counts->builds_total) + " builds";
+    }
+    line.show(text, urgent);
+  };
+  if (line.enabled()) {
+    control.progress = [counts, render](std::size_t done, std::size_t total) {
+      {
+        std::lock_guard<std::mutex> lock(counts->mutex);
+        counts->files = done;
+        counts->files_total = total;
+      }
+      render(done == total);
+    };
+    control.build_progress = [counts, render](int done, int total) {
+      {
+        std::lock_guard<std::mutex> lock(counts->mutex);
+        counts->builds = done;
+        counts->builds_total = total;
+      }
+      render(done == total);
     };
   }
   Translation t;
@@ -677,6 +723,7 @@ CommandResult run_translate(const TranslateOptions& options) {
     t = translate_export(options.export_dir, *loaded.ruleset, loaded.target,
                          !options.diff_path.empty(), sink, control);
   }
+  line.finish();
   t.verification.cl_cached = verification->hits->cl;
   t.verification.cpp_cached = verification->hits->cpp;
   const std::string verify_time = verification_line(t.verification, options.jobs);

@@ -15,7 +15,9 @@
 
 #include "file_bytes.h"
 #include "pipeline/build_check.h"
+#include "pipeline/opencl_devices.h"
 #include "pipeline/out_dir.h"
+#include "pipeline/progress_line.h"
 #include "rules/error_codes.h"
 #include "verify/entry_point.h"
 #include "verify/executables.h"
@@ -222,7 +224,11 @@ RunRecord run_once(const EntryContext& x, const EntryPoint& e, int run, const st
                                       env({"GC2CL_REF_POISON=255"}), o.timeout_s);
   const RunResult c = run_executable(
       x.cl_exe, base + ".in", base + ".translated.out",
-      env({"GC2CL_KERNEL_DIR=" + x.kernel_dir, "GC2CL_LAUNCH_LOG=" + cl_log}), o.timeout_s);
+      env([&] {
+        std::vector<std::string> v = {"GC2CL_KERNEL_DIR=" + x.kernel_dir, "GC2CL_LAUNCH_LOG=" + cl_log};
+        v.insert(v.end(), o.device_env.begin(), o.device_env.end());
+        return v;
+      }()), o.timeout_s);
   // Accuracy mode: the reference again rounding upward and downward, for its own rounding error.
   std::vector<std::string> rounded_bytes;
   const bool accuracy = o.tolerance.rtol <= 0.0 && o.tolerance.accuracy > 0.0 && a.exit_code == 0;
@@ -377,6 +383,7 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
     rec->runs.push_back(std::move(rr));
   };
   for (int run = 0; run < runs; ++run) {
+    if (o.on_progress) o.on_progress("verify " + e.name + ": run " + std::to_string(run + 1) + "/" + std::to_string(runs));
     if (o.inputs_file.empty()) {
       const std::string inputs = make_inputs(e, o.seed, run);
       keep(run_once(x, e, run, run_kind(run), &inputs));
@@ -393,7 +400,10 @@ void verify_entry(const VerifyOptions& o, const EntryPoint& e, const std::string
 
 }  // namespace
 
-CommandResult run_verify(const VerifyOptions& o) {
+CommandResult run_verify(const VerifyOptions& options) {
+  VerifyOptions o = options;
+  ProgressLine line(o.progress);
+  if (line.enabled()) o.on_progress = [&line](const std::string& text) { line.show(text, true); };
   CommandResult result;
   std::error_code ec;
   if (!fs::is_directory(o.export_dir, ec)) {
@@ -464,6 +474,8 @@ CommandResult run_verify(const VerifyOptions& o) {
   t.rules = o.rules;
   t.target = o.target;
   t.noise = TranslateOptions::Noise::Quiet;
+  t.progress = o.progress;
+  t.device = o.device;
   for (const std::string& d : o.include_dirs) t.include_dirs.push_back(fs::absolute(d).string());
   CommandResult translated = run_translate(t);
   bool no_platform = false;
@@ -483,6 +495,8 @@ CommandResult run_verify(const VerifyOptions& o) {
     result.exit_code = translated.exit_code;
     return result;
   }
+  // --device: the translated executables run on the device the build check used.
+  if (!o.device.empty()) o.device_env = helper_runtime_device_env(o.device);
 
   // The reference.
   ReferenceSources ref = make_reference_sources(o.export_dir, *reference_rules.ruleset);
@@ -574,6 +588,7 @@ CommandResult run_verify(const VerifyOptions& o) {
     result.diagnostics.push_back(error(codes::k_write_failed, o.report_path, report_error));
     result.exit_code = k_exit_write;
   }
+  line.finish();
   result.out = verify_summary(record, o.report_path);
   if (temporary) fs::remove_all(work, ec);
   if (result.exit_code == k_exit_ok && !record.all_pass()) result.exit_code = k_exit_strict;

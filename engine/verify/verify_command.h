@@ -4,6 +4,7 @@
 // entry point passes every run; 3 when one differs or cannot be verified; 2 for invalid input.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,11 @@ struct VerifyOptions {
   // --budget SECONDS: per entry point, how long the coverage search may try other inputs after
   // the fixed runs left some of the export's kernels unlaunched (0: no search).
   double budget_s = 20;
+  bool progress = false;        // a progress line on stderr: the translation, then each run
+  std::string device;           // --device SELECTOR (opencl_devices.h): builds and runs there
+  // Set by run_verify: the progress sink, and GC2CL_PLATFORM/GC2CL_DEVICE for the translated runs.
+  std::function<void(const std::string&)> on_progress;
+  std::vector<std::string> device_env;
 };
 
 CommandResult run_verify(const VerifyOptions& options);
