@@ -1,6 +1,6 @@
 # The gc2cl engine library (one concept per file; sources discovered by folder so that adding a
 # file needs no edit here) and the thin `gc2cl` command line.
-set(engine_areas . rules pipeline translate verify)
+set(engine_areas . rules pipeline translate verify doctor)
 
 set(engine_sources "")
 foreach(area IN LISTS engine_areas)

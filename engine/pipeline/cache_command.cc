@@ -48,20 +48,18 @@ TopLevel top_level(const std::string& dir) {
   return out;
 }
 
-std::string info(const std::string& dir, std::uint64_t cap) {
+std::string info(const CacheInfo& c) {
   std::ostringstream out;
-  out << "cache folder: " << dir << "\n";
-  const TopLevel top = top_level(dir);
-  for (CacheKind k : k_cache_kinds) {
-    const auto all = top.all.find(k), foreign = top.foreign.find(k);
-    out << "  " << cache_kind_name(k) << ": " << tally_text(all != top.all.end() ? all->second : CacheTally{});
-    if (foreign != top.foreign.end()) {
-      out << "; " << foreign->second.entries << " of other gc2cl binaries or versions";
+  out << "cache folder: " << c.dir << "\n";
+  for (const CacheAreaInfo& a : c.areas) {
+    out << "  " << a.name << ": " << tally_text(CacheTally{a.entries, a.bytes});
+    if (a.name == "verify") {
+      out << "; cap " << c.cap << " bytes (" << human_size(c.cap) << ", GC2CL_CACHE_MAX)";
+    } else if (a.foreign_entries > 0) {
+      out << "; " << a.foreign_entries << " of other gc2cl binaries or versions";
     }
     out << "\n";
   }
-  out << "  verify: " << tally_text(verify_area_tally(dir + "/verify")) << "; cap " << cap << " bytes ("
-      << human_size(cap) << ", GC2CL_CACHE_MAX)\n";
   return out.str();
 }
 
@@ -103,6 +101,24 @@ std::string clear(const std::string& dir) {
 
 }  // namespace
 
+CacheInfo cache_info(std::uint64_t cap) {
+  CacheInfo c;
+  c.dir = gc2cl_cache_dir();
+  c.cap = cap;
+  if (c.dir.empty()) return c;
+  const TopLevel top = top_level(c.dir);
+  for (CacheKind k : k_cache_kinds) {
+    CacheAreaInfo a;
+    a.name = cache_kind_name(k);
+    if (const auto all = top.all.find(k); all != top.all.end()) a.entries = all->second.entries, a.bytes = all->second.bytes;
+    if (const auto f = top.foreign.find(k); f != top.foreign.end()) a.foreign_entries = f->second.entries;
+    c.areas.push_back(a);
+  }
+  const CacheTally v = verify_area_tally(c.dir + "/verify");
+  c.areas.push_back({"verify", v.entries, v.bytes, 0});
+  return c;
+}
+
 CommandResult run_cache(const std::string& action, std::uint64_t cap) {
   CommandResult result;
   const std::string dir = gc2cl_cache_dir();
@@ -110,7 +126,7 @@ CommandResult run_cache(const std::string& action, std::uint64_t cap) {
     result.out = "gc2cl cache: no cache folder (none of GC2CL_CACHE_DIR, XDG_CACHE_HOME, HOME is set)\n";
     return result;
   }
-  if (action == "info") result.out = info(dir, cap);
+  if (action == "info") result.out = info(cache_info(cap));
   else if (action == "prune") result.out = prune(dir, cap);
   else if (action == "clear") result.out = clear(dir);
   else result.exit_code = k_exit_usage;  // main.cc checks the action first
