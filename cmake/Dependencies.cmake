@@ -5,6 +5,18 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenCL REQUIRED)
+# The gc2cl command line (engine/cli): CLI11, header-only (Debian libcli11-dev), by its package
+# config or, failing that, its header.
+find_package(CLI11 CONFIG QUIET)
+if(NOT TARGET CLI11::CLI11)
+  find_path(GC2CL_CLI11_INCLUDE_DIR CLI/CLI.hpp)
+  if(NOT GC2CL_CLI11_INCLUDE_DIR)
+    message(FATAL_ERROR "CLI11 not found: the gc2cl command line needs it. Install libcli11-dev "
+                        "(tools/setup.sh does), or pass -DCLI11_DIR=<folder of CLI11Config.cmake>.")
+  endif()
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${GC2CL_CLI11_INCLUDE_DIR})
+endif()
 if(GC2CL_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)
   # Debian's Catch2 keeps Catch.cmake (catch_discover_tests) beside its package config.

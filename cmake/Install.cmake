@@ -3,6 +3,7 @@
 #   gc2cl_translate(my_model EXPORT_DIR codegen/lib/my_model)
 # Layout under the prefix:
 #   bin/gc2cl                              the translator (imported target gc2cl::gc2cl)
+#   share/bash-completion/completions/gc2cl, share/zsh/site-functions/_gc2cl, share/man/man1/gc2cl.1
 #   share/gc2cl/rulesets/                  built-in rulesets and target profiles
 #   include/gc2cl/                         opencl_helper.h and the MathWorks utility emulation
 #   share/gc2cl/device/gc2cl_device.h      the OpenCL C side translated kernels include
@@ -44,6 +45,14 @@ if(TARGET gc2cl)
   set_target_properties(gc2cl PROPERTIES EXPORT_NAME gc2cl)
   install(TARGETS gc2cl EXPORT gc2clTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   list(APPEND gc2cl_exported_targets gc2cl)
+  # Its shell completions and man page (engine/CMakeLists.txt generates them), where bash-completion,
+  # zsh and man look under the prefix.
+  if(TARGET gc2cl_docs)
+    install(FILES ${GC2CL_DOCS_DIR}/bash-completion/gc2cl
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+    install(FILES ${GC2CL_DOCS_DIR}/zsh/_gc2cl DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+    install(FILES ${GC2CL_DOCS_DIR}/man/gc2cl.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  endif()
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/rulesets/ DESTINATION ${gc2cl_install_datadir}/rulesets
         FILES_MATCHING PATTERN "*.yaml" PATTERN "*.json" PATTERN "*.md")

@@ -34,8 +34,10 @@ gc2cl_warnings(gc2cl_engine)
 add_subdirectory(review)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
-  add_executable(gc2cl main.cc)
-  target_link_libraries(gc2cl PRIVATE gc2cl_engine gc2cl_review)
+  # The command line: main.cc and engine/cli (CLI11), in the executable only.
+  file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+  add_executable(gc2cl main.cc ${cli_sources})
+  target_link_libraries(gc2cl PRIVATE gc2cl_engine gc2cl_review CLI11::CLI11)
   if("helper_runtime" IN_LIST GC2CL_COMPONENTS)
     add_dependencies(gc2cl gc2cl_runtime)  # what `gc2cl verify` links translated code with
   endif()
@@ -45,6 +47,22 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
     # for verification, is a C API).
     target_link_options(gc2cl PRIVATE -static-libstdc++ -static-libgcc)
   endif()
+  # Shell completions and the man page, written by the gc2cl just built from its own command
+  # definitions (cmake/Install.cmake installs them).
+  set(GC2CL_DOCS_DIR ${PROJECT_BINARY_DIR}/share CACHE INTERNAL "")
+  set(gc2cl_docs ${GC2CL_DOCS_DIR}/bash-completion/gc2cl ${GC2CL_DOCS_DIR}/zsh/_gc2cl
+                 ${GC2CL_DOCS_DIR}/man/gc2cl.1)
+  add_custom_command(
+    OUTPUT ${gc2cl_docs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${GC2CL_DOCS_DIR}/bash-completion ${GC2CL_DOCS_DIR}/zsh
+            ${GC2CL_DOCS_DIR}/man
+    COMMAND gc2cl __completion bash -o ${GC2CL_DOCS_DIR}/bash-completion/gc2cl
+    COMMAND gc2cl __completion zsh -o ${GC2CL_DOCS_DIR}/zsh/_gc2cl
+    COMMAND gc2cl __man -o ${GC2CL_DOCS_DIR}/man/gc2cl.1
+    DEPENDS gc2cl
+    COMMENT "gc2cl: shell completions and man page"
+    VERBATIM)
+  add_custom_target(gc2cl_docs ALL DEPENDS ${gc2cl_docs})
 endif()
 
 # One test executable per area, so a half-finished area does not stop the others' tests building.

@@ -2,12 +2,12 @@
 # Installs the Debian packages gc2cl needs to build, test and run on PoCL. Idempotent: installs only
 # what is missing, so it is cheap to call at the start of every top-level command. (python3-pyopencl:
 # tools/eval-corpus builds every translated .cl of a corpus with it; libboost-dev: Boost.Compute for
-# the Thrust-utility emulation.)
+# the Thrust-utility emulation; libcli11-dev: the gc2cl command line's parser.)
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libre2-dev libyaml-cpp-dev nlohmann-json3-dev catch2
+  libre2-dev libyaml-cpp-dev nlohmann-json3-dev catch2 libcli11-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
   clang libclang-rt-14-dev
   python3 python3-pyopencl patch patchutils gnuplot-nox chromium valgrind
