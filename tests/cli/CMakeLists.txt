@@ -1,6 +1,7 @@
 # CLI tests: the built `gc2cl` binary end to end (exit codes, input untouched, no partial output,
 # out-dir refusals, --dry-run, determinism, --diff accepted by patch and git apply), the bounded
-# cache folder (`gc2cl cache`), and the bad-input suite of tests/cli/bad_input.
+# cache folder (`gc2cl cache`), --help/help COMMAND/typed-option errors and the generated completions
+# and man page, doctor/--device/progress, and the bad-input suite of tests/cli/bad_input.
 if(NOT TARGET gc2cl)
   message(STATUS "tests/cli: no gc2cl target, CLI tests not added")
   return()
@@ -35,6 +36,17 @@ add_test(NAME cli:cache-bound
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cache_test.sh $<TARGET_FILE:gc2cl>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli:cache-bound PROPERTIES LABELS "cli" TIMEOUT 300)
+
+add_test(NAME cli:help-and-completion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR} ${GC2CL_DOCS_DIR})
+set_tests_properties(cli:help-and-completion PROPERTIES LABELS "cli" TIMEOUT 120)
+
+add_test(NAME cli:doctor-device-progress
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doctor_test.sh $<TARGET_FILE:gc2cl>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli:doctor-device-progress PROPERTIES LABELS "cli" TIMEOUT 300
+                     SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
   add_subdirectory(bad_input)
