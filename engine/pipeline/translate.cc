@@ -440,7 +440,7 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
   for (const InventoryEntry& e : inv.files) {
     const std::size_t i = index++;
     if (t.failed || t.write_failed) break;
-    if (control.progress && i > 0) control.progress(i, inv.files.size());
+    if (control.progress) control.progress(i, inv.files.size());
     FileRecord rec{e.relative_path, e.kind, {}};
     if (e.kind == FileKind::CudaTu || e.kind == FileKind::ExampleMain) {
       if (i >= prepared) prepare_from(i);
@@ -692,7 +692,9 @@ CommandResult run_translate(const TranslateOptions& options) {
     std::string text;
     {
       std::lock_guard<std::mutex> lock(counts->mutex);
-      text = "translating " + std::to_string(counts->files) + "/" + std::to_string(counts->files_total) + " files";
+      const std::size_t total = std::max<std::size_t>(counts->files_total, 1);
+      text = "translating " + std::to_string(counts->files) + "/" + std::to_string(counts->files_total) +
+             " files (" + std::to_string(100 * counts->files / total) + "%)";
       if (counts->builds_total > 0)
         text += ", " + std::to_string(counts->builds) + "/" + std::to_string(counts->builds_total) + " builds";
     }
