@@ -46,4 +46,34 @@ void ProgressLine::finish() {
   m_last.clear();
 }
 
+void TranslateProgress::files(std::size_t done, std::size_t total) {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_files = done;
+    m_files_total = total;
+  }
+  render(done == total);
+}
+
+void TranslateProgress::builds(int done, int total) {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_builds = done;
+    m_builds_total = total;
+  }
+  render(done == total);
+}
+
+void TranslateProgress::render(bool urgent) {
+  std::string text;
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const std::size_t total = m_files_total > 0 ? m_files_total : 1;
+    text = "translating " + std::to_string(m_files) + "/" + std::to_string(m_files_total) + " files (" +
+           std::to_string(100 * m_files / total) + "%)";
+    if (m_builds_total > 0) text += ", " + std::to_string(m_builds) + "/" + std::to_string(m_builds_total) + " builds";
+  }
+  m_line.show(text, urgent);
+}
+
 }  // namespace gc2cl

@@ -37,4 +37,21 @@ class ProgressLine {
   std::chrono::steady_clock::time_point m_last_time{};
 };
 
+// translate's line: "translating 12/40 files (30%), 8/30 builds", from any thread.
+class TranslateProgress {
+ public:
+  explicit TranslateProgress(bool enabled) : m_line(enabled) {}
+  bool enabled() const { return m_line.enabled(); }
+  void files(std::size_t done, std::size_t total);
+  void builds(int done, int total);
+  void finish() { m_line.finish(); }
+
+ private:
+  void render(bool urgent);
+  ProgressLine m_line;
+  std::mutex m_mutex;
+  std::size_t m_files = 0, m_files_total = 0;
+  int m_builds = 0, m_builds_total = 0;
+};
+
 }  // namespace gc2cl

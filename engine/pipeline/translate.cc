@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -681,42 +680,10 @@ CommandResult run_translate(const TranslateOptions& options) {
   control.check = &check;
   control.jobs = options.jobs;
   // Files translated, then builds done, on one line (progress_line.h).
-  ProgressLine line(options.progress);
-  struct Counts {
-    std::mutex mutex;
-    std::size_t files = 0, files_total = 0;
-    int builds = 0, builds_total = 0;
-  };
-  auto counts = std::make_shared<Counts>();
-  auto render = [counts, &line](bool urgent) {
-    std::string text;
-    {
-      std::lock_guard<std::mutex> lock(counts->mutex);
-      const std::size_t total = std::max<std::size_t>(counts->files_total, 1);
-      text = "translating " + std::to_string(counts->files) + "/" + std::to_string(counts->files_total) +
-             " files (" + std::to_string(100 * counts->files / total) + "%)";
-      if (counts->builds_total > 0)
-        text += ", " + std::to_string(counts->builds) + "/" + std::to_string(counts->builds_total) + " builds";
-    }
-    line.show(text, urgent);
-  };
-  if (line.enabled()) {
-    control.progress = [counts, render](std::size_t done, std::size_t total) {
-      {
-        std::lock_guard<std::mutex> lock(counts->mutex);
-        counts->files = done;
-        counts->files_total = total;
-      }
-      render(done == total);
-    };
-    control.build_progress = [counts, render](int done, int total) {
-      {
-        std::lock_guard<std::mutex> lock(counts->mutex);
-        counts->builds = done;
-        counts->builds_total = total;
-      }
-      render(done == total);
-    };
+  TranslateProgress progress(options.progress);
+  if (progress.enabled()) {
+    control.progress = [&progress](std::size_t done, std::size_t total) { progress.files(done, total); };
+    control.build_progress = [&progress](int done, int total) { progress.builds(done, total); };
   }
   Translation t;
   if (write_error.empty()) {
@@ -725,7 +692,7 @@ CommandResult run_translate(const TranslateOptions& options) {
     t = translate_export(options.export_dir, *loaded.ruleset, loaded.target,
                          !options.diff_path.empty(), sink, control);
   }
-  line.finish();
+  progress.finish();
   t.verification.cl_cached = verification->hits->cl;
   t.verification.cpp_cached = verification->hits->cpp;
   const std::string verify_time = verification_line(t.verification, options.jobs);

@@ -98,15 +98,17 @@ for kind in "bash-completion/gc2cl:__completion bash" "zsh/_gc2cl:__completion z
 done
 bash -n "$docs/bash-completion/gc2cl" && pass "bash completion parses" || fail "bash completion does not parse"
 # The bash completion at work: commands after 'gc2cl', translate's options after '--j'.
-complete_words() {  # complete_words WORD...: what the completion offers for the last word
+complete_words() {  # complete_words WORD...: what the completion offers for the last word (into a file:
+  # under pipefail, grep -q closing a pipe early would fail the writer)
   bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _gc2cl; printf "%s\n" "${COMPREPLY[@]}"' \
-    _ "$docs/bash-completion/gc2cl" "$@"
+    _ "$docs/bash-completion/gc2cl" "$@" >"$work/offered"
 }
-complete_words gc2cl "" | grep -qx doctor && pass "bash completes the command doctor" || fail "bash does not complete doctor"
-complete_words gc2cl translate --j | grep -qx -- --jobs && pass "bash completes translate --jobs" || fail "bash does not complete --jobs"
-complete_words gc2cl translate x --target "" | grep -qx pocl-cpu && pass "bash completes --target pocl-cpu" ||
+offers() { grep -qx -- "$1" "$work/offered"; }
+complete_words gc2cl ""; offers doctor && pass "bash completes the command doctor" || fail "bash does not complete doctor"
+complete_words gc2cl translate --j; offers --jobs && pass "bash completes translate --jobs" || fail "bash does not complete --jobs"
+complete_words gc2cl translate x --target ""; offers pocl-cpu && pass "bash completes --target pocl-cpu" ||
   fail "bash does not complete --target profile names"
-complete_words gc2cl cache "" | grep -qx prune && pass "bash completes cache prune" || fail "bash does not complete cache actions"
+complete_words gc2cl cache ""; offers prune && pass "bash completes cache prune" || fail "bash does not complete cache actions"
 if command -v zsh >/dev/null; then
   zsh -n "$docs/zsh/_gc2cl" && pass "zsh completion parses" || fail "zsh completion does not parse"
 fi
