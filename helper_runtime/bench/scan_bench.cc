@@ -75,7 +75,8 @@ int main(int argc, char** argv) {
       if (!same) return 1;
     }
   }
-  std::printf("\n%-10s %-7s %12s %12s\n", "n", "lines", "device ms", "host trip ms");
+  std::printf("\n%-10s %-7s %12s %12s\n", "n", "lines", "boost ms", "host trip ms");
+  setenv("GC2CL_SORT", "boost", 1);  // the host trip is timed below by hand
   for (int n : {1000, 100000, 1000000}) {
     for (int lines : {1, n / 100}) {
       const int len = n / lines;

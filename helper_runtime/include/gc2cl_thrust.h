@@ -37,7 +37,9 @@ void scan_lines(void* data, Elem elem, std::int64_t inner, std::int64_t len, std
 // Sorts each line (same layout) in place, stably, ascending or descending as MATLAB's sort: NaN
 // last when ascending, first when descending; `index` (doubles, same layout) receives each
 // element's 1-based position in its line before the sort. Over Boost.Compute's
-// stable_sort_by_key (all elements by value, then by line, both stable).
+// stable_sort_by_key (all elements by value, then by line, both stable) on GPUs and
+// accelerators; a host round trip on a CPU device (measured faster on PoCL); GC2CL_SORT=boost or
+// =host forces one.
 void sort_lines_with_index(void* keys, Elem elem, double* index, std::int64_t inner, std::int64_t len,
                            std::int64_t outer, bool descending);
 

@@ -157,6 +157,10 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 }  // namespace
 
 TEST_CASE("thrust sort with index: MATLAB's order, stable, along every dimension") {
+  // Both strategies: Boost.Compute's sort and the host round trip (the default on a CPU device).
+  const char* strategy = GENERATE("boost", "host");
+  setenv("GC2CL_SORT", strategy, 1);
+  INFO("GC2CL_SORT=" << strategy);
   const int dims[3] = {6, 5, 4};
   std::vector<double> in(120);
   for (std::size_t k = 0; k < in.size(); ++k) in[k] = static_cast<double>((k * 7) % 11) - 4.0;  // ties
@@ -184,6 +188,9 @@ TEST_CASE("thrust sort with index: MATLAB's order, stable, along every dimension
 }
 
 TEST_CASE("thrust sort with index: integers and a vector; a singleton dimension leaves the keys") {
+  const char* strategy = GENERATE("boost", "host");
+  setenv("GC2CL_SORT", strategy, 1);
+  INFO("GC2CL_SORT=" << strategy);
   std::vector<std::int32_t> in(1000);
   for (std::size_t k = 0; k < in.size(); ++k) in[k] = static_cast<std::int32_t>((k * 37) % 101) - 50;
   const int dims[2] = {1, 1000};

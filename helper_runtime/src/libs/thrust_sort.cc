@@ -1,10 +1,16 @@
-// gc2cl::thrust_utils::sort_lines_with_index (gc2cl_thrust.h): GPU Coder's Thrust sort-with-index
-// on OpenCL over Boost.Compute. A segmented stable sort from two global stable sorts: every
-// element by value (carrying its position), then by line (stable, so each line stays sorted);
-// one scatter kernel writes the keys and 1-based indices back in the array's layout.
+// gc2cl::thrust_utils::sort_lines_with_index (gc2cl_thrust.h): GPU Coder's Thrust sort-with-index.
+// On a GPU or accelerator, over Boost.Compute: a segmented stable sort from two global stable
+// sorts (every element by value, carrying its position; then by line, stable, so each line stays
+// sorted) and one scatter kernel that writes keys and 1-based indices back in the array's layout.
+// On a CPU device (PoCL), a host round trip, measured faster there. Both in MATLAB's order.
 #include "gc2cl_thrust.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <numeric>
 #include <string>
+#include <vector>
 
 #include "error_state.h"
 #include "gc2cl_library_detail.h"
@@ -16,6 +22,7 @@
 #include <boost/compute/algorithm/iota.hpp>
 #include <boost/compute/algorithm/stable_sort_by_key.hpp>
 #include <boost/compute/algorithm/transform.hpp>
+#include <boost/compute/closure.hpp>
 #include <boost/compute/command_queue.hpp>
 #include <boost/compute/container/vector.hpp>
 #include <boost/compute/function.hpp>
@@ -23,6 +30,7 @@
 #include <boost/compute/kernel.hpp>
 #include <boost/compute/program.hpp>
 #include <boost/compute/type_traits/type_name.hpp>
+#include <boost/compute/utility/program_cache.hpp>
 #endif
 
 namespace gc2cl {
@@ -82,16 +90,18 @@ void sort_impl(cl_command_queue raw_queue, const DeviceRange& keys_at, const Dev
   bc::function<bool(T, T)> less =
       bc::make_function_from_source<bool(T, T)>("gc2cl_sort_less", less_source<T>(descending));
   bc::stable_sort_by_key(sorted.begin(), sorted.end(), perm.begin(), less, q);
-  // 2: by line, stable, so that each line keeps its sorted order.
-  const std::string line_of = "inline int gc2cl_line_of(int p) { return (p / " + std::to_string(len * inner) +
-                              ") * " + std::to_string(inner) + " + p % " + std::to_string(inner) + "; }";
-  bc::function<int(int)> to_line = bc::make_function_from_source<int(int)>("gc2cl_line_of", line_of);
+  // 2: by line, stable, so that each line keeps its sorted order. The shape is a kernel argument
+  // (a closure), so that a new shape builds nothing.
+  const cl_int line_elems = static_cast<cl_int>(len * inner), line_inner = static_cast<cl_int>(inner);
+  BOOST_COMPUTE_CLOSURE(int, to_line, (int p), (line_elems, line_inner),
+                        { return (p / line_elems) * line_inner + p % line_inner; });
   bc::transform(perm.begin(), perm.end(), line.begin(), to_line, q);
   bc::stable_sort_by_key(line.begin(), line.end(), perm.begin(), q);
-  // 3: keys and 1-based indices back in the array's layout.
-  std::string options = "-cl-std=CL1.2 -DT=" + std::string(bc::type_name<T>());
-  options += " -DGC2CL_FP64";  // the index is double, whatever the keys
-  bc::program program = bc::program::build_with_source(k_scatter_source, context, options);
+  // 3: keys and 1-based indices back in the array's layout; the program built once per context
+  // and key type (Boost.Compute's program cache).
+  const std::string options = "-cl-std=CL1.2 -DGC2CL_FP64 -DT=" + std::string(bc::type_name<T>());
+  bc::program program = bc::program_cache::get_global_cache(context)->get_or_build(
+      "gc2cl_sort_scatter", options, k_scatter_source, context);
   bc::kernel scatter(program, "gc2cl_sort_scatter");
   const cl_ulong k0_arg = k0, i0_arg = index_at.offset / sizeof(double);
   const cl_long inner_arg = inner, len_arg = len, n_arg = static_cast<cl_long>(n);
@@ -117,6 +127,68 @@ bool sort_any(Elem e, cl_command_queue q, const DeviceRange& k, const DeviceRang
   return false;
 }
 #endif
+
+// The host round trip: read the keys, std::stable_sort each line in MATLAB's order, write keys and
+// indices back. Measured faster than Boost.Compute's sort on PoCL's CPU device (docs/performance.md),
+// where device memory is host memory anyway.
+template <class T>
+bool host_sort(LibraryCall& call, const DeviceRange& keys_at, const DeviceRange& index_at, std::int64_t inner,
+               std::int64_t len, std::int64_t outer, bool descending) {
+  const std::size_t n = static_cast<std::size_t>(inner * len * outer);
+  std::vector<T> keys(n), sorted(n);
+  std::vector<double> index(n);
+  if (!call.read(keys_at, keys.data(), n * sizeof(T))) return false;
+  std::vector<std::int64_t> order(static_cast<std::size_t>(len));
+  auto is_nan = [](T v) { return v != v; };
+  for (std::int64_t o = 0; o < outer; ++o)
+    for (std::int64_t i = 0; i < inner; ++i) {
+      const std::int64_t base = o * len * inner + i;
+      auto at = [&](std::int64_t k) { return keys[static_cast<std::size_t>(base + k * inner)]; };
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
+        const T x = at(a), y = at(b);
+        return descending ? (is_nan(x) && !is_nan(y)) || x > y : (!is_nan(x) && is_nan(y)) || x < y;
+      });
+      for (std::int64_t k = 0; k < len; ++k) {
+        const std::size_t dest = static_cast<std::size_t>(base + k * inner);
+        sorted[dest] = at(order[static_cast<std::size_t>(k)]);
+        index[dest] = static_cast<double>(order[static_cast<std::size_t>(k)] + 1);
+      }
+    }
+  return call.write(keys_at, sorted.data(), n * sizeof(T)) && call.write(index_at, index.data(), n * sizeof(double));
+}
+
+bool host_sort_any(Elem e, LibraryCall& call, const DeviceRange& k, const DeviceRange& i, std::int64_t inner,
+                   std::int64_t len, std::int64_t outer, bool descending) {
+  switch (e) {
+    case Elem::F64: return host_sort<double>(call, k, i, inner, len, outer, descending);
+    case Elem::F32: return host_sort<float>(call, k, i, inner, len, outer, descending);
+    case Elem::I8: return host_sort<std::int8_t>(call, k, i, inner, len, outer, descending);
+    case Elem::U8: return host_sort<std::uint8_t>(call, k, i, inner, len, outer, descending);
+    case Elem::I16: return host_sort<std::int16_t>(call, k, i, inner, len, outer, descending);
+    case Elem::U16: return host_sort<std::uint16_t>(call, k, i, inner, len, outer, descending);
+    case Elem::I32: return host_sort<std::int32_t>(call, k, i, inner, len, outer, descending);
+    case Elem::U32: return host_sort<std::uint32_t>(call, k, i, inner, len, outer, descending);
+    case Elem::I64: return host_sort<std::int64_t>(call, k, i, inner, len, outer, descending);
+    case Elem::U64: return host_sort<std::uint64_t>(call, k, i, inner, len, outer, descending);
+  }
+  return false;
+}
+
+// Boost.Compute on devices other than CPUs, the host round trip on a CPU device (measured);
+// GC2CL_SORT=boost or =host forces one.
+bool sort_on_host(cl_command_queue queue) {
+  if (const char* v = std::getenv("GC2CL_SORT")) {
+    if (std::strcmp(v, "host") == 0) return true;
+    if (std::strcmp(v, "boost") == 0) return false;
+  }
+  cl_device_id device = nullptr;
+  cl_device_type type = 0;
+  if (clGetCommandQueueInfo(queue, CL_QUEUE_DEVICE, sizeof device, &device, nullptr) != CL_SUCCESS ||
+      clGetDeviceInfo(device, CL_DEVICE_TYPE, sizeof type, &type, nullptr) != CL_SUCCESS)
+    return true;
+  return (type & CL_DEVICE_TYPE_CPU) != 0;
+}
 
 std::size_t elem_bytes(Elem e) {
   switch (e) {
@@ -147,6 +219,10 @@ void sort_lines_with_index(void* keys, Elem elem, double* index, std::int64_t in
     return failed(library_error_detail());
   if (k.offset % elem_bytes(elem) != 0 || i.offset % sizeof(double) != 0)
     return failed("an array is not aligned to its element size");
+  if (sort_on_host(*call.queue())) {
+    if (!host_sort_any(elem, call, k, i, inner, len, outer, descending)) failed(library_error_detail());
+    return;
+  }
 #ifdef GC2CL_HAVE_BOOST_COMPUTE
   try {
     sort_any(elem, *call.queue(), k, i, inner, len, outer, descending);
