@@ -204,11 +204,12 @@ if(frenet_have_translated)
   # kernel 1 one group, fewer than the sub-devices), 26,000 an odd 51, which is not padded.
   foreach(candidates 4000 26000)
     set(name frenet_diff_translated_2clusters_closed_${candidates})
-    # Skipped where the CPU device cannot be split in two (fewer than 2 cores).
+    # Skipped where the CPU device cannot be split in two (fewer than 2 cores); in CI, where a
+    # device is required, a skip fails.
     add_test(NAME ${name} COMMAND sh -c "[ $(nproc) -ge 2 ] || exit ${GC2CL_SKIP_RETURN_CODE}; exec \"$0\" translated ${candidates} 45 closed"
                                 $<TARGET_FILE:frenet_diff>)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "GC2CL_CLUSTERS=2"
-                                            SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE}
+                                            SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE}
                                             LABELS "frenet;differential")
   endforeach()
 else()

@@ -10,7 +10,7 @@ packages=(
   libre2-dev libyaml-cpp-dev nlohmann-json3-dev catch2 libcli11-dev
   ocl-icd-opencl-dev opencl-headers pocl-opencl-icd clinfo
   clang libclang-rt-14-dev
-  python3 python3-pyopencl patch patchutils gnuplot-nox chromium valgrind
+  python3 python3-pyopencl python3-yaml patch patchutils gnuplot-nox chromium valgrind
   libclblast-dev libclfft-dev liblapacke-dev libfftw3-dev libvkfft-dev
   libboost-dev
 )

@@ -2,6 +2,10 @@
 // (GC2CL_WAIT), program binaries (save, GC2CL_PROGRAM_BINARY, GC2CL_SAVE_BINARY), profiling.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+#include <string>
+#include <thread>
+
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -11,6 +15,21 @@
 #include "opencl_helper.h"
 #include "test_env.h"
 #include "test_kernel_types.h"
+
+namespace {
+
+// A device that cannot be split: a warning where that is this machine's limit (one core), a
+// failure where CI requires the device (GC2CL_REQUIRE_DEVICE=1 and two or more cores, as PoCL's
+// CPU device then splits).
+void split_unavailable() {
+  const char* required = std::getenv("GC2CL_REQUIRE_DEVICE");
+  if (required != nullptr && std::string(required) == "1" && std::thread::hardware_concurrency() >= 2) {
+    FAIL("device cannot be split into 2 sub-devices: " << gc2cl::last_error_detail());
+  }
+  WARN("device cannot be split into 2 sub-devices: " << gc2cl::last_error_detail());
+}
+
+}  // namespace
 
 namespace {
 
@@ -155,7 +174,7 @@ TEST_CASE("GC2CL_CLUSTERS=2 spreads launches over two sub-devices with identical
     gc2cl::RuntimeInfo info;
     const cudaError_t e = gc2cl::runtime_info(&info);
     if (e == cudaErrorNotSupported) {
-      WARN("device cannot be split into 2 sub-devices: " << gc2cl::last_error_detail());
+      split_unavailable();
       return;
     }
     REQUIRE(e == cudaSuccess);
@@ -172,7 +191,7 @@ TEST_CASE("GC2CL_CLUSTERS=2 spreads launches over two sub-devices with identical
 TEST_CASE("GC2CL_CLUSTERS=2 interleaves blocks over the sub-devices", "[cl][clusters]") {
   ScopedEnv env({{"GC2CL_CLUSTERS", "2"}});
   if (gc2cl::initialize() == cudaErrorNotSupported) {
-    WARN("device cannot be split into 2 sub-devices: " << gc2cl::last_error_detail());
+    split_unavailable();
     return;
   }
   // Block b runs on sub-device b % 2, so costly neighbouring blocks (GPU Coder orders threads by

@@ -41,6 +41,8 @@ eco_script_test(review_browser $<TARGET_FILE:review_render> ${eco_work}/browser)
 eco_script_test(sarif_schema $<TARGET_FILE:review_render> ${eco_work}/sarif)
 eco_script_test(cmake_package ${CMAKE_BINARY_DIR} ${eco_work}/package
                 ${PROJECT_SOURCE_DIR}/examples/cmake_project)
+# Its run needs the OpenCL device: in CI (GC2CL_REQUIRE_DEVICE=1) a skip is a failure.
+set_tests_properties(ecosystem:cmake_package PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 
 # The gc2cl binary is engine/main.cc's target; until it exists the script tests that need it skip.
 if(TARGET gc2cl)

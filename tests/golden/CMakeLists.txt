@@ -70,10 +70,9 @@ set_tests_properties(packing-layout-host-vs-device PROPERTIES SKIP_RETURN_CODE $
 # docs/supported-constructs.md is generated from the rules' status fields: it must be current.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
+  # tools/setup.sh installs PyYAML (python3-yaml): without it the check fails, it never skips.
   add_test(NAME supported-constructs-table-fresh
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/gen-supported-table --check)
-  set_tests_properties(supported-constructs-table-fresh PROPERTIES
-                       SKIP_RETURN_CODE ${GC2CL_SKIP_RETURN_CODE})
 endif()
 
 # Cases with a run_main.cc also run: the expected .cpp linked with the helper runtime, the expected

@@ -3,11 +3,11 @@
 #   - two runs (one second apart, with a different TZ, locale, HOME and umask: a stand-in for
 #     "another machine"),
 #   - two out-dir paths of different depth and two working folders,
-#   - --jobs 1 and --jobs 3, when the CLI offers --jobs (a skip is printed otherwise);
+#   - --jobs 1 and --jobs 3;
 # no emitted file holds an absolute path of the run or a date/time the input does not hold;
 # and translating gc2cl's own output is refused (E023, exit 2), also from a copy moved elsewhere.
 # Inputs: the small bad-input export with its ruleset, and frenet_case/gpucoder_export with the
-# built-in ruleset when it exists.
+# built-in ruleset.
 # Usage: determinism.sh --gc2cl PATH --source-root DIR
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -27,10 +27,6 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/gc2cl-determinism.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 failures=0
 fail() { echo "FAIL determinism: $*"; failures=$((failures + 1)); }
-
-has_jobs=0
-help_text=$("$gc2cl" translate --help 2>&1 || true)   # exits 1 (usage): no pipe, pipefail is on
-if grep -q -- '--jobs' <<< "$help_text"; then has_jobs=1; fi
 
 # run NAME CWD OUT [extra args...]: one translation, stderr kept; fails the test on a non-0/3 exit.
 run() {
@@ -64,13 +60,10 @@ check_inputs() {
   same_tree "$base/a/out" "$base/deeper/path/to/b/out" "outputs of two runs in two out-dirs"
   cmp -s "$tmp/a.stderr" <(sed "s#$base/deeper/path/to/b/out#$base/a/out#g" "$tmp/b.stderr") ||
     echo "note: $label: stderr differs between runs only by paths it names (allowed)"
-  if [ "$has_jobs" = 1 ]; then
-    run j1 "$base/cwd1" "$base/j1/out" --jobs 1 && run j3 "$base/cwd1" "$base/j3/out" --jobs 3 &&
-      same_tree "$base/j1/out" "$base/j3/out" "outputs of --jobs 1 and --jobs 3" &&
-      same_tree "$base/a/out" "$base/j1/out" "outputs with and without --jobs"
-  else
-    echo "SKIP determinism: $label: gc2cl translate offers no --jobs"
-  fi
+  run j1 "$base/cwd1" "$base/j1/out" --jobs 1 && run j3 "$base/cwd1" "$base/j3/out" --jobs 3 &&
+    same_tree "$base/j1/out" "$base/j3/out" "outputs of --jobs 1 and --jobs 3" &&
+    same_tree "$base/a/out" "$base/j1/out" "outputs with and without --jobs" ||
+    fail "$label: --jobs runs failed or differ"
   # No absolute path of this run in any emitted file: the temp folder, the cwd, the export, the
   # source checkout (build files may name helper_runtime relative to a configured variable instead).
   for needle in "$tmp" "$export_dir" "$HOME"; do
@@ -112,11 +105,7 @@ check_inputs() {
 cp -R "$here/ruleset" "$tmp/ruleset"
 cp -R "$here/targets" "$tmp/targets"
 check_inputs small "$here/export_ok" --ruleset "$tmp/ruleset"
-if [ -d "$root/frenet_case/gpucoder_export" ]; then
-  check_inputs frenet "$root/frenet_case/gpucoder_export"
-else
-  echo "SKIP determinism: frenet_case/gpucoder_export does not exist"
-fi
+check_inputs frenet "$root/frenet_case/gpucoder_export"
 
 if [ "$failures" -gt 0 ]; then echo "determinism: $failures failure(s)"; exit 1; fi
 echo "PASS determinism"

@@ -23,6 +23,7 @@ int main() {
   int bad = 0;
   for (int i = 0; i < 1024; ++i)
     if (out[i] != table[idx[i]] * steps[i & 3]) ++bad;
-  std::printf("lut: %d of 1024 wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("lut: %d of 1024 wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

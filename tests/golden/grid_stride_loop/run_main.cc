@@ -26,6 +26,7 @@ int main() {
     if (i >= n) continue;  // untouched by the kernel, but the copy back brings the device's bytes
     if (b[i] != want) ++bad;
   }
-  std::printf("stride: %d of %d wrong (last error: %s)\n", bad, n, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("stride: %d of %d wrong (last error: %s)\n", bad, n, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

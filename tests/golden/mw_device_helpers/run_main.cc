@@ -37,6 +37,7 @@ int main() {
   signs(x, f, sx, sf);
   int bad = 0;
   for (int k = 0; k < 33; ++k) bad += !same_sign(sx[k], x[k]) + !same_sign(sf[k], f[k]);
-  std::printf("mwGpuSign: %d of 66 wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("mwGpuSign: %d of 66 wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

@@ -22,7 +22,8 @@ int main() {
     const real_T want = v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v);
     if (y[k] != want) ++bad;
   }
+  const cudaError_t last = cudaGetLastError();
   std::printf("namespaced helpers: %d of 45 wrong (last error: %s)\n", bad,
-              cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+              cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

@@ -23,6 +23,7 @@ int main() {
                                static_cast<real32_T>(x[k]) * 2.0F))) + static_cast<int32_T>(x[k]);
     if (b[k] != want_b || c[k] != want_c) ++bad;
   }
-  std::printf("nested casts: %d of 37 wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("nested casts: %d of 37 wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

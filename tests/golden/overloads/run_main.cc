@@ -24,6 +24,7 @@ int main() {
     if (c[i] != (a[i] < 1.0F ? a[i] : 1.0F)) ++bad;
     if (d[i] != (b[i] < 7 ? b[i] : 7)) ++bad;
   }
-  std::printf("stencilk: %d wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("stencilk: %d wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

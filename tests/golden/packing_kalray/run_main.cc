@@ -22,6 +22,7 @@ int main() {
     if (v < -1.0) v = -1.0;             // clampOn, lo = -1
     if (y[i] != v) ++bad;
   }
-  std::printf("mixed: %d of 512 wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("mixed: %d of 512 wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

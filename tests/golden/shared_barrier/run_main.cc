@@ -26,6 +26,7 @@ int main() {
     const real32_T want = (left + in[gx] + right) / 3.0F;
     if (out[gx] != want) ++bad;
   }
-  std::printf("stencil: %d of 4096 wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("stencil: %d of 4096 wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

@@ -30,6 +30,8 @@ int main() {
     const real_T want = pose.Position[j] * RT_HALF_PI + pose.Stamp / RT_LN_10;
     if (std::fabs(angles[j] - want) > 1e-15 * std::fabs(want)) ++bad;
   }
-  std::printf("closure: %d of 39 wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 && cudaGetLastError() == cudaSuccess ? 0 : 1;
+  // cudaGetLastError clears the error: read it once.
+  const cudaError_t last = cudaGetLastError();
+  std::printf("closure: %d of 39 wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }

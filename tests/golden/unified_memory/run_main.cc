@@ -19,6 +19,7 @@ int main() {
   int bad = 0;
   for (int k = 0; k < 300; ++k)
     if (y[k] != x[k] * x[k] - 1.0 + static_cast<real_T>(k)) ++bad;
-  std::printf("unified memory: %d of 300 wrong (last error: %s)\n", bad, cudaGetErrorName(cudaGetLastError()));
-  return bad == 0 ? 0 : 1;
+  const cudaError_t last = cudaGetLastError();
+  std::printf("unified memory: %d of 300 wrong (last error: %s)\n", bad, cudaGetErrorName(last));
+  return bad == 0 && last == cudaSuccess ? 0 : 1;
 }
