@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <set>
 
 #include "translate/code_search.h"
@@ -21,12 +24,33 @@ bool fits_a_lane(const std::string& type) {
   return k_scalars.count(type) != 0;
 }
 
-bool names_are(const Function& f, std::initializer_list<const char*> names) {
-  if (f.params.size() != names.size()) return false;
+// The parameters are `names`, each with the same prefix: "" for GPU Coder's MATLAB functions,
+// the chart's ("c5_") in the copies Stateflow emits (c5_threadGroupReduction(c5_val, ...)).
+bool names_are(const Function& f, std::initializer_list<const char*> names, std::string* prefix) {
+  if (f.params.size() != names.size() || names.size() == 0) return false;
+  const std::string first = *names.begin();
+  const std::string& got = f.params[0].name;
+  if (got.size() < first.size() || got.compare(got.size() - first.size(), first.size(), first) != 0)
+    return false;
+  *prefix = got.substr(0, got.size() - first.size());
   std::size_t i = 0;
   for (const char* n : names)
-    if (f.params[i].name != n || f.params[i++].pointer_depth != 0) return false;
+    if (f.params[i].name != *prefix + n || f.params[i++].pointer_depth != 0) return false;
   return true;
+}
+
+// The names GPU Coder's reduction helpers use for their parameters and locals; a chart's copy
+// spells each with the chart's prefix.
+const char* const k_helper_names[] = {"val", "lane", "mask", "other", "offset", "activeSize",
+                                      "numActiveWarps", "shared", "thBlkId", "widx"};
+
+// `text` (a template's pattern or a generated body) with those names spelled with `prefix`.
+std::string with_prefix(const std::string& text, const std::string& prefix) {
+  if (prefix.empty()) return text;
+  std::string out = text;
+  for (const char* n : k_helper_names)
+    RE2::GlobalReplace(&out, RE2(std::string("\\b") + n + "\\b"), prefix + n);
+  return out;
 }
 
 // The body as one line with single spaces (the code view has comments and strings blanked).
@@ -34,27 +58,37 @@ std::string flat_body(const std::string& code, const Function& f) {
   return normalise_space(code.substr(f.body.begin, f.body.size()));
 }
 
+// A template's pattern with its names spelled with `prefix`, compiled once per prefix.
+const RE2& prefixed(const std::string& pattern, const std::string& prefix) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::string>, std::unique_ptr<RE2>> compiled;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<RE2>& re = compiled[{pattern, prefix}];
+  if (!re) re = std::make_unique<RE2>(with_prefix(pattern, prefix));
+  return *re;
+}
+
 // GPU Coder's threadGroupReduction, all releases seen: a halving tree over the mask's lanes.
-const RE2& thread_group_template() {
-  static const RE2 re(
+const RE2& thread_group_template(const std::string& prefix) {
+  static const std::string re(
       R"(\{ (?:[A-Za-z_][\w ]*? (?:activeSize|offset|other); )*activeSize = __popc\(mask\); )"
       R"(offset = \(activeSize \+ 1U\) / 2U; while \(activeSize > 1U\) \{ )"
       R"((?:[A-Za-z_][\w ]*? other; )?other = (?:(\w+)\(val, offset, mask\)|__shfl_down_sync\(mask, val, offset\)); )"
       R"(if \(lane \+ offset < activeSize\) \{ (.+) \} activeSize = offset; )"
       R"(offset = \(offset \+ 1U\) / 2U; \} return val; \})");
-  return re;
+  return prefixed(re, prefix);
 }
 
 // GPU Coder's workGroupReduction: per-warp trees, partials in __shared__, warp 0's second tree.
-const RE2& work_group_template() {
-  static const RE2 re(
+const RE2& work_group_template(const std::string& prefix) {
+  static const std::string re(
       R"(\{ __shared__ [A-Za-z_][\w ]*? shared\[32\]; (?:[A-Za-z_][\w ]*? (?:lane|widx|thBlkId); )*)"
       R"(thBlkId = static_cast<[\w ]+>\(mwGetThreadIndexWithinBlock\(\)\); lane = thBlkId % warpSize; )"
       R"((?:widx = thBlkId / warpSize|thBlkId /= warpSize); val = (\w+)\(val, lane, mask\); )"
       R"(if \(lane == 0U\) \{ shared\[(?:widx|thBlkId)\] = val; \} __syncthreads\(\); )"
       R"(mask = __ballot_sync\(MAX_uint32_T, lane < numActiveWarps\); val = shared\[lane\]; )"
       R"(if \((?:widx|thBlkId) == 0U\) \{ val = (\w+)\(val, lane, mask\); \} return val; \})");
-  return re;
+  return prefixed(re, prefix);
 }
 
 std::string thread_group_body(const std::string& type, const std::string& combine) {
@@ -214,24 +248,27 @@ WarpReductions::WarpReductions(const std::string& code_view, const Structure& st
     const Function& f = structure.functions[static_cast<std::size_t>(fi)];
     const std::string body = flat_body(m_code, f);
     Seen s{fi, f.name, {}, "", false, "", ""};
-    std::string shuffle, combine, tree1, tree2;
-    if (names_are(f, {"val", "lane", "mask"}) && fits_a_lane(f.return_type) &&
-        RE2::FullMatch(body, thread_group_template(), &shuffle, &combine)) {
+    std::string shuffle, combine, tree1, tree2, prefix;
+    if (names_are(f, {"val", "lane", "mask"}, &prefix) && fits_a_lane(f.return_type) &&
+        RE2::FullMatch(body, thread_group_template(prefix), &shuffle, &combine)) {
       s.recognised = true;
       s.shuffle = shuffle;
       s.helper.kind = WarpHelperKind::ThreadGroup;
       s.helper.extra_params = ", __local ulong *gc2cl_lanes";
       s.helper.call_args = ", gc2cl_lanes";
+      // The combine is the chart's own text: the generated body spells its names as the chart does.
       s.body = thread_group_body(f.return_type, combine);
-    } else if (names_are(f, {"val", "mask", "numActiveWarps"}) && fits_a_lane(f.return_type) &&
-               RE2::FullMatch(body, work_group_template(), &tree1, &tree2) && tree1 == tree2) {
+      if (!prefix.empty()) s.body = with_prefix(thread_group_body(f.return_type, "\x01"), prefix);
+      if (!prefix.empty()) s.body.replace(s.body.find('\x01'), 1, combine);
+    } else if (names_are(f, {"val", "mask", "numActiveWarps"}, &prefix) && fits_a_lane(f.return_type) &&
+               RE2::FullMatch(body, work_group_template(prefix), &tree1, &tree2) && tree1 == tree2) {
       s.recognised = true;
       s.tree = tree1;
       s.helper.kind = WarpHelperKind::WorkGroup;
       s.helper.extra_params =
           ", __local ulong *gc2cl_partials, __local ulong *gc2cl_lanes, __local uint *gc2cl_votes";
       s.helper.call_args = ", gc2cl_partials, gc2cl_lanes, gc2cl_votes";
-      s.body = work_group_body(f.return_type, tree1);
+      s.body = with_prefix(work_group_body(f.return_type, tree1), prefix);
     } else if (f.params.size() == 3 && calls_function(m_code, f.body, "__shfl_down_sync") &&
                body.find("__shfl_up") == std::string::npos &&
                body.find("__shfl_xor") == std::string::npos &&

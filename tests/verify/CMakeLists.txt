@@ -127,6 +127,9 @@ gc2cl_verify_golden(device_pointer_params    4/4   1/1      4)
 gc2cl_verify_test(golden:warp_reduction
   "run 1 \\(zeros, seed 1\\): not compared: gc2cl reference: integer division by zero in the export's host code.*run 3 \\(signed, seed 1\\): pass.*1/1 entry points pass, 3/4 runs; kernels exercised 2/2 \\(100%\\); [1-9][0-9][0-9][0-9][0-9]+ values compared.*exit=0"
   ${golden}/warp_reduction/input --include ${golden}/common)
+# Stateflow's copies of the reduction helpers (c5_workGroupReduction, every parameter and local
+# spelled with the chart's prefix, the __shared__ partials inside the helper): 12 block sums.
+gc2cl_verify_golden(warp_reduction_chart     4/4   1/1      2)
 gc2cl_verify_test(golden:warp_primitives
   "run 1 \\(zeros, seed 1\\): not compared: gc2cl reference: integer division by zero in the export's host code.*run 3 \\(signed, seed 1\\): not compared: launched no kernel of the export.*1/1 entry points pass, 2/4 runs; kernels exercised 1/1 \\(100%\\); [1-9][0-9][0-9][0-9][0-9]+ values compared.*exit=0"
   ${golden}/warp_primitives/input --include ${golden}/common)
