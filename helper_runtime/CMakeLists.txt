@@ -152,7 +152,10 @@ if(TARGET gc2cl_engine)
     "GC2CL_LIBRARY_EMULATIONS=\"${emulations}$<TARGET_FILE:gc2cl_library_bridge>\"")
 endif()
 
-add_subdirectory(bench)
+# Benchmarks belong to gc2cl's own build, not to an out-dir project that builds the runtime.
+if(PROJECT_NAME STREQUAL "gc2cl")
+  add_subdirectory(bench)
+endif()
 if(GC2CL_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(reference/tests)

@@ -97,7 +97,8 @@ std::string cmake_file(const Parts& p, const TargetProfile& target, const std::s
   s += "    if(NOT COMMAND gc2cl_warnings)\n";
   s += "      function(gc2cl_warnings target)\n      endfunction()\n";
   s += "    endif()\n";
-  s += "    add_subdirectory(\"${GC2CL_ROOT}/helper_runtime\" gc2cl_helper_runtime)\n";
+  // EXCLUDE_FROM_ALL: only the runtime libraries the export links are built.
+  s += "    add_subdirectory(\"${GC2CL_ROOT}/helper_runtime\" gc2cl_helper_runtime EXCLUDE_FROM_ALL)\n";
   s += "  else()\n";
   s += "    find_package(gc2cl CONFIG REQUIRED HINTS \"${GC2CL_ROOT}\")\n";
   s += "  endif()\n";
