@@ -1,13 +1,6 @@
 #include "pipeline/build_check.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <algorithm>
 #include <filesystem>
 
@@ -17,8 +10,6 @@
 #ifndef GC2CL_SOURCE_ROOT
 #define GC2CL_SOURCE_ROOT "."
 #endif
-
-extern char** environ;
 
 namespace gc2cl {
 
@@ -153,7 +144,9 @@ std::vector<CompilerMessage> parse_compiler_messages(const std::string& output) 
     const std::string line = output.substr(pos, nl - pos);
     pos = nl + 1;
     // FILE:LINE:COL: SEVERITY: MESSAGE, FILE may hold ':' only before the last two numbers.
-    static const char* const k_kinds[] = {"fatal error", "error", "warning", "note"};
+    // GCC reports its own crash as "internal compiler error".
+    static const char* const k_kinds[] = {"internal compiler error", "fatal error", "error",
+                                          "warning", "note"};
     for (const char* kind : k_kinds) {
       const std::string marker = std::string(": ") + kind + ": ";
       const std::size_t m = line.find(marker);
@@ -184,54 +177,6 @@ std::vector<CompilerMessage> parse_compiler_messages(const std::string& output) 
     }
   }
   return out;
-}
-
-ProcessResult run_process(const std::vector<std::string>& argv) {
-  ProcessResult r;
-  if (argv.empty()) return r;
-  int fds[2];
-  if (pipe(fds) != 0) return r;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  // Messages in the C locale: plain quotes, the same bytes on every machine.
-  std::vector<std::string> env_strings;
-  for (char** e = environ; *e != nullptr; ++e) {
-    if (std::strncmp(*e, "LC_ALL=", 7) != 0 && std::strncmp(*e, "LANGUAGE=", 9) != 0) {
-      env_strings.emplace_back(*e);
-    }
-  }
-  env_strings.emplace_back("LC_ALL=C");
-  std::vector<char*> env;
-  for (std::string& e : env_strings) env.push_back(e.data());
-  env.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), env.data());
-  posix_spawn_file_actions_destroy(&actions);
-  close(fds[1]);
-  if (rc != 0) {
-    close(fds[0]);
-    return r;
-  }
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = read(fds[0], buf, sizeof buf);
-    if (n > 0) r.output.append(buf, static_cast<std::size_t>(n));
-    else if (n == 0 || errno != EINTR) break;
-  }
-  close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  r.ran = !(WIFEXITED(status) && WEXITSTATUS(status) == 127);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
 }
 
 LineMap::LineMap(const Document& doc) : m_source(doc.original().path()), m_doc(doc) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "diagnostic.h"
+#include "pipeline/run_process.h"
 #include "rules/document.h"
 
 namespace gc2cl {
@@ -73,15 +74,6 @@ std::vector<CompilerMessage> parse_compiler_messages(const std::string& output);
 // An OpenCL build log made deterministic and parseable: the ICD's temporary file names become
 // `cl_name`, PoCL's "error: FILE:L:C: MESSAGE" becomes "FILE:L:C: error: MESSAGE".
 std::string normalize_build_log(const std::string& log, const std::string& cl_name);
-
-// Runs `argv` (argv[0] looked up in PATH), capturing stdout and stderr. `ran` false: it could not
-// be started (no compiler). Returns the exit status (0 = success).
-struct ProcessResult {
-  bool ran = false;
-  int status = -1;
-  std::string output;
-};
-ProcessResult run_process(const std::vector<std::string>& argv);
 
 // Output line -> original source position, made from a document before its text is handed on.
 class LineMap {

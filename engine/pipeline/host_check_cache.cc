@@ -307,7 +307,7 @@ HostCheckResult HostCheckCache::check(const std::vector<std::string>& argv,
   std::vector<std::string> with_deps = run;
   with_deps.insert(with_deps.end(), {"-MD", "-MF", depfile});
   r.process = run_process(with_deps);
-  if (!r.process.ran) return r;
+  if (!r.process.ran || r.process.signal != 0 || r.process.timed_out) return r;  // not cached
   std::string deps;
   if (!read_file(depfile, &deps)) {
     std::vector<std::string> list = run;

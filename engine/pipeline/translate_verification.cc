@@ -11,6 +11,7 @@
 #include "pipeline/device_identity.h"
 #include "pipeline/host_check_cache.h"
 #include "pipeline/host_pch.h"
+#include "pipeline/verify_outputs.h"
 #include "rules/error_codes.h"
 
 namespace gc2cl {
@@ -138,6 +139,9 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
         const HostCheckResult r = host_cache->check(argv, pch_args, tmp, tmp + "/" + cpp_rel);
         if (r.cached) ++hits->cpp;
         *output = r.process.output;
+        if (const std::string why = abnormal_end(r.process, "the C++ compiler"); !why.empty()) {
+          *output = k_compiler_ended + why + "\n" + *output;
+        }
         return r.process.ran && r.process.status == 0;
       };
     }

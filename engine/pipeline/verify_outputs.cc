@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "pipeline/sdk_headers.h"
@@ -20,7 +21,8 @@ std::string first_line_of(const std::string& text) {
 }
 
 bool is_error_message(const CompilerMessage& m) {
-  return m.severity == "error" || m.severity == "fatal error";
+  return m.severity == "error" || m.severity == "fatal error" ||
+         m.severity == "internal compiler error";
 }
 
 // A compiler message in an emitted file, charged to the original source line through `map`
@@ -143,6 +145,14 @@ void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, con
                         std::map<std::string, std::string>* sdk_needed) {
   std::string output;
   if (check.compile_cpp(cpp_rel, &output)) return;
+  if (output.compare(0, std::strlen(k_compiler_ended), k_compiler_ended) == 0) {
+    // Crashed or killed at the time limit: that, not a partial output, is the error.
+    diags->push_back(Diagnostic{codes::k_cpp_compile_failed, Severity::Error, cpp_rel, 0, 0, "",
+                                "C++ compile of " + cpp_rel + " fails: " +
+                                    first_line_of(output.substr(std::strlen(k_compiler_ended))),
+                                ""});
+    return;
+  }
   const std::string prefix = check.out_prefix.empty() ? "" : check.out_prefix + "/";
   const std::vector<CompilerMessage> messages = parse_compiler_messages(output);
   for (const CompilerMessage& m : messages) {

@@ -37,6 +37,10 @@ std::string verification_line(const VerificationTime& time, int jobs);
 void check_device_build(const BuildCheck& check, const std::string& cl_rel, Document* doc,
                         std::vector<KernelRecord>* kernels, std::vector<Diagnostic>* diags);
 
+// What compile_cpp's output starts with when the compiler crashed or ran past the time limit,
+// followed by that reason ("the C++ compiler crashed (signal 11, ...)").
+inline constexpr const char* k_compiler_ended = "gc2cl-compiler-ended: ";
+
 // Host half: compiles one emitted .cpp and charges its errors to the .cu lines. A TU stopped by
 // a missing MATLAB/SDK header is recorded in `sdk_needed` (SDK -> header) instead.
 void check_host_compile(const BuildCheck& check, const std::string& cpp_rel, const LineMap& map,
