@@ -76,7 +76,7 @@ bool ClDeviceCompiler::build(const std::string& text, const std::string& options
     return false;
   }
   // Some ICDs (PoCL) also print the compiler's summary ("3 warnings generated.") on stderr: the
-  // log below is what counts; `translate` filters those lines once per run (compiler_chatter.h).
+  // log below is what counts; the build worker's stderr is dropped (cl_worker_pool.h).
   err = a.cl->build_program(prog, 1, &a.device, options.c_str(), nullptr, nullptr);
   std::size_t size = 0;
   a.cl->build_info(prog, a.device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);

@@ -4,8 +4,6 @@
 // engine has no link dependency on OpenCL and a machine without it just skips the device check.
 #pragma once
 #include <memory>
-#include <mutex>
-#include <utility>
 #include <string>
 #include <vector>
 
@@ -42,23 +40,6 @@ class ClDeviceCompiler {
   std::string m_why;
   std::string m_device_name;
   std::string m_identity;
-};
-
-// A ClDeviceCompiler made on first use (from any thread): a run whose every build the
-// verification cache holds never starts the platform.
-class LazyDevice {
- public:
-  explicit LazyDevice(std::string selector = "") : m_selector(std::move(selector)) {}
-  void start() { get(); }
-  ClDeviceCompiler& get() {
-    std::call_once(m_once, [this] { m_device = std::make_unique<ClDeviceCompiler>(m_selector); });
-    return *m_device;
-  }
-
- private:
-  std::string m_selector;
-  std::once_flag m_once;
-  std::unique_ptr<ClDeviceCompiler> m_device;
 };
 
 // One "FILE:LINE:COL: error|warning: MESSAGE" line of a compiler's output (clang, gcc, PoCL).

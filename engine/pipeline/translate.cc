@@ -19,7 +19,6 @@
 #include "translate/external_helpers.h"
 #include "pipeline/inventory.h"
 #include "pipeline/out_dir.h"
-#include "pipeline/compiler_chatter.h"
 #include "pipeline/report_json.h"
 #include "pipeline/ruleset_cache.h"
 #include "pipeline/target_cache.h"
@@ -687,8 +686,6 @@ CommandResult run_translate(const TranslateOptions& options) {
   }
   Translation t;
   if (write_error.empty()) {
-    std::unique_ptr<CompilerChatterFilter> chatter;  // PoCL's "N warnings generated." lines
-    if (check.build_cl) chatter = std::make_unique<CompilerChatterFilter>();
     t = translate_export(options.export_dir, *loaded.ruleset, loaded.target,
                          !options.diff_path.empty(), sink, control);
   }

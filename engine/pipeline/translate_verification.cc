@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pipeline/cache_dir.h"
+#include "pipeline/cl_worker_pool.h"
 #include "pipeline/cl_includes.h"
 #include "pipeline/device_identity.h"
 #include "pipeline/host_check_cache.h"
@@ -25,7 +26,9 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
   const bool verify = options.check != TranslateOptions::Check::Off;
   const bool required = options.check == TranslateOptions::Check::Required;
   auto v = std::make_unique<TranslateVerification>();
-  auto device = std::make_shared<LazyDevice>(options.device);
+  // OpenCL builds run in worker processes: a compiler crash or hang fails one build, not gc2cl.
+  auto device = std::make_shared<ClWorkerPool>(cl_worker_argv(options.device), std::max(1, options.jobs),
+                                               build_timeout_seconds());
   v->cache = std::make_unique<VerifyCache>(gc2cl_cache_dir());
   const VerifyCache& verify_cache = *v->cache;
   auto hits = v->hits;
@@ -46,16 +49,15 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
     std::string identity =
         verify_cache.enabled() ? recorded_device_identity(verify_cache, options.device) : "";
     if (identity.empty()) {
-      device->start();
-      if (device->get().available() && verify_cache.enabled()) {
-        identity = record_device_identity(verify_cache, device->get().identity(), options.device);
+      if (device->available() && verify_cache.enabled()) {
+        identity = record_device_identity(verify_cache, device->identity(), options.device);
       }
-      if (device->get().selector_unmatched()) {
-        v->device_error = device->get().unavailable_reason();
+      if (device->selector_unmatched()) {
+        v->device_error = device->unavailable_reason();
         return v;
       }
     }
-    if (!identity.empty() || device->get().available()) {
+    if (!identity.empty() || device->available()) {
       std::vector<std::string> cl_dirs = {helper_runtime_dir("device")};
       std::string cl_options = "-cl-std=CL1.2 -I " + cl_dirs[0];
       for (const std::string& o : target.build_options) {
@@ -83,19 +85,20 @@ std::unique_ptr<TranslateVerification> make_translate_verification(const Transla
           ok = value->compare(0, 3, "ok\n") == 0;
           *log = value->substr(ok ? 3 : 5);
           ++hits->cl;
-        } else if (ClDeviceCompiler& d = device->get(); !d.available()) {
-          *log = "the OpenCL device could not be started: " + d.unavailable_reason();
         } else {
-          ok = d.build(text, build_options, log);
-          if (cacheable) verify_cache.store("cl", key, (ok ? "ok\n" : "fail\n") + *log);
+          // A crash or a timeout is this run's outcome, not the text's: never cached.
+          ClBuildOutcome built = device->build(text, build_options);
+          ok = built.ok;
+          *log = std::move(built.log);
+          if (cacheable && !built.abnormal) verify_cache.store("cl", key, (ok ? "ok\n" : "fail\n") + *log);
         }
         *log = normalize_build_log(*log, fs::path(cl_rel).filename().string());
         return ok;
       };
     } else {
       missing_platform = true;
-      check.no_device_reason = device->get().unavailable_reason();
-      skipped(flag + device->get().unavailable_reason() + ": the .cl files were not built, kernels are unverified",
+      check.no_device_reason = device->unavailable_reason();
+      skipped(flag + device->unavailable_reason() + ": the .cl files were not built, kernels are unverified",
               required ? Severity::Error : Severity::Warning);
     }
     const char* env_cxx = std::getenv("CXX");
