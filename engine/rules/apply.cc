@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
 
 #include <re2/re2.h>
@@ -16,6 +17,22 @@ namespace gc2cl {
 namespace {
 
 constexpr int k_max_passes = 32;
+
+// A document may grow to this many times its input (plus a floor for tiny inputs): a rule whose
+// replacement keeps matching, or that turns every byte into many, is stopped before it exhausts
+// memory. Real rulesets stay well under 2x.
+constexpr std::size_t k_max_growth = 32;
+constexpr std::size_t k_growth_floor = std::size_t{1} << 20;
+
+// The rule whose edits add the most bytes.
+std::string largest_grower(const std::vector<Edit>& edits) {
+  std::map<std::string, long long> growth;
+  for (const Edit& e : edits)
+    growth[e.rule] += static_cast<long long>(e.text.size()) - static_cast<long long>(e.span.size());
+  return std::max_element(growth.begin(), growth.end(),
+                          [](const auto& a, const auto& b) { return a.second < b.second; })
+      ->first;
+}
 
 // A view keeping the byte kinds a rule sees; everything else becomes a space (newlines kept).
 std::string build_view(const SourceText& text, unsigned sees) {
@@ -165,7 +182,9 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
   ApplyOutcome outcome;
   register_rules(hits);
   std::unique_ptr<Subject> subject;
-  for (std::size_t p = 0; p < m_phases.size(); ++p) {
+  const std::size_t max_size = k_max_growth * document.text().size() + k_growth_floor;
+  bool too_big = false;
+  for (std::size_t p = 0; p < m_phases.size() && !too_big; ++p) {
     const PhaseRules& phase = m_phases[p];
     std::vector<const CompiledRule*> active;
     for (const CompiledRule* rule : phase.rules) {
@@ -319,6 +338,24 @@ ApplyOutcome RuleEngine::apply(Document document, Scope scope, RuleHits* hits) c
         ++(*hits)[c.rule->id()];
         edits.push_back(Edit{c.span, c.text, c.rule->id()});
         last = &c;
+      }
+      std::size_t new_size = document.text().size();
+      for (const Edit& e : edits) new_size += e.text.size() - e.span.size();
+      if (!edits.empty() && new_size > max_size) {  // checked before the text is made
+        Diagnostic d;
+        d.code = codes::k_output_limit;
+        d.severity = Severity::Error;
+        d.rule = largest_grower(edits);
+        d.message = "makes the output larger than " + std::to_string(k_max_growth) +
+                    " times the input (" + std::to_string(new_size) + " bytes)";
+        d.hint = "a replacement must not multiply the text; a repeat rule's must not match again";
+        const auto at = std::find_if(edits.begin(), edits.end(),
+                                     [&](const Edit& e) { return e.rule == d.rule; });
+        locate(document, subject->text(), at->span.begin, &d);
+        outcome.diagnostics.push_back(std::move(d));
+        outcome.failed = true;
+        too_big = true;
+        break;
       }
       subject.reset();
       document = document.with_edits(edits);

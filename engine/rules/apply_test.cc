@@ -163,6 +163,24 @@ TEST_CASE("repeat rules reapply until nothing matches, and stop at 32 passes") {
   CHECK(out.diagnostics[0].rule == "c/grow");
 }
 
+TEST_CASE("a rule that multiplies the text is stopped at the size limit, named") {
+  // Doubling on every pass: 2^32 times the input long before the repeat limit.
+  auto twice = ruleset_from("rules:\n" + rule("c/double", "p", "\\ba\\b", "a a", "    repeat: true\n"),
+                            {"p"});
+  RuleHits hits;
+  ApplyOutcome out = RuleEngine(*twice).apply(doc_of("x = a;"), Scope::Device, &hits);
+  CHECK(out.failed);
+  REQUIRE(out.diagnostics.size() == 1);
+  CHECK(out.diagnostics[0].code == "GC2CL-E045");
+  CHECK(out.diagnostics[0].rule == "c/double");
+  CHECK(out.diagnostics[0].message.find("larger than 32 times the input") != std::string::npos);
+  // A big but bounded growth (one pass, 3x) is fine.
+  auto three = ruleset_from("rules:\n" + rule("c/three", "p", "\\bb\\b", "bbb", ""), {"p"});
+  out = RuleEngine(*three).apply(doc_of("b b b"), Scope::Device, &hits);
+  CHECK_FALSE(out.failed);
+  CHECK(out.document.text() == "bbb bbb bbb");
+}
+
 TEST_CASE("an unmapped value is an error at the hole") {
   auto rs = ruleset_from("rules:\n" + rule("d/axis", "p", "\\bthreadIdx\\.${a}", "lid(${a|dim})",
                                            "    maps: {dim: {x: \"0\"}}\n"),

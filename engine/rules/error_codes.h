@@ -40,6 +40,7 @@ inline constexpr const char* k_repeat_limit = "GC2CL-E041";
 inline constexpr const char* k_unmapped = "GC2CL-E042";
 inline constexpr const char* k_example_failed = "GC2CL-E043";
 inline constexpr const char* k_no_examples = "GC2CL-E044";
+inline constexpr const char* k_output_limit = "GC2CL-E045";  // a rule multiplies the text
 
 // translate --check (exit code 3).
 inline constexpr const char* k_cl_build_failed = "GC2CL-E060";     // an emitted .cl does not build
