@@ -13,7 +13,8 @@ foreach(case_file IN LISTS case_files)
   add_test(NAME bad_input:${case_name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh --gc2cl $<TARGET_FILE:gc2cl>
                    ${case_dir})
-  set_tests_properties(bad_input:${case_name} PROPERTIES LABELS "cli;bad_input" TIMEOUT 300)
+  set_tests_properties(bad_input:${case_name} PROPERTIES LABELS "cli;bad_input" TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
 endforeach()
 
 add_test(NAME bad_input:determinism

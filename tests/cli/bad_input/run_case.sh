@@ -23,9 +23,16 @@
 #   setup: SHELL                        run in the work folder before checksumming (repeatable)
 #   check: SHELL                        run in the work folder after gc2cl (repeatable)
 #   must: TEXT / must_not: TEXT         fixed strings searched for in stderr (repeatable)
+#   must_stdout: TEXT                   a fixed string searched for in stdout (the summary)
 #   ulimit_f: BLOCKS                    file-size limit for gc2cl (SIGXFSZ ignored: writes fail)
 #   run_as: nobody                      run gc2cl unprivileged, so that permissions apply
 #   timeout: SECONDS
+#   verify: default                     keep gc2cl's default verification (else --no-check is added),
+#                                       with a verification cache of the case's own
+#   env: NAME=VALUE                     set for gc2cl (repeatable), e.g. GC2CL_BUILD_TIMEOUT=2
+#   requires: opencl                    skipped (exit 77) without an OpenCL platform (ICD file)
+#   stderr: loose                       no stderr.txt/stdout.txt to match (timings, the machine's
+#                                       OpenCL platform): only must:/must_not: lines are checked
 # The work folder starts as a copy of CASE_DIR/files/ over a copy of the shared ruleset/
 # (tests/cli/bad_input/ruleset, a small stable ruleset, so the messages do not change with the
 # built-in rules), its targets/ and an `outside/` folder holding a marker file that must never reach OUT.
@@ -51,8 +58,8 @@ case_dir=$(cd "$case_dir" && pwd)
 name=$(basename "$case_dir")
 
 # --- read case.txt
-args="" export_ok=0 rc_want="" outcome="" ulimit_f="" run_as="" timeout_s=60
-setups=() checks=() musts=() must_nots=()
+args="" export_ok=0 rc_want="" outcome="" ulimit_f="" run_as="" timeout_s=60 verify="" loose=0 requires=""
+setups=() checks=() musts=() must_nots=() envs=() must_stdouts=()
 while IFS= read -r line || [ -n "$line" ]; do
   case "$line" in ''|'#'*) continue ;; esac
   key=${line%%:*}
@@ -67,15 +74,25 @@ while IFS= read -r line || [ -n "$line" ]; do
     check) checks+=("$value") ;;
     must) musts+=("$value") ;;
     must_not) must_nots+=("$value") ;;
+    must_stdout) must_stdouts+=("$value") ;;
     ulimit_f) ulimit_f=$value ;;
     run_as) run_as=$value ;;
     timeout) timeout_s=$value ;;
+    verify) verify=$value ;;
+    env) envs+=("$value") ;;
+    requires) requires=$value ;;
+    stderr) [ "$value" = loose ] && loose=1 ;;
     *) echo "$name: case.txt: unknown key '$key'" >&2; exit 2 ;;
   esac
 done < "$case_dir/case.txt"
 if [ -z "$args" ] || [ -z "$rc_want" ] || { [ "$outcome" != refused ] && [ "$outcome" != translated ]; }; then
   echo "$name: case.txt needs args:, rc: and outcome: refused|translated" >&2
   exit 2
+fi
+
+if [ "$requires" = opencl ] && ! ls "${OCL_ICD_VENDORS:-/etc/OpenCL/vendors}"/*.icd >/dev/null 2>&1; then
+  echo "SKIP $name: no OpenCL platform"
+  exit 77
 fi
 
 failures=()
@@ -124,14 +141,18 @@ before=$(manifest)
 read -r -a argv <<< "$args"
 # These cases pin input handling; verification (OpenCL builds, host compiles) has its own tests
 # (tests/cli/check_test.sh) and would depend on the machine's OpenCL platform here.
-if [ "${argv[0]}" = translate ] && [[ " $args " != *" --check "* ]]; then argv+=(--no-check); fi
+# `verify: default` cases are about hostile input to those compilers.
+if [ "${argv[0]}" = translate ] && [[ " $args " != *" --check "* ]] && [ "$verify" != default ]; then
+  argv+=(--no-check)
+fi
+[ "$verify" = default ] && envs+=("GC2CL_CACHE_DIR=$tmp/cache")
 runner=()
 [ "$run_as" = nobody ] && runner=(setpriv --reuid=65534 --regid=65534 --clear-groups)
 (
   cd "$work" || exit 125
   trap '' XFSZ
   [ -n "$ulimit_f" ] && ulimit -f "$ulimit_f"
-  exec timeout -s KILL "$timeout_s" "${runner[@]}" "$gc2cl" "${argv[@]}"
+  exec timeout -s KILL "$timeout_s" env "${envs[@]}" "${runner[@]}" "$gc2cl" "${argv[@]}"
 ) > "$stdout_file" 2> "$stderr_file"
 rc=$?
 
@@ -145,6 +166,9 @@ fi
 for m in "${musts[@]}"; do
   grep -qF -- "$m" "$stderr_file" || fail "stderr lacks: $m"
 done
+for m in "${must_stdouts[@]}"; do
+  grep -qF -- "$m" "$stdout_file" || fail "stdout lacks: $m"
+done
 for m in "${must_nots[@]}"; do
   grep -qF -- "$m" "$stderr_file" && fail "stderr must not contain: $m"
 done
@@ -152,10 +176,12 @@ if grep -qF GC2CL_OUTSIDE_MARKER "$stderr_file" "$stdout_file"; then
   fail "content from outside the export was printed"
 fi
 
-if [ "$accept" = 1 ]; then
+if [ "$accept" = 1 ] && [ "$loose" != 1 ]; then
   cp "$stderr_file" "$case_dir/stderr.txt"
   cp "$stdout_file" "$case_dir/stdout.txt"
   echo "$name: accepted stderr ($(wc -l < "$stderr_file") lines) and stdout ($(wc -l < "$stdout_file") lines)"
+elif [ "$loose" = 1 ]; then
+  :
 elif [ -f "$case_dir/stderr.txt" ]; then
   if ! cmp -s "$case_dir/stderr.txt" "$stderr_file"; then
     fail "stderr differs from stderr.txt:
@@ -164,7 +190,7 @@ $(diff -u --label expected --label actual "$case_dir/stderr.txt" "$stderr_file" 
 else
   fail "no stderr.txt yet: review the output below and accept it with --accept"
 fi
-if [ "$accept" != 1 ] && [ -f "$case_dir/stdout.txt" ] && ! cmp -s "$case_dir/stdout.txt" "$stdout_file"; then
+if [ "$accept" != 1 ] && [ "$loose" != 1 ] && [ -f "$case_dir/stdout.txt" ] && ! cmp -s "$case_dir/stdout.txt" "$stdout_file"; then
   fail "stdout differs from stdout.txt:
 $(diff -u --label expected --label actual "$case_dir/stdout.txt" "$stdout_file" | head -20)"
 fi
