@@ -3,10 +3,12 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
 #include "file_bytes.h"
+#include "pipeline/run_process.h"
 
 #ifndef GC2CL_RUNTIME_LIBRARIES
 #define GC2CL_RUNTIME_LIBRARIES ""
@@ -46,6 +48,18 @@ int shell(const std::string& command, const std::string& log_path, std::string* 
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
+// A compile or link under the build time limit (GC2CL_BUILD_TIMEOUT): hostile source (one
+// expression of 200,000 terms) kept GCC busy for minutes, until the memory ran out.
+int limited_shell(const std::string& command, const std::string& log_path, std::string* log) {
+  const long limit = std::max(1L, std::lround(build_timeout_seconds()));
+  const int status = shell("timeout -k 5 " + std::to_string(limit) + " " + command, log_path, log);
+  if (status == 124) {  // timeout's own status (137 may be the memory running out)
+    *log = "the C++ compiler timed out after " + std::to_string(limit) +
+           " s (GC2CL_BUILD_TIMEOUT)\n" + tail(*log, 1000);
+  }
+  return status;
+}
+
 // The reference is compiled without contraction or fast math, so its floating point is the C++
 // abstract machine's; the harness and the export's headers see CUDA through cuda_reference.h.
 std::string flags(Flavor flavor, const std::vector<std::string>& include_dirs, bool sanitize) {
@@ -72,7 +86,7 @@ BuildResult compile_objects(Flavor flavor, const std::string& src_dir,
     const std::string obj = (fs::path(obj_dir) / (std::to_string(i) + ".o")).string();
     const std::string cmd = compiler() + (c ? " -x c++" : "") + flags(flavor, include_dirs, sanitize) + " -c " +
                             quote((fs::path(src_dir) / s).string()) + " -o " + quote(obj);
-    if (shell(cmd, obj + ".log", &r.log) != 0) {
+    if (limited_shell(cmd, obj + ".log", &r.log) != 0) {
       r.log = s + ":\n" + tail(r.log);
       return r;
     }
@@ -95,7 +109,7 @@ BuildResult link_executable(Flavor flavor, const std::string& harness, const std
   for (const std::string& o : objects) cmd += " " + quote(o);
   for (const std::string& l : extra_libs) cmd += " " + l;
   cmd += " -lm -o " + quote(exe);
-  r.ok = shell(cmd, exe + ".log", &r.log) == 0;
+  r.ok = limited_shell(cmd, exe + ".log", &r.log) == 0;
   if (!r.ok) r.log = tail(r.log);
   return r;
 }
