@@ -1,7 +1,6 @@
 // gc2cl: retargets GPU Coder CUDA exports to OpenCL. The command line (cli/cli.h) parses the
-// arguments and calls the library; this file only tunes the allocator, starts the OpenCL build
-// worker, and is the one place an unexpected exception is caught.
-#include <cstring>
+// arguments and calls the library; this file only tunes the allocator, serves as the OpenCL build
+// worker when started as one, and is the one place an unexpected exception is caught.
 #include <exception>
 #include <iostream>  // defines __GLIBC__ on glibc, before the test below
 #ifdef __GLIBC__
@@ -9,7 +8,7 @@
 #endif
 
 #include "cli/cli.h"
-#include "pipeline/cl_build_worker.h"
+#include "pipeline/cl_worker_pool.h"
 #include "pipeline/translate.h"
 
 int main(int argc, char** argv) {
@@ -21,11 +20,8 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
-  // Not a command: the OpenCL build worker that translate and verify start (cl_build_worker.h),
-  // with the --device selector as its one argument.
-  if ((argc == 2 || argc == 3) && std::strcmp(argv[1], gc2cl::k_cl_worker_command) == 0) {
-    return gc2cl::run_cl_build_worker(argc == 3 ? argv[2] : "");
-  }
+  // Not a command: the OpenCL build worker that translate and verify start (cl_build_worker.h).
+  if (const int rc = gc2cl_serve_as_cl_worker(argc, argv); rc >= 0) return rc;
   try {
     return gc2cl::cli::run_cli(argc, argv);
   } catch (const std::exception& e) {

@@ -271,3 +271,9 @@ std::vector<std::string> cl_worker_argv(const std::string& device_selector) {
 }
 
 }  // namespace gc2cl
+
+extern "C" int gc2cl_serve_as_cl_worker(int argc, char** argv) {
+  // "PROGRAM __cl-build-worker [DEVICE-SELECTOR]"
+  if ((argc != 2 && argc != 3) || std::strcmp(argv[1], gc2cl::k_cl_worker_command) != 0) return -1;
+  return gc2cl::run_cl_build_worker(argc == 3 ? argv[2] : "");
+}

@@ -61,3 +61,9 @@ class ClWorkerPool {
 std::vector<std::string> cl_worker_argv(const std::string& device_selector = "");
 
 }  // namespace gc2cl
+
+// Runs the worker when `argv` asks for it ("PROGRAM __cl-build-worker"), returning its exit
+// status; -1 otherwise. Every executable that may start workers starts itself, so its main
+// calls this first: gc2cl's, and the unit tests' (tests/catch_main.cc, through a weak reference,
+// so that test executables without the pool do not need the engine).
+extern "C" int gc2cl_serve_as_cl_worker(int argc, char** argv);

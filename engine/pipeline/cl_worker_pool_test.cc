@@ -88,3 +88,28 @@ TEST_CASE("frames: a corrupt length is refused, not trusted", "[check][worker]")
   close(sv[0]);
   close(sv[1]);
 }
+
+TEST_CASE("this test executable serves as its own worker, as gc2cl does", "[check][worker]") {
+  ClWorkerPool self(cl_worker_argv(), 1, 120);
+  if (!self.available()) {
+    CHECK(self.unavailable_reason() != "the OpenCL build worker did not start");
+    WARN("no OpenCL device: " + self.unavailable_reason());
+    return;
+  }
+  CHECK_FALSE(self.identity().empty());
+  ClBuildOutcome ok = self.build("kernel void k(global float* x) { x[0] = 1.0f; }", "-cl-std=CL1.2");
+  CHECK(ok.ok);
+  CHECK_FALSE(ok.abnormal);
+  ClBuildOutcome bad = self.build("kernel void k() { undeclared = 1; }", "-cl-std=CL1.2");
+  CHECK_FALSE(bad.ok);
+  CHECK_FALSE(bad.abnormal);
+  CHECK(bad.log.find("undeclared") != std::string::npos);
+  // The simulated crash (read by the worker): that build fails, the next one gets a new worker.
+  setenv("GC2CL_FAULT_CL_BUILD", "crash:CRASH_HERE", 1);
+  ClWorkerPool crashing(cl_worker_argv(), 1, 120);
+  ClBuildOutcome crashed = crashing.build("kernel void k() { int CRASH_HERE = 0; }", "");
+  unsetenv("GC2CL_FAULT_CL_BUILD");
+  CHECK(crashed.abnormal);
+  CHECK(crashed.log.rfind("the OpenCL compiler crashed (signal 11", 0) == 0);
+  CHECK(crashing.build("kernel void k(global float* x) { x[0] = 2.0f; }", "").ok);
+}
