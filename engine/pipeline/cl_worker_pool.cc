@@ -50,7 +50,7 @@ struct ClWorkerPool::Worker {
             err = -1;
           }
         } else if (err < 0) {
-          usleep(20000);
+          usleep(1000);  // its stderr closed: it is exiting, reaped within a few ms
         }
       }
     }
