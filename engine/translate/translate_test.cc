@@ -297,7 +297,7 @@ TEST_CASE("build files: CMake project and, for kalray-make, a Makefile", "[build
   const std::string& cmake = files[0].bytes;
   CHECK(cmake.find("add_library(my_export STATIC\n  a.cpp\n  util.c)") != std::string::npos);
   CHECK(cmake.find("add_executable(main examples/main.cpp)") != std::string::npos);
-  CHECK(cmake.find("add_subdirectory(\"${GC2CL_ROOT}/helper_runtime\" gc2cl_helper_runtime)") !=
+  CHECK(cmake.find("add_subdirectory(\"${GC2CL_ROOT}/helper_runtime\" gc2cl_helper_runtime EXCLUDE_FROM_ALL)") !=
         std::string::npos);
   CHECK(cmake.find("configure_file(${cl} ${CMAKE_CURRENT_BINARY_DIR}/${cl_name} COPYONLY)") !=
         std::string::npos);
