@@ -130,16 +130,18 @@ endif()
 # frenet_bench (bench/frenet_bench.cc): latency, profiling split, cluster/wait sweeps and the
 # budget sweep, each run in a child process; frenet_bench_kalray is the same program linked with
 # the Kalray target's packed translation (the parent runs it for --target kalray-mppa-coolidge2).
-if(frenet_have_translated)
-  frenet_variant_exe(frenet_bench bench/frenet_bench.cc frenet_translated)
-  if(frenet_have_kalray)
-    frenet_variant_exe(frenet_bench_kalray bench/frenet_bench.cc frenet_translated_kalray)
-    target_compile_definitions(frenet_bench_kalray PRIVATE
-                               FRENET_BENCH_TARGET="kalray-mppa-coolidge2")
-    add_dependencies(frenet_bench frenet_bench_kalray)
+if(GC2CL_BUILD_BENCHES)
+  if(frenet_have_translated)
+    frenet_variant_exe(frenet_bench bench/frenet_bench.cc frenet_translated)
+    if(frenet_have_kalray)
+      frenet_variant_exe(frenet_bench_kalray bench/frenet_bench.cc frenet_translated_kalray)
+      target_compile_definitions(frenet_bench_kalray PRIVATE
+                                 FRENET_BENCH_TARGET="kalray-mppa-coolidge2")
+      add_dependencies(frenet_bench frenet_bench_kalray)
+    endif()
+  else()
+    frenet_variant_exe(frenet_bench bench/frenet_bench.cc)
   endif()
-else()
-  frenet_variant_exe(frenet_bench bench/frenet_bench.cc)
 endif()
 
 # frenet_case/translated/: the checked-in gc2cl output (review copy). Refresh it with the

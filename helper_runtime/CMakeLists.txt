@@ -153,7 +153,7 @@ if(TARGET gc2cl_engine)
 endif()
 
 # Benchmarks belong to gc2cl's own build, not to an out-dir project that builds the runtime.
-if(PROJECT_NAME STREQUAL "gc2cl")
+if(PROJECT_NAME STREQUAL "gc2cl" AND GC2CL_BUILD_BENCHES)
   add_subdirectory(bench)
 endif()
 if(GC2CL_BUILD_TESTS)
