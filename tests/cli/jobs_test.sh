@@ -76,7 +76,8 @@ grep -v '^gc2cl: verification took: ' "$work/v.out" | tail -2 | head -1 | grep -
 grep -q $'\r' "$work/e1.txt" "$work/v.err" && fail "progress line written to a non-terminal" || pass "no progress line off a terminal"
 if command -v script >/dev/null; then
   rm -rf "$work/t"
-  script -qfec "'$gc2cl' translate '$work/many' -o '$work/t'" "$work/tty.log" >/dev/null 2>&1
+  # A terminal as a user has one: progress is off by itself under CI=... or TERM=dumb.
+  env -u CI TERM=xterm script -qfec "'$gc2cl' translate '$work/many' -o '$work/t'" "$work/tty.log" >/dev/null 2>&1
   grep -q 'translating .*files (' "$work/tty.log" && pass "progress line on a terminal" || fail "no progress line on a terminal"
 fi
 
