@@ -27,8 +27,14 @@ gc2cl_link_catch_main(gc2cl_runtime_unit_tests)
 gc2cl_warnings(gc2cl_runtime_unit_tests)
 catch_discover_tests(gc2cl_runtime_unit_tests TEST_PREFIX "runtime.unit.")
 
+# The OpenCL tests' Catch2 main, compiled once for all of them (Catch2's runner is the slowest
+# file to compile, over a minute under the sanitizers).
+add_library(gc2cl_cl_test_main STATIC cl_test_main.cc)
+target_compile_definitions(gc2cl_cl_test_main PRIVATE CL_TARGET_OPENCL_VERSION=120
+                           GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
+target_link_libraries(gc2cl_cl_test_main PUBLIC gc2cl_runtime Catch2::Catch2)
+
 add_executable(gc2cl_runtime_cl_tests
-  cl_test_main.cc
   cl_runtime_test.cc
   cl_launch_test.cc
   cl_modes_test.cc
@@ -39,7 +45,7 @@ target_include_directories(gc2cl_runtime_cl_tests PRIVATE ${CMAKE_CURRENT_SOURCE
 target_compile_definitions(gc2cl_runtime_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
                            GC2CL_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
-target_link_libraries(gc2cl_runtime_cl_tests PRIVATE gc2cl_runtime Catch2::Catch2)
+target_link_libraries(gc2cl_runtime_cl_tests PRIVATE gc2cl_cl_test_main gc2cl_runtime Catch2::Catch2)
 gc2cl_warnings(gc2cl_runtime_cl_tests)
 catch_discover_tests(gc2cl_runtime_cl_tests TEST_PREFIX "runtime.cl."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
@@ -73,40 +79,40 @@ set_tests_properties(runtime.cl.exit_after_free_with_launch_queued PROPERTIES
 # The library emulations on a real device (PoCL), each against a CPU reference; skipped (77)
 # without an OpenCL platform, like gc2cl_runtime_cl_tests.
 if(TARGET gc2cl_blas)
-add_executable(gc2cl_blas_cl_tests cl_test_main.cc cl_blas_test.cc)
+add_executable(gc2cl_blas_cl_tests cl_blas_test.cc)
 target_compile_definitions(gc2cl_blas_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
-target_link_libraries(gc2cl_blas_cl_tests PRIVATE gc2cl::blas Catch2::Catch2)
+target_link_libraries(gc2cl_blas_cl_tests PRIVATE gc2cl_cl_test_main gc2cl::blas Catch2::Catch2)
 gc2cl_warnings(gc2cl_blas_cl_tests)
 catch_discover_tests(gc2cl_blas_cl_tests TEST_PREFIX "runtime.blas."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 endif()
 
 if(TARGET gc2cl_solver)
-add_executable(gc2cl_solver_cl_tests cl_test_main.cc cl_solver_test.cc)
+add_executable(gc2cl_solver_cl_tests cl_solver_test.cc)
 target_compile_definitions(gc2cl_solver_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
-target_link_libraries(gc2cl_solver_cl_tests PRIVATE gc2cl::solver Catch2::Catch2)
+target_link_libraries(gc2cl_solver_cl_tests PRIVATE gc2cl_cl_test_main gc2cl::solver Catch2::Catch2)
 gc2cl_warnings(gc2cl_solver_cl_tests)
 catch_discover_tests(gc2cl_solver_cl_tests TEST_PREFIX "runtime.solver."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 endif()
 
 if(TARGET gc2cl_fft)
-add_executable(gc2cl_fft_cl_tests cl_test_main.cc cl_fft_test.cc asan_defaults_no_dtls.cc)
+add_executable(gc2cl_fft_cl_tests cl_fft_test.cc asan_defaults_no_dtls.cc)
 target_compile_definitions(gc2cl_fft_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
-target_link_libraries(gc2cl_fft_cl_tests PRIVATE gc2cl::fft Catch2::Catch2)
+target_link_libraries(gc2cl_fft_cl_tests PRIVATE gc2cl_cl_test_main gc2cl::fft Catch2::Catch2)
 gc2cl_warnings(gc2cl_fft_cl_tests)
 catch_discover_tests(gc2cl_fft_cl_tests TEST_PREFIX "runtime.fft."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
 endif()
 
 # GPU Coder's Thrust-backed scans over gc2cl::thrust, against a host loop.
-add_executable(gc2cl_thrust_cl_tests cl_test_main.cc cl_thrust_test.cc)
+add_executable(gc2cl_thrust_cl_tests cl_thrust_test.cc)
 target_compile_definitions(gc2cl_thrust_cl_tests PRIVATE CL_TARGET_OPENCL_VERSION=120
                            GC2CL_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
-target_link_libraries(gc2cl_thrust_cl_tests PRIVATE gc2cl::thrust Catch2::Catch2)
+target_link_libraries(gc2cl_thrust_cl_tests PRIVATE gc2cl_cl_test_main gc2cl::thrust Catch2::Catch2)
 gc2cl_warnings(gc2cl_thrust_cl_tests)
 catch_discover_tests(gc2cl_thrust_cl_tests TEST_PREFIX "runtime.thrust."
                      PROPERTIES SKIP_RETURN_CODE ${GC2CL_DEVICE_SKIP_RETURN_CODE})
