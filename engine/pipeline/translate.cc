@@ -434,6 +434,13 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
     const int now = builds_done += done;
     control.build_progress(now, builds_total -= dropped);
   };
+  // Kernels in files that are not translated are still accounted for in the report.
+  auto runtime_label = [](const std::string& family) {
+    return family.rfind("MathWorks", 0) == 0 ? family : "MathWorks " + family;
+  };
+  auto account_kernels = [&](const SourceText& text, const std::string& rel, const std::string& why) {
+    for (KernelRecord& k : kernels_not_translated(text, rel, why)) t.kernels.push_back(std::move(k));
+  };
   std::size_t index = 0;
   for (const InventoryEntry& e : inv.files) {
     const std::size_t i = index++;
@@ -468,20 +475,12 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       records.push_back(std::move(rec));
       continue;
     }
-    // Kernels in files that are not translated are still accounted for in the report.
-    auto runtime_label = [](const std::string& family) {
-      return family.rfind("MathWorks", 0) == 0 ? family : "MathWorks " + family;
-    };
-    auto account_kernels = [&](const SourceText& text, const std::string& why) {
-      for (KernelRecord& k : kernels_not_translated(text, e.relative_path, why))
-        t.kernels.push_back(std::move(k));
-    };
     if (e.kind == FileKind::MathWorksRuntime) {
       const RuntimeFile rf = classify_runtime_file(e.relative_path, helper_include);
       if (rf.replaced) {  // helper_runtime's header of that name is found instead
         runtime_replaced[rf.family].push_back(e.relative_path);
         if (const std::shared_ptr<const SourceText> text = load(e))
-          account_kernels(*text, runtime_label(rf.family) + " file that helper_runtime's " +
+          account_kernels(*text, e.relative_path, runtime_label(rf.family) + " file that helper_runtime's " +
                                      rf.replacement + " replaces; its own kernels are not translated");
         records.push_back(std::move(rec));
         continue;
@@ -500,12 +499,12 @@ Translation translate_export(const std::string& export_dir, const Ruleset& rules
       continue;
     }
     if (e.kind == FileKind::MathWorksRuntime) {
-      account_kernels(*src, runtime_label(classify_runtime_file(e.relative_path, "").family) +
+      account_kernels(*src, e.relative_path, runtime_label(classify_runtime_file(e.relative_path, "").family) +
                                 " file, a library gc2cl does not map to OpenCL");
     } else if (e.kind == FileKind::Header) {
-      account_kernels(*src, "kernels are translated from the .cu files that define them, not from headers");
+      account_kernels(*src, e.relative_path, "kernels are translated from the .cu files that define them, not from headers");
     } else {
-      account_kernels(*src, "a file gc2cl copies without translating");
+      account_kernels(*src, e.relative_path, "a file gc2cl copies without translating");
     }
     if (e.kind == FileKind::Header) {
       note_unterminated(*src, &t.diagnostics);

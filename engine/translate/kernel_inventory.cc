@@ -1,6 +1,7 @@
 #include "translate/kernel_inventory.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include "translate/code_search.h"
 
@@ -53,27 +54,39 @@ UnparsedKernel describe(const std::string& code, std::size_t pos) {
   return k;
 }
 
+// Whether `at` lies in one of `spans` (sorted by begin, not overlapping): one binary search, so
+// that an export of thousands of kernels is not checked pairwise.
+bool covered(const std::vector<Span>& spans, std::size_t at) {
+  auto it = std::upper_bound(spans.begin(), spans.end(), at,
+                             [](std::size_t p, const Span& s) { return p < s.begin; });
+  return it != spans.begin() && at < std::prev(it)->end;
+}
+
+std::vector<Span> sorted(std::vector<Span> spans) {
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.begin < b.begin; });
+  return spans;
+}
+
 }  // namespace
 
 std::vector<UnparsedKernel> unparsed_kernels(const std::string& code, const Structure& structure) {
+  std::vector<Span> kernels;
+  for (const Function& f : structure.functions)
+    if (f.kind == FunctionKind::Global) kernels.push_back(f.decl);
+  kernels = sorted(std::move(kernels));
   std::vector<UnparsedKernel> out;
-  for (std::size_t hit : find_identifier(code, Span{0, code.size()}, "__global__")) {
-    bool parsed = false;
-    for (const Function& f : structure.functions)
-      if (f.kind == FunctionKind::Global && f.decl.begin <= hit && hit < f.decl.end) parsed = true;
-    if (!parsed) out.push_back(describe(code, hit));
-  }
+  for (std::size_t hit : find_identifier(code, Span{0, code.size()}, "__global__"))
+    if (!covered(kernels, hit)) out.push_back(describe(code, hit));
   return out;
 }
 
 std::vector<std::size_t> unparsed_launches(const std::string& code, const Structure& structure) {
+  std::vector<Span> launches;
+  for (const Launch& l : structure.launches) launches.push_back(l.statement);
+  launches = sorted(std::move(launches));
   std::vector<std::size_t> out;
-  for (std::size_t at = code.find("<<<"); at != std::string::npos; at = code.find("<<<", at + 3)) {
-    bool parsed = false;
-    for (const Launch& l : structure.launches)
-      if (l.statement.begin <= at && at < l.statement.end) parsed = true;
-    if (!parsed) out.push_back(at);
-  }
+  for (std::size_t at = code.find("<<<"); at != std::string::npos; at = code.find("<<<", at + 3))
+    if (!covered(launches, at)) out.push_back(at);
   return out;
 }
 

@@ -37,11 +37,6 @@ std::string strip_token(std::string text, const std::string& token);
 void append_edited(std::size_t from, std::size_t to, const std::vector<TextEdit>& edits,
                    std::vector<Piece>* out);
 
-// The edits that lower a coder::gpu_array parameter's uses in `body` (NAME[i] -> NAME_data[i],
-// NAME.size(k) -> NAME_sizek); the reason it cannot be lowered, or "".
-std::string coder_array_edits(const std::string& code, Span body, const CoderArrayParam& a,
-                              std::vector<TextEdit>* edits);
-
 class Splitter {
  public:
   Splitter(const SourceText& source, const Structure& structure, const SplitOptions& options)

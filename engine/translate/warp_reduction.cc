@@ -256,10 +256,10 @@ WarpReductions::WarpReductions(const std::string& code_view, const Structure& st
       s.helper.kind = WarpHelperKind::ThreadGroup;
       s.helper.extra_params = ", __local ulong *gc2cl_lanes";
       s.helper.call_args = ", gc2cl_lanes";
-      // The combine is the chart's own text: the generated body spells its names as the chart does.
-      s.body = thread_group_body(f.return_type, combine);
-      if (!prefix.empty()) s.body = with_prefix(thread_group_body(f.return_type, "\x01"), prefix);
-      if (!prefix.empty()) s.body.replace(s.body.find('\x01'), 1, combine);
+      // The generated body spells its names as the chart does; the combine is the chart's own
+      // text already, so it goes in after the renaming.
+      s.body = with_prefix(thread_group_body(f.return_type, "\x01"), prefix);
+      s.body.replace(s.body.find('\x01'), 1, combine);
     } else if (names_are(f, {"val", "mask", "numActiveWarps"}, &prefix) && fits_a_lane(f.return_type) &&
                RE2::FullMatch(body, work_group_template(prefix), &tree1, &tree2) && tree1 == tree2) {
       s.recognised = true;

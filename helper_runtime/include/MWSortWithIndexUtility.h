@@ -26,22 +26,11 @@ bool is_nan(T v) {
   return false;
 }
 
+// Sorts the lines (inner, len, outer: MWScanUtility.h's layout) of host memory in MATLAB's order,
+// stable, with 1-based indices: the CPU reference's sort, and the runtime's on a CPU device.
 template <class T>
-void sort(T* d_key, double* d_ind, int numDims, const int* dims, int sortAlongDim, bool descending,
-          bool row_major) {
-  std::int64_t n = 1;
-  for (int k = 0; k < numDims; ++k) n *= dims[k];
-  const int dim = sortAlongDim - 1;
-  if (n <= 0) return;
-  std::int64_t inner, len, outer;
-  gc2cl::scan_detail::line_shape(numDims, dims, dim, row_major, &inner, &len, &outer);
-  if (dim < 0 || dim >= numDims || len == 1) {
-    inner = n;  // every element its own line: keys stay, indices are 1
-    len = 1;
-    outer = 1;
-  }
-#ifdef GC2CL_CUDA_REFERENCE_H
-  // The reference: device memory is host memory.
+void sort_lines_on_host(T* d_key, double* d_ind, std::int64_t inner, std::int64_t len, std::int64_t outer,
+                        bool descending) {
   std::vector<std::int64_t> order(static_cast<std::size_t>(len));
   std::vector<T> keys(static_cast<std::size_t>(len));
   for (std::int64_t o = 0; o < outer; ++o)
@@ -59,6 +48,25 @@ void sort(T* d_key, double* d_ind, int numDims, const int* dims, int sortAlongDi
         ind[k * inner] = static_cast<double>(order[static_cast<std::size_t>(k)] + 1);
       }
     }
+}
+
+template <class T>
+void sort(T* d_key, double* d_ind, int numDims, const int* dims, int sortAlongDim, bool descending,
+          bool row_major) {
+  std::int64_t n = 1;
+  for (int k = 0; k < numDims; ++k) n *= dims[k];
+  const int dim = sortAlongDim - 1;
+  if (n <= 0) return;
+  std::int64_t inner, len, outer;
+  gc2cl::scan_detail::line_shape(numDims, dims, dim, row_major, &inner, &len, &outer);
+  if (dim < 0 || dim >= numDims || len == 1) {
+    inner = n;  // every element its own line: keys stay, indices are 1
+    len = 1;
+    outer = 1;
+  }
+#ifdef GC2CL_CUDA_REFERENCE_H
+  // The reference: device memory is host memory.
+  sort_lines_on_host(d_key, d_ind, inner, len, outer, descending);
 #else
   gc2cl::thrust_utils::sort_lines_with_index(d_key, gc2cl::thrust_utils::elem_of<T>(), d_ind, inner, len,
                                              outer, descending);

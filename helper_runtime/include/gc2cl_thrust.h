@@ -25,6 +25,13 @@ template <> constexpr Elem elem_of<std::uint32_t>() { return Elem::U32; }
 template <> constexpr Elem elem_of<std::int64_t>() { return Elem::I64; }
 template <> constexpr Elem elem_of<std::uint64_t>() { return Elem::U64; }
 
+constexpr std::size_t elem_bytes(Elem e) {
+  return e == Elem::F64 || e == Elem::I64 || e == Elem::U64   ? 8
+         : e == Elem::F32 || e == Elem::I32 || e == Elem::U32 ? 4
+         : e == Elem::I16 || e == Elem::U16                   ? 2
+                                                              : 1;
+}
+
 // In-place inclusive sums of the `inner * outer` lines of `len` elements each: line (i, o) is
 // data[o*len*inner + k*inner + i], k = 0 .. len-1 (k = len-1 .. 0 when `reverse`), the layout of
 // scanning one dimension of a column-major array. Summation order: each line in index order,

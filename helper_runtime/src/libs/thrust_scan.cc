@@ -25,25 +25,21 @@ namespace gc2cl {
 namespace thrust_utils {
 namespace {
 
-struct ElemInfo {
-  const char* cl_type;
-  std::size_t bytes;
-};
-
-ElemInfo info(Elem e) {
+// The OpenCL C spelling of an element type.
+const char* cl_type(Elem e) {
   switch (e) {
-    case Elem::F64: return {"double", 8};
-    case Elem::F32: return {"float", 4};
-    case Elem::I8: return {"char", 1};
-    case Elem::U8: return {"uchar", 1};
-    case Elem::I16: return {"short", 2};
-    case Elem::U16: return {"ushort", 2};
-    case Elem::I32: return {"int", 4};
-    case Elem::U32: return {"uint", 4};
-    case Elem::I64: return {"long", 8};
-    case Elem::U64: return {"ulong", 8};
+    case Elem::F64: return "double";
+    case Elem::F32: return "float";
+    case Elem::I8: return "char";
+    case Elem::U8: return "uchar";
+    case Elem::I16: return "short";
+    case Elem::U16: return "ushort";
+    case Elem::I32: return "int";
+    case Elem::U32: return "uint";
+    case Elem::I64: return "long";
+    case Elem::U64: return "ulong";
   }
-  return {"int", 4};
+  return "int";
 }
 
 const char* k_scan_source = R"CL(
@@ -84,12 +80,12 @@ cl_kernel scan_kernel(cl_context context, Elem elem, std::string* error) {
       *error = "clCreateProgramWithSource failed (" + std::to_string(err) + ")";
       return nullptr;
     }
-    std::string options = std::string("-cl-std=CL1.2 -DT=") + info(elem).cl_type;
+    std::string options = std::string("-cl-std=CL1.2 -DT=") + cl_type(elem);
     if (elem == Elem::F64) options += " -DGC2CL_FP64";
     err = clBuildProgram(p, 0, nullptr, options.c_str(), nullptr, nullptr);
     if (err != CL_SUCCESS) {
       clReleaseProgram(p);
-      *error = std::string("the scan kernel does not build for ") + info(elem).cl_type + " (" +
+      *error = std::string("the scan kernel does not build for ") + cl_type(elem) + " (" +
                std::to_string(err) + ")";
       return nullptr;
     }
@@ -146,9 +142,9 @@ void scan_lines(void* data, Elem elem, std::int64_t inner, std::int64_t len, std
   if (!call.ok()) return failed(library_error_detail());
   const std::size_t elems = static_cast<std::size_t>(inner * len * outer);
   DeviceRange r;
-  if (!call.resolve(data, elems * info(elem).bytes, "mwCallThrustScan: the array", &r))
+  if (!call.resolve(data, elems * elem_bytes(elem), "mwCallThrustScan: the array", &r))
     return failed(library_error_detail());
-  if (r.offset % info(elem).bytes != 0) return failed("the array is not aligned to its element size");
+  if (r.offset % elem_bytes(elem) != 0) return failed("the array is not aligned to its element size");
 #ifdef GC2CL_HAVE_BOOST_COMPUTE
   if (use_boost() && inner * outer == 1) {
     try {
@@ -161,7 +157,7 @@ void scan_lines(void* data, Elem elem, std::int64_t inner, std::int64_t len, std
   std::string error;
   cl_kernel k = scan_kernel(call.context(), elem, &error);
   if (k == nullptr) return failed(error);
-  const cl_ulong first = r.offset / info(elem).bytes;
+  const cl_ulong first = r.offset / elem_bytes(elem);
   const cl_long in = inner, ln = len, out = outer;
   const cl_int rev = reverse ? 1 : 0;
   cl_int err = clSetKernelArg(k, 0, sizeof(cl_mem), &r.buffer);

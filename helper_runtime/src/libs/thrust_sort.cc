@@ -5,13 +5,12 @@
 // On a CPU device (PoCL), a host round trip, measured faster there. Both in MATLAB's order.
 #include "gc2cl_thrust.h"
 
-#include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <numeric>
 #include <string>
 #include <vector>
 
+#include "MWSortWithIndexUtility.h"  // sort_lines_on_host, shared with the CPU reference
 #include "error_state.h"
 #include "gc2cl_library_detail.h"
 #include "library_bridge.h"
@@ -135,27 +134,11 @@ template <class T>
 bool host_sort(LibraryCall& call, const DeviceRange& keys_at, const DeviceRange& index_at, std::int64_t inner,
                std::int64_t len, std::int64_t outer, bool descending) {
   const std::size_t n = static_cast<std::size_t>(inner * len * outer);
-  std::vector<T> keys(n), sorted(n);
+  std::vector<T> keys(n);
   std::vector<double> index(n);
   if (!call.read(keys_at, keys.data(), n * sizeof(T))) return false;
-  std::vector<std::int64_t> order(static_cast<std::size_t>(len));
-  auto is_nan = [](T v) { return v != v; };
-  for (std::int64_t o = 0; o < outer; ++o)
-    for (std::int64_t i = 0; i < inner; ++i) {
-      const std::int64_t base = o * len * inner + i;
-      auto at = [&](std::int64_t k) { return keys[static_cast<std::size_t>(base + k * inner)]; };
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
-        const T x = at(a), y = at(b);
-        return descending ? (is_nan(x) && !is_nan(y)) || x > y : (!is_nan(x) && is_nan(y)) || x < y;
-      });
-      for (std::int64_t k = 0; k < len; ++k) {
-        const std::size_t dest = static_cast<std::size_t>(base + k * inner);
-        sorted[dest] = at(order[static_cast<std::size_t>(k)]);
-        index[dest] = static_cast<double>(order[static_cast<std::size_t>(k)] + 1);
-      }
-    }
-  return call.write(keys_at, sorted.data(), n * sizeof(T)) && call.write(index_at, index.data(), n * sizeof(double));
+  sort_detail::sort_lines_on_host(keys.data(), index.data(), inner, len, outer, descending);
+  return call.write(keys_at, keys.data(), n * sizeof(T)) && call.write(index_at, index.data(), n * sizeof(double));
 }
 
 bool host_sort_any(Elem e, LibraryCall& call, const DeviceRange& k, const DeviceRange& i, std::int64_t inner,
@@ -188,16 +171,6 @@ bool sort_on_host(cl_command_queue queue) {
       clGetDeviceInfo(device, CL_DEVICE_TYPE, sizeof type, &type, nullptr) != CL_SUCCESS)
     return true;
   return (type & CL_DEVICE_TYPE_CPU) != 0;
-}
-
-std::size_t elem_bytes(Elem e) {
-  switch (e) {
-    case Elem::F64: case Elem::I64: case Elem::U64: return 8;
-    case Elem::F32: case Elem::I32: case Elem::U32: return 4;
-    case Elem::I16: case Elem::U16: return 2;
-    case Elem::I8: case Elem::U8: return 1;
-  }
-  return 8;
 }
 
 }  // namespace
